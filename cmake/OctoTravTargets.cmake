@@ -1,0 +1,39 @@
+# One place for compiler flags and the helpers that every folder uses.
+
+set(OCTOTRAV_SANITIZER_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+if(OCTOTRAV_SANITIZE)
+  add_compile_options(${OCTOTRAV_SANITIZER_FLAGS})
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+function(octotrav_set_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror)
+endfunction()
+
+# octotrav_library(name [SHARED|STATIC] SOURCES ... )
+function(octotrav_library name)
+  cmake_parse_arguments(ARG "SHARED;STATIC" "" "SOURCES" ${ARGN})
+  if(ARG_STATIC)
+    add_library(${name} STATIC ${ARG_SOURCES})
+  else()
+    add_library(${name} SHARED ${ARG_SOURCES})
+  endif()
+  add_library(octotrav::${name} ALIAS ${name})
+  octotrav_set_warnings(${name})
+endfunction()
+
+# octotrav_add_test(name PREFIX core SOURCES ... LIBS ... [LABELS ...])
+# ctest names are PREFIX.Suite.Case so that a part's tests run alone (ctest -R '^core\.').
+function(octotrav_add_test name)
+  cmake_parse_arguments(ARG "" "PREFIX;TIMEOUT" "SOURCES;LIBS;LABELS;ENV" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  octotrav_set_warnings(${name})
+  target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main ${ARG_LIBS})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
+  gtest_discover_tests(${name}
+    TEST_PREFIX "${ARG_PREFIX}."
+    DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS "${ARG_PREFIX};${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT} ENVIRONMENT "${ARG_ENV}")
+endfunction()

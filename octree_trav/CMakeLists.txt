@@ -1,0 +1,25 @@
+# The core: a shared library, so that the TravOcTree registration is never dropped and
+# AbstractOcTree::read finds the type in every program that links it.
+octotrav_library(octotrav_core SHARED SOURCES
+  src/TravOcTreeNode.cpp
+  src/TravOcTree.cpp
+  src/RobotParams.cpp
+  src/VoxelIndex.cpp
+  src/PlaneFit.cpp
+  src/TraversabilityEstimator.cpp
+  src/TraversabilityMap.cpp
+)
+target_include_directories(octotrav_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(octotrav_core PUBLIC octotrav_dep::octomap Eigen3::Eigen)
+# Keep the library even where the linker drops unused shared libraries.
+target_link_options(octotrav_core INTERFACE "LINKER:--no-as-needed")
+install(TARGETS octotrav_core LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+
+# Beside the core: loading RobotParams from YAML + URDF, and writing pictures.
+foreach(sub robot image)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+    add_subdirectory(${sub})
+  endif()
+endforeach()

@@ -1,0 +1,42 @@
+#pragma once
+
+#include <Eigen/Core>
+
+namespace octotrav {
+
+/// A weighted least-squares plane through points, by eigen decomposition of their weighted
+/// covariance: the normal is the eigenvector of the smallest eigenvalue.
+struct PlaneFit {
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< unit, n.z() >= 0
+  Eigen::Vector3d eigenvalues = Eigen::Vector3d::Zero();  ///< ascending
+  double weight = 0.0;
+
+  /// Angle between the normal and the vertical [rad].
+  double slope() const;
+  /// RMS distance of the points to the plane [m] (sqrt of the smallest eigenvalue).
+  double roughness() const;
+  /// True when the points span an area, not a line: the middle eigenvalue is at least
+  /// `ratio` times the largest.
+  bool wellConditioned(double ratio) const;
+};
+
+/// Accumulates weighted points, then solves.
+class PlaneFitAccumulator {
+ public:
+  void add(const Eigen::Vector3d& p, double w);
+  int count() const { return count_; }
+  double weight() const { return w_; }
+  /// Solves; returns false with fewer than 3 points or no weight.
+  bool solve(PlaneFit& out) const;
+
+ private:
+  // Sums relative to the first point, for numerical stability far from the origin.
+  Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d s1_ = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d s2_ = Eigen::Matrix3d::Zero();
+  double w_ = 0.0;
+  int count_ = 0;
+};
+
+}  // namespace octotrav

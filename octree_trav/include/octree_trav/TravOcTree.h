@@ -1,0 +1,69 @@
+#pragma once
+
+#include <octomap/OccupancyOcTreeBase.h>
+
+#include <cstddef>
+#include <iosfwd>
+#include <memory>
+#include <string>
+
+#include "octree_trav/Status.h"
+#include "octree_trav/TravOcTreeNode.h"
+
+namespace octotrav {
+
+/// The traversability octree: OctoMap's occupancy octree over TravOcTreeNode, registered with
+/// octomap::AbstractOcTree under the tree type name "TravOcTree" so that
+/// AbstractOcTree::read("map.ot") returns one in any program that links this library.
+///
+/// Pruning rule: eight children merge only when all are leaves with equal log-odds and none
+/// carries traversability payload (endpoints, a score, flags, touches). Free and unknown space
+/// prunes as in OctoMap; surface data never does.
+class TravOcTree : public octomap::OccupancyOcTreeBase<TravOcTreeNode> {
+ public:
+  static constexpr const char* kTreeType = "TravOcTree";
+
+  /// @param resolution leaf edge [m], positive and finite (throws std::invalid_argument if not)
+  explicit TravOcTree(double resolution);
+
+  TravOcTree* create() const override { return new TravOcTree(resolution); }
+  std::string getTreeType() const override { return kTreeType; }
+
+  bool isNodeCollapsible(const TravOcTreeNode* node) const override;
+
+  /// Reads the node data after the header, refusing what OctoMap's reader silently accepts:
+  /// a stream that ends early, a node deeper than the tree, more nodes than expectedNodes()
+  /// (when set). On failure the tree is left empty, failbit is set and lastReadError() says why.
+  std::istream& readData(std::istream& s) override;
+  const std::string& lastReadError() const { return read_error_; }
+  void setExpectedNodes(std::size_t n) { expected_nodes_ = n; }
+
+  /// Reads a .ot file, checking the header (tree type, a positive finite resolution), the node
+  /// count against the header's size and that nothing follows the data.
+  static Result<std::unique_ptr<TravOcTree>> readFile(const std::string& path);
+  static Result<std::unique_ptr<TravOcTree>> readStream(std::istream& s, const std::string& name);
+
+  /// Writes a .ot file through a temporary file in the same folder, fsync and rename, so that a
+  /// crash never leaves a half-written map under `path`.
+  Status writeFileAtomic(const std::string& path) const;
+
+  /// Number of leaf voxels of the finest level that a node at `depth` stands for.
+  static uint64_t leafVolume(unsigned depth) { return uint64_t{1} << (3 * (16 - depth)); }
+
+ protected:
+  /// Registers the tree type once per program (OctoMap's static-member pattern).
+  class StaticMemberInitializer {
+   public:
+    StaticMemberInitializer();
+    void ensureLinking() {}
+  };
+  static StaticMemberInitializer trav_oc_tree_member_init_;
+
+ private:
+  bool readNodeRecurs(TravOcTreeNode* node, std::istream& s, unsigned depth);
+  std::string read_error_;
+  std::size_t expected_nodes_ = 0;
+  std::size_t nodes_read_ = 0;
+};
+
+}  // namespace octotrav

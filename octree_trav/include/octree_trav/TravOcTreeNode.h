@@ -1,0 +1,123 @@
+#pragma once
+
+#include <octomap/OcTreeNode.h>
+
+#include <cmath>
+#include <cstdint>
+#include <istream>
+#include <limits>
+#include <ostream>
+
+namespace octotrav {
+
+/// Voxel flags. kTouched is public (the wire's and the CLI's `touched`); the others describe how
+/// a voxel came to be.
+enum VoxelFlag : uint8_t {
+  kFlagTouched = 0x01,  ///< a tactile contact above threshold verified this voxel
+  kFlagSurface = 0x02,  ///< occupied with the voxel above not occupied (cached by the estimator)
+  kFlagFilled = 0x04,   ///< created by tactile fill where the LiDAR never saw the ground
+};
+
+/// An OctoMap occupancy node that also carries sub-voxel height statistics of the LiDAR endpoints,
+/// the traversability score t in [0, 1] (quantised to 1/65534), its variance sigma2, and flags
+/// with a touch count and the last touch time. 20 bytes beyond OcTreeNode's, 32 in all.
+///
+/// Field meaning is documented in octree_trav/README.md; the .ot layout of one node is
+/// log-odds(f32) z_mean(f32) n(u16) z_std(u16) t(u16) sigma2(f32) flags(u8) touches(u8)
+/// last_touch(u32), host byte order like OctoMap's own float.
+class TravOcTreeNode : public octomap::OcTreeNode {
+ public:
+  static constexpr uint16_t kNoScore = 0xFFFF;
+  static constexpr float kZStdUnit = 1e-4f;  ///< z_std quantum [m]
+
+  TravOcTreeNode() = default;
+
+  /// Copies the payload, not the children (OctoMap calls it when expanding and pruning).
+  void copyData(const TravOcTreeNode& from) {
+    octomap::OcTreeNode::copyData(from);
+    z_mean_ = from.z_mean_;
+    n_points_ = from.n_points_;
+    z_std_q_ = from.z_std_q_;
+    t_q_ = from.t_q_;
+    sigma2_ = from.sigma2_;
+    flags_ = from.flags_;
+    touch_count_ = from.touch_count_;
+    last_touch_s_ = from.last_touch_s_;
+  }
+
+  /// Every field equal (NaN sigma2 equals NaN): used by tests and the round trip, not by pruning.
+  bool operator==(const TravOcTreeNode& rhs) const;
+  bool operator!=(const TravOcTreeNode& rhs) const { return !(*this == rhs); }
+
+  std::istream& readData(std::istream& s);
+  std::ostream& writeData(std::ostream& s) const;
+  static constexpr std::size_t kSerializedBytes = 4 + 4 + 2 + 2 + 2 + 4 + 1 + 1 + 4;
+
+  // --- height statistics --------------------------------------------------------------------
+  /// Number of LiDAR endpoints that fell in this voxel (saturates at 65535).
+  uint16_t pointCount() const { return n_points_; }
+  /// Mean endpoint height [m, map frame]; meaningful when pointCount() > 0 or the voxel is filled.
+  float zMean() const { return z_mean_; }
+  /// Standard deviation of endpoint heights [m].
+  float zStd() const { return static_cast<float>(z_std_q_) * kZStdUnit; }
+  bool hasHeight() const { return n_points_ > 0 || (flags_ & kFlagFilled); }
+  /// Welford update of mean and spread with one endpoint height z [m].
+  void addHeightSample(float z);
+  /// Sets the height statistics directly (tactile fill, tests).
+  void setHeightStats(float z_mean, uint16_t n, float z_std);
+  void clearHeightStats() {
+    z_mean_ = 0.f;
+    n_points_ = 0;
+    z_std_q_ = 0;
+  }
+
+  // --- traversability -----------------------------------------------------------------------
+  /// Score t in [0, 1], NaN when the voxel is not a scored surface voxel.
+  float score() const {
+    return t_q_ == kNoScore ? std::numeric_limits<float>::quiet_NaN()
+                            : static_cast<float>(t_q_) / 65534.f;
+  }
+  uint16_t scoreQuantized() const { return t_q_; }
+  void setScore(float t);
+  /// Variance of t; NaN when not a surface voxel.
+  float sigma2() const { return sigma2_; }
+  void setSigma2(float v) { sigma2_ = v; }
+  void clearTraversability() {
+    t_q_ = kNoScore;
+    sigma2_ = std::numeric_limits<float>::quiet_NaN();
+    flags_ = static_cast<uint8_t>(flags_ & ~kFlagSurface);
+  }
+
+  // --- flags and touches --------------------------------------------------------------------
+  uint8_t flags() const { return flags_; }
+  void setFlags(uint8_t f) { flags_ = f; }
+  bool isTouched() const { return flags_ & kFlagTouched; }
+  bool isSurfaceFlag() const { return flags_ & kFlagSurface; }
+  uint8_t touchCount() const { return touch_count_; }
+  /// Last touch time [s since the epoch of the stamps, whole seconds].
+  uint32_t lastTouchSeconds() const { return last_touch_s_; }
+  /// Marks one touch at stamp_s (count saturates at 255).
+  void addTouch(double stamp_s);
+  void setTouchState(uint8_t count, uint32_t last_s) {
+    touch_count_ = count;
+    last_touch_s_ = last_s;
+    if (count > 0) flags_ |= kFlagTouched;
+  }
+
+  /// True when the node carries nothing but occupancy: the only nodes the pruning rule merges.
+  bool hasPayload() const {
+    return n_points_ != 0 || t_q_ != kNoScore || flags_ != 0 || touch_count_ != 0;
+  }
+
+ private:
+  float z_mean_ = 0.f;
+  uint16_t n_points_ = 0;
+  uint16_t z_std_q_ = 0;
+  uint16_t t_q_ = kNoScore;
+  float sigma2_ = std::numeric_limits<float>::quiet_NaN();
+  uint8_t flags_ = 0;
+  uint8_t touch_count_ = 0;
+  uint32_t last_touch_s_ = 0;
+};
+
+}  // namespace octotrav

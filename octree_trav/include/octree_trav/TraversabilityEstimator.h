@@ -1,0 +1,67 @@
+#pragma once
+
+#include <cmath>
+#include <limits>
+
+#include "octree_trav/RobotParams.h"
+#include "octree_trav/TravOcTreeNode.h"
+#include "octree_trav/TraversabilityState.h"
+#include "octree_trav/VoxelIndex.h"
+
+namespace octotrav {
+
+/// What the estimator found for one voxel, with the terms of equation (1) for diagnostics.
+struct VoxelEstimate {
+  static constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+  bool surface = false;     ///< occupied, voxel above not occupied
+  float t = kNaN;           ///< score in [0, 1]; NaN when nothing is known
+  float sigma2 = kNaN;      ///< variance of t
+  float step_m = kNaN;      ///< h
+  float slope_rad = kNaN;   ///< s
+  float roughness_m = kNaN; ///< r
+  bool blocked = false;     ///< clearance or footprint violation
+  bool degenerate = true;   ///< no plane could be fitted (too few voxels, or on a line)
+  int missing_sectors = 8;  ///< footprint sectors (of 8) with no observation
+  float support_radius_m = 0.f;
+  int support_voxels = 0;
+  float support_weight = 0.f;  ///< sum of kernel weights W of the variance
+};
+
+/// Computes the traversability of a voxel from the occupied voxels around it (the index),
+/// exactly as docs/traversability.md states: neighbourhood in a height band, plane by eigen
+/// decomposition, equation (1), clearance and footprint, sigma2 by Bayesian generalized kernel
+/// inference with the sparse kernel, and the tactile observations fused in.
+///
+/// The estimate of voxel v reads only index voxels with column distance <= readRadiusVoxels()
+/// and kz in [v.kz - bandKeys(), v.kz + upKeys()]: the incremental update relies on this.
+class TraversabilityEstimator {
+ public:
+  /// @throws std::invalid_argument when params do not validate
+  TraversabilityEstimator(const RobotParams& params, double resolution);
+
+  VoxelEstimate estimate(const VoxelIndex& index, const IndexedVoxel& v) const;
+
+  /// Surface test on the index: no occupied voxel directly above.
+  static bool isSurface(const VoxelIndex& index, const octomap::OcTreeKey& k) {
+    if (k[2] == 65535) return true;
+    return !index.contains(octomap::OcTreeKey(k[0], k[1], static_cast<uint16_t>(k[2] + 1)));
+  }
+
+  double readRadiusVoxels() const { return rmax_vox_; }
+  int bandKeys() const { return band_k_; }
+  int upKeys() const { return up_k_; }
+  const RobotParams& params() const { return p_; }
+
+  /// States of DESIGN.md section 2 from t and sigma2.
+  TravState state(float t, float sigma2) const;
+
+ private:
+  RobotParams p_;
+  double res_;
+  double radius_vox_;   // footprint radius in voxel edges
+  double rmax_vox_;     // largest support radius in voxel edges
+  int band_k_;          // keys below a voxel that can hold neighbours
+  int up_k_;            // keys above a voxel that are read (band, clearance, surface bits)
+};
+
+}  // namespace octotrav

@@ -1,0 +1,145 @@
+#pragma once
+
+#include <octomap/Pointcloud.h>
+#include <octomap/math/Pose6D.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "octree_trav/Grid2D.h"
+#include "octree_trav/RobotParams.h"
+#include "octree_trav/Status.h"
+#include "octree_trav/TravOcTree.h"
+#include "octree_trav/TraversabilityEstimator.h"
+#include "octree_trav/VoxelAnswer.h"
+#include "octree_trav/VoxelIndex.h"
+
+namespace octotrav {
+
+/// What one scan did to the map.
+struct ScanInsertStats {
+  std::size_t points_in = 0;           ///< points given
+  std::size_t points_used = 0;         ///< points cast as rays
+  std::size_t dropped_nonfinite = 0;   ///< NaN or infinite coordinates
+  std::size_t dropped_no_return = 0;   ///< exactly at the sensor origin (no return)
+  std::size_t refused_out_of_range = 0;  ///< outside the octree's addressable range
+  std::size_t beyond_max_range = 0;    ///< farther than max_range: free ray only, no endpoint
+  std::size_t voxels_changed = 0;      ///< occupied voxels created, removed or re-measured
+  std::size_t voxels_recomputed = 0;   ///< voxels whose traversability was recomputed
+  double seconds_insert = 0.0;         ///< ray casting and tree update
+  double seconds_traversability = 0.0; ///< the incremental traversability update
+};
+
+/// A contact the tactile layer measured, in the map frame.
+struct TouchObservation {
+  double x = 0, y = 0, z = 0;  ///< contact point [m, map frame]
+  double stamp_s = 0;          ///< time of the frame [s]
+};
+
+struct TouchStats {
+  std::size_t touched = 0;         ///< voxels marked touched
+  std::size_t filled = 0;          ///< surface voxels created where the LiDAR saw no ground
+  std::size_t refused = 0;         ///< contacts outside the octree's range or non-finite
+  std::size_t voxels_recomputed = 0;
+};
+
+/// Counts over the whole map (octotrav info, the status topic).
+struct MapCounts {
+  std::size_t leaf_nodes = 0;        ///< leaf nodes of the tree (pruned ones count once)
+  std::size_t inner_nodes = 0;
+  std::size_t free_voxels = 0;       ///< equation (2), leaf nodes
+  std::size_t occupied_voxels = 0;
+  std::size_t unknown_voxels = 0;    ///< leaf nodes between m_free and m_occ or too uncertain
+  std::size_t surface_voxels = 0;
+  std::size_t traversable = 0;
+  std::size_t non_traversable = 0;
+  std::size_t unknown_surface = 0;
+  std::size_t touched = 0;
+  double min[3] = {0, 0, 0};         ///< bounds of known space [m]
+  double max[3] = {0, 0, 0};
+  std::size_t memory_bytes = 0;      ///< tree memory as OctoMap's memoryUsage() counts it
+};
+
+/// The core's facade: one traversability map (the octree, its index and the estimator). The
+/// offline tool, the scenario runner and the server's MapService all work through it.
+class TraversabilityMap {
+ public:
+  /// @throws std::invalid_argument when params do not validate
+  explicit TraversabilityMap(const RobotParams& params);
+  /// Takes over a tree read from a file (its resolution wins over params.resolution_m) and
+  /// recomputes what is derived from it (index; scores are kept as stored).
+  TraversabilityMap(const RobotParams& params, std::unique_ptr<TravOcTree> tree);
+
+  static Result<std::unique_ptr<TraversabilityMap>> load(const std::string& path,
+                                                         const RobotParams& params);
+  Status save(const std::string& path) const;
+
+  /// Inserts one scan. @param points_sensor points in the sensor frame [m]
+  /// @param T_W_S the sensor pose in the map frame (unit quaternion)
+  /// Bad points are dropped and counted; a bad pose refuses the whole scan (map unchanged).
+  Result<ScanInsertStats> insertScan(const octomap::Pointcloud& points_sensor,
+                                     const octomap::pose6d& T_W_S);
+  /// Same, with points already in the map frame and the sensor origin in the map frame.
+  Result<ScanInsertStats> insertScanWorld(const octomap::Pointcloud& points_world,
+                                          const octomap::point3d& origin);
+
+  /// Folds tactile contacts in (DESIGN.md section 3): touched flags and counts, blind-spot fill,
+  /// then the neighbourhood recomputed.
+  Result<TouchStats> applyTouches(const std::vector<TouchObservation>& contacts);
+
+  /// Recomputes every voxel from scratch; returns how many were computed.
+  std::size_t recomputeAll();
+
+  /// The surface voxel answering for ground point (x, y, z) (DESIGN.md section 5, query).
+  VoxelAnswer query(double x, double y, double z) const;
+  /// Same, refusing non-finite input and points outside the octree's range.
+  Result<VoxelAnswer> queryChecked(double x, double y, double z) const;
+  /// Every surface voxel of the column at (x, y), bottom up.
+  std::vector<VoxelAnswer> column(double x, double y) const;
+  /// Surface voxels whose centre lies in the box, in canonical order.
+  std::vector<VoxelAnswer> box(const octomap::point3d& lo, const octomap::point3d& hi) const;
+  /// The 2D projection for a height of interest over the surface voxels' bounds (or given ones).
+  Grid2D project(double height) const;
+  Grid2D project(double height, double x0, double y0, double x1, double y1) const;
+
+  MapCounts counts() const;
+  CellState cellState(const TravOcTreeNode& node) const;
+  TravState state(float t, float sigma2) const { return estimator_.state(t, sigma2); }
+
+  const TravOcTree& tree() const { return *tree_; }
+  TravOcTree& mutableTree() { return *tree_; }
+  const VoxelIndex& index() const { return index_; }
+  const RobotParams& params() const { return params_; }
+  const TraversabilityEstimator& estimator() const { return estimator_; }
+  double resolution() const { return tree_->getResolution(); }
+  /// Incremented by every change of the map.
+  uint64_t revision() const { return revision_; }
+  /// Voxels whose state, t, sigma2 or flags changed in the last change (the MapUpdate set).
+  const std::vector<octomap::OcTreeKey>& lastChangedVoxels() const { return last_changed_; }
+  /// Diagnostic estimate of a voxel (equation (1)'s terms), for tests and `octotrav query -v`.
+  VoxelEstimate explain(const octomap::OcTreeKey& key) const;
+  void clear();
+
+  /// Refreshes the index from the tree for these keys (after direct edits of the tree) and
+  /// recomputes what depends on them; returns the number recomputed.
+  std::size_t refreshKeys(const std::vector<octomap::OcTreeKey>& keys);
+
+ private:
+  void rebuildIndex();
+  IndexedVoxel indexedFrom(const octomap::OcTreeKey& key, const TravOcTreeNode& node) const;
+  void updateSurfaceBit(const octomap::OcTreeKey& key);
+  std::size_t recomputeDirty(const std::vector<octomap::OcTreeKey>& changed);
+  bool writeEstimate(const octomap::OcTreeKey& key, const VoxelEstimate& e);
+  VoxelAnswer answerFrom(const IndexedVoxel& v) const;
+
+  RobotParams params_;
+  std::unique_ptr<TravOcTree> tree_;
+  TraversabilityEstimator estimator_;
+  VoxelIndex index_;
+  uint64_t revision_ = 0;
+  std::vector<octomap::OcTreeKey> last_changed_;
+};
+
+}  // namespace octotrav

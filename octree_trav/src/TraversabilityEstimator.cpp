@@ -1,0 +1,165 @@
+#include "octree_trav/TraversabilityEstimator.h"
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "octree_trav/PlaneFit.h"
+#include "octree_trav/SparseKernel.h"
+
+namespace octotrav {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kWellConditioned = 0.04;  // middle/largest eigenvalue: area, not a LiDAR ring
+
+struct Neighbour {
+  float dx, dy, dz;  // [m] relative to the voxel
+  float d;           // horizontal distance [m]
+  float w_count;     // min(n, n_sat) / n_sat
+};
+}  // namespace
+
+TraversabilityEstimator::TraversabilityEstimator(const RobotParams& params, double resolution)
+    : p_(params), res_(resolution) {
+  Status st = params.validate();
+  if (!st) throw std::invalid_argument(st.message());
+  if (!(resolution > 0.0)) throw std::invalid_argument("TraversabilityEstimator: resolution <= 0");
+  radius_vox_ = p_.footprint_radius_m / res_;
+  rmax_vox_ = std::max(p_.support_radius_max_m, p_.footprint_radius_m) / res_;
+  band_k_ = static_cast<int>(std::ceil(p_.neighbour_band_m / res_)) + 1;
+  up_k_ = std::max(static_cast<int>(std::ceil(p_.clearance_height_m / res_)) + 1, band_k_ + 1);
+}
+
+TravState TraversabilityEstimator::state(float t, float sigma2) const {
+  if (std::isnan(t) || std::isnan(sigma2) || sigma2 >= p_.sigma2_threshold) {
+    return TravState::kUnknown;
+  }
+  return t < p_.t_threshold ? TravState::kTraversable : TravState::kNonTraversable;
+}
+
+VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
+                                                const IndexedVoxel& v) const {
+  VoxelEstimate e;
+  e.surface = isSurface(index, v.key());
+  if (!e.surface) return e;
+
+  const double zs = v.z;
+  const double band = p_.neighbour_band_m;
+  const double h_crit = p_.step_critical_m;
+  const double clearance = p_.clearance_height_m;
+  const double r_foot2 = radius_vox_ * radius_vox_ + 1e-9;
+  const int n_sat = std::max(1, p_.saturation_points);
+
+  // One pass over everything the estimate may read. Neighbours come in canonical index order.
+  thread_local std::vector<Neighbour> nbrs;
+  nbrs.clear();
+  std::array<bool, 8> covered{};
+  bool blocked = false;
+  index.forEachInDisc(
+      v.kx, v.ky, rmax_vox_, static_cast<int>(v.kz) - band_k_, static_cast<int>(v.kz) + up_k_,
+      [&](const IndexedVoxel& u) {
+        const double dxv = static_cast<double>(u.kx) - v.kx;
+        const double dyv = static_cast<double>(u.ky) - v.ky;
+        const double d2v = dxv * dxv + dyv * dyv;
+        const double dz = static_cast<double>(u.z) - zs;
+        if (d2v > 0.0 && dz >= -band && dz <= clearance) {
+          // Anything observed in the footprint's height range covers its sector: ground, or an
+          // obstacle that blocks it. A drop leaves its sectors empty.
+          double a = std::atan2(dyv, dxv);
+          if (a < 0) a += 2 * kPi;
+          covered[std::min(7, static_cast<int>(a / (kPi / 4)))] = true;
+        }
+        if (d2v <= r_foot2 && dz > h_crit && dz <= clearance) blocked = true;
+        if (u.surface() && std::abs(dz) <= band) {
+          const int n_eff = (u.flags & kFlagFilled) ? n_sat : std::min<int>(u.n, n_sat);
+          if (n_eff <= 0) return;
+          Neighbour nb;
+          nb.dx = static_cast<float>(dxv * res_);
+          nb.dy = static_cast<float>(dyv * res_);
+          nb.dz = static_cast<float>(dz);
+          nb.d = static_cast<float>(std::sqrt(d2v) * res_);
+          nb.w_count = static_cast<float>(n_eff) / static_cast<float>(n_sat);
+          nbrs.push_back(nb);
+        }
+      });
+  e.blocked = blocked;
+  e.missing_sectors = 8 - static_cast<int>(std::count(covered.begin(), covered.end(), true));
+
+  // Support: the footprint first, grown (x2) up to the largest radius while it cannot fit a
+  // plane (a LiDAR ring is a line) or leaves sectors unobserved.
+  const double r_max = rmax_vox_ * res_;
+  double r = std::min(p_.footprint_radius_m, r_max);
+  PlaneFit fit;
+  bool ok = false;
+  int support = 0;
+  for (;;) {
+    PlaneFitAccumulator acc;
+    for (const Neighbour& nb : nbrs) {
+      if (nb.d > r + 1e-6) continue;
+      const double w = sparseKernel(nb.d, r + 0.5 * res_) * nb.w_count;
+      acc.add(Eigen::Vector3d(nb.dx, nb.dy, nb.dz), w);
+    }
+    support = acc.count();
+    ok = support >= p_.min_support_voxels && acc.solve(fit) && fit.wellConditioned(kWellConditioned);
+    if (ok || r >= r_max - 1e-9) break;
+    r = std::min(2.0 * r, r_max);
+  }
+  e.support_radius_m = static_cast<float>(r);
+  e.support_voxels = support;
+  e.degenerate = !ok;
+
+  // Bayesian generalized kernel inference: every supporting voxel within the largest radius is
+  // a pseudo-observation of weight k(d) * min(n, n_sat) / n_sat; precisions add.
+  double W = 0.0;
+  for (const Neighbour& nb : nbrs) W += sparseKernel(nb.d, r_max + 0.5 * res_) * nb.w_count;
+  e.support_weight = static_cast<float>(W);
+
+  double t_lidar = std::numeric_limits<double>::quiet_NaN();
+  double var_lidar = p_.prior_variance;
+  if (ok) {
+    double h = 0.0;
+    const double tan_s = std::tan(p_.slope_critical_rad);
+    for (const Neighbour& nb : nbrs) {
+      if (static_cast<double>(nb.d) * nb.d > r_foot2 * res_ * res_) continue;
+      h = std::max(h, std::abs(static_cast<double>(nb.dz)) - nb.d * tan_s);
+    }
+    const double s = fit.slope();
+    const double rough = fit.roughness();
+    e.step_m = static_cast<float>(h);
+    e.slope_rad = static_cast<float>(s);
+    e.roughness_m = static_cast<float>(rough);
+    if (blocked || h >= h_crit || s >= p_.slope_critical_rad || rough >= p_.roughness_critical_m) {
+      t_lidar = 1.0;
+    } else {
+      t_lidar = p_.weight_step * h / h_crit + p_.weight_slope * s / p_.slope_critical_rad +
+                p_.weight_roughness * rough / p_.roughness_critical_m;
+      t_lidar = std::clamp(t_lidar, 0.0, 1.0);
+    }
+    const double var_bgk =
+        1.0 / (1.0 / p_.prior_variance + W / p_.measurement_variance);
+    const double var_cov =
+        p_.coverage_variance * std::max(0, e.missing_sectors - 1) / 8.0;
+    var_lidar = std::min(p_.prior_variance, var_bgk + var_cov);
+  } else if (blocked) {
+    t_lidar = 1.0;  // an obstacle in the footprint is known even without a plane
+  }
+
+  // Tactile observations: each touch observes t = tactile_t with variance tactile_variance.
+  double t_out = t_lidar;
+  double var_out = var_lidar;
+  if (v.touches > 0) {
+    const double prec = 1.0 / var_lidar + v.touches / p_.tactile_variance;
+    const double t_prior = std::isnan(t_lidar) ? 0.5 : t_lidar;
+    var_out = 1.0 / prec;
+    t_out = var_out * (t_prior / var_lidar + v.touches * p_.tactile_t / p_.tactile_variance);
+  }
+  e.t = static_cast<float>(t_out);
+  e.sigma2 = static_cast<float>(var_out);
+  return e;
+}
+
+}  // namespace octotrav

@@ -1,0 +1,646 @@
+#include "octree_trav/TraversabilityMap.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace octotrav {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+uint64_t packKey(const octomap::OcTreeKey& k) {
+  return (static_cast<uint64_t>(k[0]) << 32) | (static_cast<uint64_t>(k[1]) << 16) | k[2];
+}
+
+void configureTree(TravOcTree& tree, const RobotParams& p) {
+  tree.setProbHit(p.prob_hit);
+  tree.setProbMiss(p.prob_miss);
+  tree.setClampingThresMin(p.clamp_min);
+  tree.setClampingThresMax(p.clamp_max);
+}
+
+std::unique_ptr<TravOcTree> makeTree(const RobotParams& p) {
+  Status st = p.validate();
+  if (!st) throw std::invalid_argument(st.message());
+  auto tree = std::make_unique<TravOcTree>(p.resolution_m);
+  configureTree(*tree, p);
+  return tree;
+}
+
+RobotParams withResolution(RobotParams p, double res) {
+  p.resolution_m = res;
+  return p;
+}
+
+}  // namespace
+
+TraversabilityMap::TraversabilityMap(const RobotParams& params)
+    : params_(params), tree_(makeTree(params)), estimator_(params, params.resolution_m) {}
+
+TraversabilityMap::TraversabilityMap(const RobotParams& params, std::unique_ptr<TravOcTree> tree)
+    : params_(withResolution(params, tree->getResolution())),
+      tree_(std::move(tree)),
+      estimator_(params_, params_.resolution_m) {
+  configureTree(*tree_, params_);
+  rebuildIndex();
+}
+
+Result<std::unique_ptr<TraversabilityMap>> TraversabilityMap::load(const std::string& path,
+                                                                   const RobotParams& params) {
+  auto tree = TravOcTree::readFile(path);
+  if (!tree) return tree.status();
+  try {
+    return std::make_unique<TraversabilityMap>(params, std::move(tree.value()));
+  } catch (const std::exception& e) {
+    return Status::invalid(std::string("TraversabilityMap::load: '") + path + "': " + e.what());
+  }
+}
+
+Status TraversabilityMap::save(const std::string& path) const {
+  return tree_->writeFileAtomic(path);
+}
+
+void TraversabilityMap::clear() {
+  tree_->clear();
+  index_.clear();
+  last_changed_.clear();
+  ++revision_;
+}
+
+IndexedVoxel TraversabilityMap::indexedFrom(const octomap::OcTreeKey& key,
+                                            const TravOcTreeNode& node) const {
+  IndexedVoxel v;
+  v.kx = key[0];
+  v.ky = key[1];
+  v.kz = key[2];
+  v.n = node.pointCount();
+  const double c = tree_->keyToCoord(key[2]);
+  const double half = 0.5 * tree_->getResolution();
+  v.z = node.hasHeight()
+            ? static_cast<float>(std::clamp<double>(node.zMean(), c - half, c + half))
+            : static_cast<float>(c);
+  v.flags = static_cast<uint8_t>(node.flags() & ~kFlagSurface);
+  v.touches = node.touchCount();
+  v.t_q = node.scoreQuantized();
+  v.sigma2 = node.sigma2();
+  return v;
+}
+
+void TraversabilityMap::updateSurfaceBit(const octomap::OcTreeKey& key) {
+  IndexedVoxel* v = index_.findMutable(key);
+  if (!v) return;
+  if (TraversabilityEstimator::isSurface(index_, key)) {
+    v->flags |= kFlagSurface;
+  } else {
+    v->flags = static_cast<uint8_t>(v->flags & ~kFlagSurface);
+  }
+}
+
+void TraversabilityMap::rebuildIndex() {
+  index_.clear();
+  std::vector<octomap::OcTreeKey> keys;
+  for (auto it = tree_->begin_leafs(), end = tree_->end_leafs(); it != end; ++it) {
+    if (!tree_->isNodeOccupied(*it)) continue;
+    const unsigned depth = it.getDepth();
+    const octomap::OcTreeKey base = it.getIndexKey();
+    if (depth == tree_->getTreeDepth()) {
+      index_.upsert(indexedFrom(base, *it));
+      keys.push_back(base);
+      continue;
+    }
+    // A pruned occupied node stands for many leaves; expand it (bounded: 4 levels at most).
+    const unsigned levels = tree_->getTreeDepth() - depth;
+    if (levels > 4) continue;
+    const int n = 1 << levels;
+    for (int dx = 0; dx < n; ++dx)
+      for (int dy = 0; dy < n; ++dy)
+        for (int dz = 0; dz < n; ++dz) {
+          octomap::OcTreeKey k(static_cast<uint16_t>(base[0] + dx),
+                               static_cast<uint16_t>(base[1] + dy),
+                               static_cast<uint16_t>(base[2] + dz));
+          index_.upsert(indexedFrom(k, *it));
+          keys.push_back(k);
+        }
+  }
+  for (const auto& k : keys) updateSurfaceBit(k);
+}
+
+bool TraversabilityMap::writeEstimate(const octomap::OcTreeKey& key, const VoxelEstimate& e) {
+  TravOcTreeNode* node = tree_->search(key);
+  IndexedVoxel* v = index_.findMutable(key);
+  if (!node) return false;
+  const uint16_t old_t = node->scoreQuantized();
+  const float old_s = node->sigma2();
+  const uint8_t old_f = node->flags();
+  if (e.surface) {
+    node->setScore(e.t);
+    node->setSigma2(e.sigma2);
+    node->setFlags(static_cast<uint8_t>(node->flags() | kFlagSurface));
+  } else {
+    node->clearTraversability();
+  }
+  if (v) {
+    v->t_q = node->scoreQuantized();
+    v->sigma2 = node->sigma2();
+  }
+  const bool same_sigma = (std::isnan(old_s) && std::isnan(node->sigma2())) ||
+                          old_s == node->sigma2();
+  return old_t != node->scoreQuantized() || !same_sigma || old_f != node->flags();
+}
+
+std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeKey>& changed) {
+  // Cells (8 x 8 columns) near a change, with the kz range that may depend on it. A voxel's
+  // estimate reads voxels within readRadiusVoxels() and kz in [kz - band, kz + up]; so a change
+  // at kz_c matters to voxels with kz in [kz_c - up, kz_c + band].
+  struct Range {
+    int lo, hi;
+  };
+  std::unordered_map<uint32_t, Range> changed_cells;
+  for (const auto& k : changed) {
+    const uint32_t c = VoxelIndex::cellOf(k[0], k[1]);
+    auto it = changed_cells.find(c);
+    if (it == changed_cells.end()) {
+      changed_cells.emplace(c, Range{k[2], k[2]});
+    } else {
+      it->second.lo = std::min<int>(it->second.lo, k[2]);
+      it->second.hi = std::max<int>(it->second.hi, k[2]);
+    }
+  }
+  const int cell = 1 << VoxelIndex::kCellBits;
+  const int reach = static_cast<int>(std::ceil(estimator_.readRadiusVoxels() / cell)) + 1;
+  std::unordered_map<uint32_t, Range> dirty_cells;
+  for (const auto& kv : changed_cells) {
+    const int cx = static_cast<int>(kv.first >> 16), cy = static_cast<int>(kv.first & 0xFFFF);
+    const Range r{kv.second.lo - estimator_.upKeys(), kv.second.hi + estimator_.bandKeys()};
+    for (int dy = -reach; dy <= reach; ++dy) {
+      for (int dx = -reach; dx <= reach; ++dx) {
+        const int x = cx + dx, y = cy + dy;
+        if (x < 0 || y < 0 || x > 0xFFFF || y > 0xFFFF) continue;
+        const uint32_t key = (static_cast<uint32_t>(x) << 16) | static_cast<uint32_t>(y);
+        auto it = dirty_cells.find(key);
+        if (it == dirty_cells.end()) {
+          dirty_cells.emplace(key, r);
+        } else {
+          it->second.lo = std::min(it->second.lo, r.lo);
+          it->second.hi = std::max(it->second.hi, r.hi);
+        }
+      }
+    }
+  }
+  std::vector<octomap::OcTreeKey> todo;
+  for (const auto& kv : dirty_cells) {
+    index_.forEachInCell(static_cast<int>(kv.first >> 16), static_cast<int>(kv.first & 0xFFFF),
+                         kv.second.lo, kv.second.hi,
+                         [&](const IndexedVoxel& v) { todo.push_back(v.key()); });
+  }
+  std::vector<VoxelEstimate> results(todo.size());
+  for (std::size_t i = 0; i < todo.size(); ++i) {
+    results[i] = estimator_.estimate(index_, *index_.find(todo[i]));
+  }
+  for (std::size_t i = 0; i < todo.size(); ++i) {
+    if (writeEstimate(todo[i], results[i])) last_changed_.push_back(todo[i]);
+  }
+  return todo.size();
+}
+
+std::size_t TraversabilityMap::refreshKeys(const std::vector<octomap::OcTreeKey>& keys) {
+  std::unordered_set<uint64_t> seen;
+  std::vector<octomap::OcTreeKey> changed;
+  changed.reserve(keys.size());
+  for (const auto& k : keys) {
+    if (!seen.insert(packKey(k)).second) continue;
+    changed.push_back(k);
+    const TravOcTreeNode* node = tree_->search(k);
+    if (node && tree_->isNodeOccupied(node)) {
+      index_.upsert(indexedFrom(k, *node));
+    } else if (index_.erase(k) && node) {
+      // A voxel that stopped being occupied: it no longer answers anything.
+      TravOcTreeNode* m = tree_->search(k);
+      const bool was_scored = m->scoreQuantized() != TravOcTreeNode::kNoScore;
+      m->clearTraversability();
+      m->clearHeightStats();
+      if (was_scored) last_changed_.push_back(k);
+    }
+  }
+  for (const auto& k : changed) {
+    updateSurfaceBit(k);
+    if (k[2] > 0) updateSurfaceBit(octomap::OcTreeKey(k[0], k[1], static_cast<uint16_t>(k[2] - 1)));
+  }
+  return recomputeDirty(changed);
+}
+
+std::size_t TraversabilityMap::recomputeAll() {
+  last_changed_.clear();
+  rebuildIndex();
+  std::vector<octomap::OcTreeKey> all;
+  all.reserve(index_.size());
+  index_.forEach([&](const IndexedVoxel& v) { all.push_back(v.key()); });
+  std::vector<VoxelEstimate> results(all.size());
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    results[i] = estimator_.estimate(index_, *index_.find(all[i]));
+  }
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (writeEstimate(all[i], results[i])) last_changed_.push_back(all[i]);
+  }
+  ++revision_;
+  return all.size();
+}
+
+Result<ScanInsertStats> TraversabilityMap::insertScan(const octomap::Pointcloud& points_sensor,
+                                                      const octomap::pose6d& T_W_S) {
+  const auto& q = T_W_S.rot();
+  const auto& tr = T_W_S.trans();
+  const double qn = std::sqrt(q.u() * q.u() + q.x() * q.x() + q.y() * q.y() + q.z() * q.z());
+  if (!std::isfinite(qn) || std::abs(qn - 1.0) > 1e-3) {
+    return Status::invalid("TraversabilityMap::insertScan: sensor pose quaternion has norm " +
+                           std::to_string(qn) + ", expected a unit quaternion");
+  }
+  if (!std::isfinite(tr.x()) || !std::isfinite(tr.y()) || !std::isfinite(tr.z())) {
+    return Status::invalid("TraversabilityMap::insertScan: sensor position is not finite");
+  }
+  octomap::Pointcloud world;
+  world.reserve(points_sensor.size());
+  ScanInsertStats pre;
+  for (std::size_t i = 0; i < points_sensor.size(); ++i) {
+    const octomap::point3d& p = points_sensor[i];
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z())) {
+      ++pre.dropped_nonfinite;
+      continue;
+    }
+    if (p.x() == 0.f && p.y() == 0.f && p.z() == 0.f) {
+      ++pre.dropped_no_return;
+      continue;
+    }
+    world.push_back(T_W_S.transform(p));
+  }
+  auto r = insertScanWorld(world, tr);
+  if (!r) return r;
+  r->points_in = points_sensor.size();
+  r->dropped_nonfinite += pre.dropped_nonfinite;
+  r->dropped_no_return += pre.dropped_no_return;
+  return r;
+}
+
+Result<ScanInsertStats> TraversabilityMap::insertScanWorld(const octomap::Pointcloud& points_world,
+                                                           const octomap::point3d& origin) {
+  ScanInsertStats st;
+  st.points_in = points_world.size();
+  octomap::OcTreeKey origin_key;
+  if (!std::isfinite(origin.x()) || !std::isfinite(origin.y()) || !std::isfinite(origin.z()) ||
+      !tree_->coordToKeyChecked(origin, origin_key)) {
+    return Status::outOfRange("TraversabilityMap::insertScan: sensor origin (" +
+                              std::to_string(origin.x()) + ", " + std::to_string(origin.y()) +
+                              ", " + std::to_string(origin.z()) +
+                              ") is outside the octree's range");
+  }
+  const auto t0 = Clock::now();
+  const double max_range = params_.max_range_m;
+  octomap::Pointcloud cloud;
+  cloud.reserve(points_world.size());
+  octomap::OcTreeKey k;
+  for (std::size_t i = 0; i < points_world.size(); ++i) {
+    const octomap::point3d& p = points_world[i];
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z())) {
+      ++st.dropped_nonfinite;
+      continue;
+    }
+    if (p == origin) {
+      ++st.dropped_no_return;
+      continue;
+    }
+    if (!tree_->coordToKeyChecked(p, k)) {
+      ++st.refused_out_of_range;
+      continue;
+    }
+    if ((p - origin).norm() > max_range) ++st.beyond_max_range;
+    cloud.push_back(p);
+  }
+  st.points_used = cloud.size();
+
+  octomap::KeySet free_cells, occupied_cells;
+  tree_->computeUpdate(cloud, origin, free_cells, occupied_cells, max_range);
+
+  std::vector<octomap::OcTreeKey> changed;
+  for (const auto& key : free_cells) {
+    const TravOcTreeNode* before = tree_->search(key);
+    const bool was_occ = before && tree_->isNodeOccupied(before);
+    const TravOcTreeNode* after = tree_->updateNode(key, false);
+    if (was_occ && !(after && tree_->isNodeOccupied(after))) changed.push_back(key);
+  }
+  for (const auto& key : occupied_cells) {
+    tree_->updateNode(key, true);
+    changed.push_back(key);
+  }
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const octomap::point3d& p = cloud[i];
+    if ((p - origin).norm() > max_range) continue;
+    TravOcTreeNode* node = tree_->search(p);
+    if (node) node->addHeightSample(p.z());
+  }
+  st.seconds_insert = secondsSince(t0);
+
+  const auto t1 = Clock::now();
+  last_changed_.clear();
+  st.voxels_changed = changed.size();
+  st.voxels_recomputed = refreshKeys(changed);
+  st.seconds_traversability = secondsSince(t1);
+  ++revision_;
+  return st;
+}
+
+Result<TouchStats> TraversabilityMap::applyTouches(const std::vector<TouchObservation>& contacts) {
+  TouchStats st;
+  std::vector<octomap::OcTreeKey> changed;
+  const double res = tree_->getResolution();
+  const int search_k = std::max(1, static_cast<int>(std::ceil(params_.step_critical_m / res)));
+  for (const TouchObservation& c : contacts) {
+    octomap::OcTreeKey key;
+    if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z) ||
+        !std::isfinite(c.stamp_s) || !tree_->coordToKeyChecked(c.x, c.y, c.z, key)) {
+      ++st.refused;
+      continue;
+    }
+    // The contact presses on the surface voxel nearest to it in its column (a few voxels up or
+    // down: the pad sits on the top face), else the ground was never seen there: fill it in.
+    const IndexedVoxel* best = nullptr;
+    int best_d = std::numeric_limits<int>::max();
+    index_.forEachInColumn(key[0], key[1], static_cast<int>(key[2]) - search_k,
+                           static_cast<int>(key[2]) + search_k, [&](const IndexedVoxel& v) {
+                             if (!v.surface()) return;
+                             const int d = std::abs(static_cast<int>(v.kz) - key[2]);
+                             if (d < best_d) {
+                               best_d = d;
+                               best = &v;
+                             }
+                           });
+    if (best) {
+      const octomap::OcTreeKey bk = best->key();
+      TravOcTreeNode* node = tree_->search(bk);
+      if (!node) continue;
+      node->addTouch(c.stamp_s);
+      ++st.touched;
+      changed.push_back(bk);
+      continue;
+    }
+    const TravOcTreeNode* existing = tree_->search(key);
+    if (existing && tree_->isNodeOccupied(existing)) {
+      // Occupied but not a surface (something directly on it): touch it all the same.
+      TravOcTreeNode* node = tree_->search(key);
+      node->addTouch(c.stamp_s);
+      ++st.touched;
+      changed.push_back(key);
+      continue;
+    }
+    TravOcTreeNode* node = tree_->setNodeValue(key, tree_->getClampingThresMaxLog());
+    if (!node) {
+      ++st.refused;
+      continue;
+    }
+    node->setHeightStats(static_cast<float>(c.z), 0, 0.f);
+    node->setFlags(static_cast<uint8_t>(node->flags() | kFlagFilled));
+    node->addTouch(c.stamp_s);
+    ++st.filled;
+    ++st.touched;
+    changed.push_back(key);
+  }
+  last_changed_.clear();
+  st.voxels_recomputed = refreshKeys(changed);
+  ++revision_;
+  return st;
+}
+
+VoxelAnswer TraversabilityMap::answerFrom(const IndexedVoxel& v) const {
+  VoxelAnswer a;
+  a.found = true;
+  a.key = v.key();
+  const octomap::point3d c = tree_->keyToCoord(a.key);
+  a.x = c.x();
+  a.y = c.y();
+  a.z = c.z();
+  a.t = v.t_q == TravOcTreeNode::kNoScore ? std::numeric_limits<float>::quiet_NaN()
+                                          : static_cast<float>(v.t_q) / 65534.f;
+  a.sigma2 = v.sigma2;
+  a.state = estimator_.state(a.t, a.sigma2);
+  a.flags = static_cast<uint8_t>(v.flags & (kFlagTouched | kFlagFilled));
+  a.touch_count = v.touches;
+  return a;
+}
+
+VoxelAnswer TraversabilityMap::query(double x, double y, double z) const {
+  VoxelAnswer a;
+  a.x = x;
+  a.y = y;
+  a.z = z;
+  octomap::OcTreeKey key;
+  if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z) ||
+      !tree_->coordToKeyChecked(x, y, z, key)) {
+    return a;
+  }
+  const double res = tree_->getResolution();
+  const double clearance = params_.clearance_height_m;
+  const int lo = static_cast<int>(std::floor((z - clearance) / res)) - 1;
+  const int hi = static_cast<int>(std::ceil((z + clearance) / res)) + 1;
+  const IndexedVoxel* best = nullptr;
+  double best_d = std::numeric_limits<double>::infinity();
+  index_.forEachInColumn(key[0], key[1], std::max(0, lo + 32768), std::min(65535, hi + 32768),  // keys: floor(z / res) + 2^15
+                         [&](const IndexedVoxel& v) {
+                           if (!v.surface()) return;
+                           const double cz = tree_->keyToCoord(v.kz);
+                           const double d = std::abs(cz - z);
+                           if (d <= clearance + 1e-9 && d < best_d) {
+                             best_d = d;
+                             best = &v;
+                           }
+                         });
+  if (!best) return a;
+  return answerFrom(*best);
+}
+
+Result<VoxelAnswer> TraversabilityMap::queryChecked(double x, double y, double z) const {
+  if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) {
+    return Status::invalid("query: point (" + std::to_string(x) + ", " + std::to_string(y) +
+                           ", " + std::to_string(z) + ") is not finite");
+  }
+  octomap::OcTreeKey key;
+  if (!tree_->coordToKeyChecked(x, y, z, key)) {
+    return Status::outOfRange("query: point (" + std::to_string(x) + ", " + std::to_string(y) +
+                              ", " + std::to_string(z) + ") is outside the octree's range");
+  }
+  return query(x, y, z);
+}
+
+std::vector<VoxelAnswer> TraversabilityMap::column(double x, double y) const {
+  std::vector<VoxelAnswer> out;
+  octomap::OcTreeKey key;
+  if (!std::isfinite(x) || !std::isfinite(y) || !tree_->coordToKeyChecked(x, y, 0.0, key)) {
+    return out;
+  }
+  index_.forEachInColumn(key[0], key[1], 0, 65535, [&](const IndexedVoxel& v) {
+    if (v.surface()) out.push_back(answerFrom(v));
+  });
+  return out;
+}
+
+std::vector<VoxelAnswer> TraversabilityMap::box(const octomap::point3d& lo,
+                                                const octomap::point3d& hi) const {
+  std::vector<VoxelAnswer> out;
+  octomap::OcTreeKey klo, khi;
+  const octomap::point3d a(std::min(lo.x(), hi.x()), std::min(lo.y(), hi.y()),
+                           std::min(lo.z(), hi.z()));
+  const octomap::point3d b(std::max(lo.x(), hi.x()), std::max(lo.y(), hi.y()),
+                           std::max(lo.z(), hi.z()));
+  if (!tree_->coordToKeyChecked(a, klo) || !tree_->coordToKeyChecked(b, khi)) return out;
+  const int cx0 = klo[0] >> VoxelIndex::kCellBits, cx1 = khi[0] >> VoxelIndex::kCellBits;
+  const int cy0 = klo[1] >> VoxelIndex::kCellBits, cy1 = khi[1] >> VoxelIndex::kCellBits;
+  for (int cy = cy0; cy <= cy1; ++cy)
+    for (int cx = cx0; cx <= cx1; ++cx)
+      index_.forEachInCell(cx, cy, klo[2], khi[2], [&](const IndexedVoxel& v) {
+        if (!v.surface() || v.kx < klo[0] || v.kx > khi[0] || v.ky < klo[1] || v.ky > khi[1])
+          return;
+        out.push_back(answerFrom(v));
+      });
+  std::sort(out.begin(), out.end(), [](const VoxelAnswer& p, const VoxelAnswer& q) {
+    if (p.key[2] != q.key[2]) return p.key[2] < q.key[2];
+    if (p.key[1] != q.key[1]) return p.key[1] < q.key[1];
+    return p.key[0] < q.key[0];
+  });
+  return out;
+}
+
+Grid2D TraversabilityMap::project(double height) const {
+  int x0 = std::numeric_limits<int>::max(), y0 = x0, x1 = -1, y1 = -1;
+  index_.forEach([&](const IndexedVoxel& v) {
+    if (!v.surface()) return;
+    x0 = std::min<int>(x0, v.kx);
+    y0 = std::min<int>(y0, v.ky);
+    x1 = std::max<int>(x1, v.kx);
+    y1 = std::max<int>(y1, v.ky);
+  });
+  if (x1 < 0) {
+    Grid2D g;
+    g.height = height;
+    g.resolution = tree_->getResolution();
+    return g;
+  }
+  const double res = tree_->getResolution();
+  const double half = 0.5 * res;
+  return project(height, tree_->keyToCoord(static_cast<octomap::key_type>(x0)) - half + 1e-6,
+                 tree_->keyToCoord(static_cast<octomap::key_type>(y0)) - half + 1e-6,
+                 tree_->keyToCoord(static_cast<octomap::key_type>(x1)) + half - 1e-6,
+                 tree_->keyToCoord(static_cast<octomap::key_type>(y1)) + half - 1e-6);
+}
+
+Grid2D TraversabilityMap::project(double height, double x0, double y0, double x1,
+                                  double y1) const {
+  Grid2D g;
+  g.height = height;
+  const double res = tree_->getResolution();
+  g.resolution = res;
+  octomap::OcTreeKey k0, k1;
+  if (!tree_->coordToKeyChecked(std::min(x0, x1), std::min(y0, y1), height, k0) ||
+      !tree_->coordToKeyChecked(std::max(x0, x1), std::max(y0, y1), height, k1)) {
+    return g;
+  }
+  g.width = static_cast<uint32_t>(k1[0] - k0[0] + 1);
+  g.rows = static_cast<uint32_t>(k1[1] - k0[1] + 1);
+  g.origin_x = tree_->keyToCoord(k0[0]) - 0.5 * res;
+  g.origin_y = tree_->keyToCoord(k0[1]) - 0.5 * res;
+  const std::size_t n = static_cast<std::size_t>(g.width) * g.rows;
+  g.data.assign(n, -1);
+  g.state.assign(n, static_cast<int8_t>(TravState::kUnknown));
+  g.t.assign(n, std::numeric_limits<float>::quiet_NaN());
+  std::vector<float> best(n, std::numeric_limits<float>::infinity());
+  const double clearance = params_.clearance_height_m;
+  const int cx0 = k0[0] >> VoxelIndex::kCellBits, cx1 = k1[0] >> VoxelIndex::kCellBits;
+  const int cy0 = k0[1] >> VoxelIndex::kCellBits, cy1 = k1[1] >> VoxelIndex::kCellBits;
+  const int kz_lo = std::max(0, static_cast<int>(tree_->coordToKey(height - clearance)) - 1);
+  const int kz_hi = std::min(65535, static_cast<int>(tree_->coordToKey(height + clearance)) + 1);
+  for (int cy = cy0; cy <= cy1; ++cy) {
+    for (int cx = cx0; cx <= cx1; ++cx) {
+      index_.forEachInCell(cx, cy, kz_lo, kz_hi, [&](const IndexedVoxel& v) {
+        if (!v.surface() || v.kx < k0[0] || v.kx > k1[0] || v.ky < k0[1] || v.ky > k1[1]) return;
+        const double d = std::abs(tree_->keyToCoord(v.kz) - height);
+        if (d > clearance + 1e-9) return;
+        const std::size_t i = static_cast<std::size_t>(v.ky - k0[1]) * g.width + (v.kx - k0[0]);
+        if (d >= best[i]) return;
+        best[i] = static_cast<float>(d);
+        const VoxelAnswer a = answerFrom(v);
+        g.state[i] = static_cast<int8_t>(a.state);
+        g.t[i] = a.t;
+        g.data[i] = a.state == TravState::kUnknown
+                        ? int8_t{-1}
+                        : static_cast<int8_t>(std::lround(100.0 * std::clamp(a.t, 0.f, 1.f)));
+      });
+    }
+  }
+  return g;
+}
+
+CellState TraversabilityMap::cellState(const TravOcTreeNode& node) const {
+  const double p = node.getOccupancy();
+  const float s2 = node.sigma2();
+  if (!std::isnan(s2) && s2 >= params_.sigma2_threshold) return CellState::kUnknown;
+  if (p <= params_.m_free) return CellState::kFree;
+  if (p >= params_.m_occ) return CellState::kOccupied;
+  return CellState::kUnknown;
+}
+
+MapCounts TraversabilityMap::counts() const {
+  MapCounts c;
+  c.memory_bytes = tree_->memoryUsage();
+  c.inner_nodes = tree_->size() >= tree_->getNumLeafNodes() ? tree_->size() - tree_->getNumLeafNodes() : 0;
+  bool any = false;
+  for (auto it = tree_->begin_leafs(), end = tree_->end_leafs(); it != end; ++it) {
+    ++c.leaf_nodes;
+    switch (cellState(*it)) {
+      case CellState::kFree:
+        ++c.free_voxels;
+        break;
+      case CellState::kOccupied:
+        ++c.occupied_voxels;
+        break;
+      default:
+        ++c.unknown_voxels;
+    }
+    const double half = 0.5 * it.getSize();
+    const octomap::point3d p = it.getCoordinate();
+    const double lo[3] = {p.x() - half, p.y() - half, p.z() - half};
+    const double hi[3] = {p.x() + half, p.y() + half, p.z() + half};
+    for (int i = 0; i < 3; ++i) {
+      c.min[i] = any ? std::min(c.min[i], lo[i]) : lo[i];
+      c.max[i] = any ? std::max(c.max[i], hi[i]) : hi[i];
+    }
+    any = true;
+  }
+  index_.forEach([&](const IndexedVoxel& v) {
+    if (v.flags & kFlagTouched) ++c.touched;
+    if (!v.surface()) return;
+    ++c.surface_voxels;
+    const VoxelAnswer a = answerFrom(v);
+    if (a.state == TravState::kTraversable) {
+      ++c.traversable;
+    } else if (a.state == TravState::kNonTraversable) {
+      ++c.non_traversable;
+    } else {
+      ++c.unknown_surface;
+    }
+  });
+  return c;
+}
+
+VoxelEstimate TraversabilityMap::explain(const octomap::OcTreeKey& key) const {
+  const IndexedVoxel* v = index_.find(key);
+  if (!v) return VoxelEstimate{};
+  return estimator_.estimate(index_, *v);
+}
+
+}  // namespace octotrav

@@ -1,0 +1,6 @@
+# One folder per part; ctest names start with the part's prefix (core., robot., cli., ...).
+foreach(part core robot tactile scenarios cli dds python ros2 benchmarks)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()
