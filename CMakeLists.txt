@@ -7,6 +7,7 @@ option(OCTOTRAV_BUILD_DDS "Build the DDS server and clients (needs Cyclone DDS)"
 option(OCTOTRAV_BUILD_PYTHON "Build the Python package (needs pybind11)" ON)
 option(OCTOTRAV_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(OCTOTRAV_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+set(OCTOTRAV_PARTS "all" CACHE STRING "Folders to build (all, or a list such as octree_trav), for quick iterations on one part")
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -37,7 +38,8 @@ endif()
 
 # Dependency order: core -> robot loader -> tactile -> scenarios -> idl -> server -> clients -> tools.
 foreach(part octree_trav tactile_layer scenarios idl server clients/cpp clients/python tools)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt AND
+     (OCTOTRAV_PARTS STREQUAL "all" OR part IN_LIST OCTOTRAV_PARTS))
     add_subdirectory(${part})
   endif()
 endforeach()

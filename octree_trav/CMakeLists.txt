@@ -19,7 +19,8 @@ install(TARGETS octotrav_core LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
 # Beside the core: loading RobotParams from YAML + URDF, and writing pictures.
 foreach(sub robot image)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt AND
+     (OCTOTRAV_PARTS STREQUAL "all" OR "octree_trav/${sub}" IN_LIST OCTOTRAV_PARTS))
     add_subdirectory(${sub})
   endif()
 endforeach()

@@ -59,33 +59,33 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
   nbrs.clear();
   std::array<bool, 8> covered{};
   bool blocked = false;
-  index.forEachInDisc(
-      v.kx, v.ky, rmax_vox_, static_cast<int>(v.kz) - band_k_, static_cast<int>(v.kz) + up_k_,
-      [&](const IndexedVoxel& u) {
-        const double dxv = static_cast<double>(u.kx) - v.kx;
-        const double dyv = static_cast<double>(u.ky) - v.ky;
-        const double d2v = dxv * dxv + dyv * dyv;
-        const double dz = static_cast<double>(u.z) - zs;
-        if (d2v > 0.0 && dz >= -band && dz <= clearance) {
-          // Anything observed in the footprint's height range covers its sector: ground, or an
-          // obstacle that blocks it. A drop leaves its sectors empty.
-          double a = std::atan2(dyv, dxv);
-          if (a < 0) a += 2 * kPi;
-          covered[std::min(7, static_cast<int>(a / (kPi / 4)))] = true;
-        }
-        if (d2v <= r_foot2 && dz > h_crit && dz <= clearance) blocked = true;
-        if (u.surface() && std::abs(dz) <= band) {
-          const int n_eff = (u.flags & kFlagFilled) ? n_sat : std::min<int>(u.n, n_sat);
-          if (n_eff <= 0) return;
-          Neighbour nb;
-          nb.dx = static_cast<float>(dxv * res_);
-          nb.dy = static_cast<float>(dyv * res_);
-          nb.dz = static_cast<float>(dz);
-          nb.d = static_cast<float>(std::sqrt(d2v) * res_);
-          nb.w_count = static_cast<float>(n_eff) / static_cast<float>(n_sat);
-          nbrs.push_back(nb);
-        }
-      });
+  index.forEachInDisc(v.kx, v.ky, rmax_vox_, static_cast<int>(v.kz) - band_k_,
+                      static_cast<int>(v.kz) + up_k_, [&](const IndexedVoxel& u) {
+                        const double dxv = static_cast<double>(u.kx) - v.kx;
+                        const double dyv = static_cast<double>(u.ky) - v.ky;
+                        const double d2v = dxv * dxv + dyv * dyv;
+                        const double dz = static_cast<double>(u.z) - zs;
+                        if (d2v > 0.0 && dz >= -band && dz <= clearance) {
+                          // Anything observed in the footprint's height range covers its sector:
+                          // ground, or an obstacle that blocks it. A drop leaves its sectors empty.
+                          double a = std::atan2(dyv, dxv);
+                          if (a < 0) a += 2 * kPi;
+                          covered[std::min(7, static_cast<int>(a / (kPi / 4)))] = true;
+                        }
+                        if (d2v <= r_foot2 && dz > h_crit && dz <= clearance) blocked = true;
+                        if (u.surface() && std::abs(dz) <= band) {
+                          const int n_eff =
+                              (u.flags & kFlagFilled) ? n_sat : std::min<int>(u.n, n_sat);
+                          if (n_eff <= 0) return;
+                          Neighbour nb;
+                          nb.dx = static_cast<float>(dxv * res_);
+                          nb.dy = static_cast<float>(dyv * res_);
+                          nb.dz = static_cast<float>(dz);
+                          nb.d = static_cast<float>(std::sqrt(d2v) * res_);
+                          nb.w_count = static_cast<float>(n_eff) / static_cast<float>(n_sat);
+                          nbrs.push_back(nb);
+                        }
+                      });
   e.blocked = blocked;
   e.missing_sectors = 8 - static_cast<int>(std::count(covered.begin(), covered.end(), true));
 
@@ -104,7 +104,8 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
       acc.add(Eigen::Vector3d(nb.dx, nb.dy, nb.dz), w);
     }
     support = acc.count();
-    ok = support >= p_.min_support_voxels && acc.solve(fit) && fit.wellConditioned(kWellConditioned);
+    ok =
+        support >= p_.min_support_voxels && acc.solve(fit) && fit.wellConditioned(kWellConditioned);
     if (ok || r >= r_max - 1e-9) break;
     r = std::min(2.0 * r, r_max);
   }
@@ -139,10 +140,8 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
                 p_.weight_roughness * rough / p_.roughness_critical_m;
       t_lidar = std::clamp(t_lidar, 0.0, 1.0);
     }
-    const double var_bgk =
-        1.0 / (1.0 / p_.prior_variance + W / p_.measurement_variance);
-    const double var_cov =
-        p_.coverage_variance * std::max(0, e.missing_sectors - 1) / 8.0;
+    const double var_bgk = 1.0 / (1.0 / p_.prior_variance + W / p_.measurement_variance);
+    const double var_cov = p_.coverage_variance * std::max(0, e.missing_sectors - 1) / 8.0;
     var_lidar = std::min(p_.prior_variance, var_bgk + var_cov);
   } else if (blocked) {
     t_lidar = 1.0;  // an obstacle in the footprint is known even without a plane

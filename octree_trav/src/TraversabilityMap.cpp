@@ -85,9 +85,8 @@ IndexedVoxel TraversabilityMap::indexedFrom(const octomap::OcTreeKey& key,
   v.n = node.pointCount();
   const double c = tree_->keyToCoord(key[2]);
   const double half = 0.5 * tree_->getResolution();
-  v.z = node.hasHeight()
-            ? static_cast<float>(std::clamp<double>(node.zMean(), c - half, c + half))
-            : static_cast<float>(c);
+  v.z = node.hasHeight() ? static_cast<float>(std::clamp<double>(node.zMean(), c - half, c + half))
+                         : static_cast<float>(c);
   v.flags = static_cast<uint8_t>(node.flags() & ~kFlagSurface);
   v.touches = node.touchCount();
   v.t_q = node.scoreQuantized();
@@ -152,8 +151,8 @@ bool TraversabilityMap::writeEstimate(const octomap::OcTreeKey& key, const Voxel
     v->t_q = node->scoreQuantized();
     v->sigma2 = node->sigma2();
   }
-  const bool same_sigma = (std::isnan(old_s) && std::isnan(node->sigma2())) ||
-                          old_s == node->sigma2();
+  const bool same_sigma =
+      (std::isnan(old_s) && std::isnan(node->sigma2())) || old_s == node->sigma2();
   return old_t != node->scoreQuantized() || !same_sigma || old_f != node->flags();
 }
 
@@ -451,7 +450,8 @@ VoxelAnswer TraversabilityMap::query(double x, double y, double z) const {
   const int hi = static_cast<int>(std::ceil((z + clearance) / res)) + 1;
   const IndexedVoxel* best = nullptr;
   double best_d = std::numeric_limits<double>::infinity();
-  index_.forEachInColumn(key[0], key[1], std::max(0, lo + 32768), std::min(65535, hi + 32768),  // keys: floor(z / res) + 2^15
+  index_.forEachInColumn(key[0], key[1], std::max(0, lo + 32768),
+                         std::min(65535, hi + 32768),  // keys: floor(z / res) + 2^15
                          [&](const IndexedVoxel& v) {
                            if (!v.surface()) return;
                            const double cz = tree_->keyToCoord(v.kz);
@@ -467,8 +467,8 @@ VoxelAnswer TraversabilityMap::query(double x, double y, double z) const {
 
 Result<VoxelAnswer> TraversabilityMap::queryChecked(double x, double y, double z) const {
   if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) {
-    return Status::invalid("query: point (" + std::to_string(x) + ", " + std::to_string(y) +
-                           ", " + std::to_string(z) + ") is not finite");
+    return Status::invalid("query: point (" + std::to_string(x) + ", " + std::to_string(y) + ", " +
+                           std::to_string(z) + ") is not finite");
   }
   octomap::OcTreeKey key;
   if (!tree_->coordToKeyChecked(x, y, z, key)) {
@@ -506,6 +506,10 @@ std::vector<VoxelAnswer> TraversabilityMap::box(const octomap::point3d& lo,
       index_.forEachInCell(cx, cy, klo[2], khi[2], [&](const IndexedVoxel& v) {
         if (!v.surface() || v.kx < klo[0] || v.kx > khi[0] || v.ky < klo[1] || v.ky > khi[1])
           return;
+        const octomap::point3d c = tree_->keyToCoord(v.key());
+        if (c.x() < a.x() || c.y() < a.y() || c.z() < a.z() || c.x() > b.x() || c.y() > b.y() ||
+            c.z() > b.z())
+          return;  // the box holds voxels by their centre
         out.push_back(answerFrom(v));
       });
   std::sort(out.begin(), out.end(), [](const VoxelAnswer& p, const VoxelAnswer& q) {
@@ -539,8 +543,7 @@ Grid2D TraversabilityMap::project(double height) const {
                  tree_->keyToCoord(static_cast<octomap::key_type>(y1)) + half - 1e-6);
 }
 
-Grid2D TraversabilityMap::project(double height, double x0, double y0, double x1,
-                                  double y1) const {
+Grid2D TraversabilityMap::project(double height, double x0, double y0, double x1, double y1) const {
   Grid2D g;
   g.height = height;
   const double res = tree_->getResolution();
@@ -597,7 +600,8 @@ CellState TraversabilityMap::cellState(const TravOcTreeNode& node) const {
 MapCounts TraversabilityMap::counts() const {
   MapCounts c;
   c.memory_bytes = tree_->memoryUsage();
-  c.inner_nodes = tree_->size() >= tree_->getNumLeafNodes() ? tree_->size() - tree_->getNumLeafNodes() : 0;
+  c.inner_nodes =
+      tree_->size() >= tree_->getNumLeafNodes() ? tree_->size() - tree_->getNumLeafNodes() : 0;
   bool any = false;
   for (auto it = tree_->begin_leafs(), end = tree_->end_leafs(); it != end; ++it) {
     ++c.leaf_nodes;

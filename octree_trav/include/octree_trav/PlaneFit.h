@@ -8,7 +8,7 @@ namespace octotrav {
 /// covariance: the normal is the eigenvector of the smallest eigenvalue.
 struct PlaneFit {
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< unit, n.z() >= 0
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();      ///< unit, n.z() >= 0
   Eigen::Vector3d eigenvalues = Eigen::Vector3d::Zero();  ///< ascending
   double weight = 0.0;
 

@@ -24,7 +24,9 @@ class Status {
   Status() = default;
   Status(StatusCode code, std::string message) : code_(code), message_(std::move(message)) {}
   static Status ok() { return Status(); }
-  static Status invalid(std::string m) { return Status(StatusCode::kInvalidArgument, std::move(m)); }
+  static Status invalid(std::string m) {
+    return Status(StatusCode::kInvalidArgument, std::move(m));
+  }
   static Status badFile(std::string m) { return Status(StatusCode::kBadFile, std::move(m)); }
   static Status io(std::string m) { return Status(StatusCode::kIoError, std::move(m)); }
   static Status notFound(std::string m) { return Status(StatusCode::kNotFound, std::move(m)); }
@@ -44,7 +46,7 @@ class Status {
 template <typename T>
 class Result {
  public:
-  Result(T value) : value_(std::move(value)) {}  // NOLINT: implicit on purpose
+  Result(T value) : value_(std::move(value)) {}          // NOLINT: implicit on purpose
   Result(Status status) : status_(std::move(status)) {}  // NOLINT
   bool isOk() const { return value_.has_value(); }
   explicit operator bool() const { return isOk(); }

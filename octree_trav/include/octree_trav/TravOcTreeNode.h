@@ -110,14 +110,15 @@ class TravOcTreeNode : public octomap::OcTreeNode {
   }
 
  private:
+  // Ordered so that the members fill OcTreeNode's tail padding: 32 bytes in all.
   float z_mean_ = 0.f;
+  float sigma2_ = std::numeric_limits<float>::quiet_NaN();
+  uint32_t last_touch_s_ = 0;
   uint16_t n_points_ = 0;
   uint16_t z_std_q_ = 0;
   uint16_t t_q_ = kNoScore;
-  float sigma2_ = std::numeric_limits<float>::quiet_NaN();
   uint8_t flags_ = 0;
   uint8_t touch_count_ = 0;
-  uint32_t last_touch_s_ = 0;
 };
 
 }  // namespace octotrav

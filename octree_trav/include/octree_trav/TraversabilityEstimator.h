@@ -13,15 +13,15 @@ namespace octotrav {
 /// What the estimator found for one voxel, with the terms of equation (1) for diagnostics.
 struct VoxelEstimate {
   static constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
-  bool surface = false;     ///< occupied, voxel above not occupied
-  float t = kNaN;           ///< score in [0, 1]; NaN when nothing is known
-  float sigma2 = kNaN;      ///< variance of t
-  float step_m = kNaN;      ///< h
-  float slope_rad = kNaN;   ///< s
-  float roughness_m = kNaN; ///< r
-  bool blocked = false;     ///< clearance or footprint violation
-  bool degenerate = true;   ///< no plane could be fitted (too few voxels, or on a line)
-  int missing_sectors = 8;  ///< footprint sectors (of 8) with no observation
+  bool surface = false;      ///< occupied, voxel above not occupied
+  float t = kNaN;            ///< score in [0, 1]; NaN when nothing is known
+  float sigma2 = kNaN;       ///< variance of t
+  float step_m = kNaN;       ///< h
+  float slope_rad = kNaN;    ///< s
+  float roughness_m = kNaN;  ///< r
+  bool blocked = false;      ///< clearance or footprint violation
+  bool degenerate = true;    ///< no plane could be fitted (too few voxels, or on a line)
+  int missing_sectors = 8;   ///< footprint sectors (of 8) with no observation
   float support_radius_m = 0.f;
   int support_voxels = 0;
   float support_weight = 0.f;  ///< sum of kernel weights W of the variance
@@ -58,10 +58,10 @@ class TraversabilityEstimator {
  private:
   RobotParams p_;
   double res_;
-  double radius_vox_;   // footprint radius in voxel edges
-  double rmax_vox_;     // largest support radius in voxel edges
-  int band_k_;          // keys below a voxel that can hold neighbours
-  int up_k_;            // keys above a voxel that are read (band, clearance, surface bits)
+  double radius_vox_;  // footprint radius in voxel edges
+  double rmax_vox_;    // largest support radius in voxel edges
+  int band_k_;         // keys below a voxel that can hold neighbours
+  int up_k_;           // keys above a voxel that are read (band, clearance, surface bits)
 };
 
 }  // namespace octotrav

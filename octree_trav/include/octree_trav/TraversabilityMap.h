@@ -20,16 +20,16 @@ namespace octotrav {
 
 /// What one scan did to the map.
 struct ScanInsertStats {
-  std::size_t points_in = 0;           ///< points given
-  std::size_t points_used = 0;         ///< points cast as rays
-  std::size_t dropped_nonfinite = 0;   ///< NaN or infinite coordinates
-  std::size_t dropped_no_return = 0;   ///< exactly at the sensor origin (no return)
+  std::size_t points_in = 0;             ///< points given
+  std::size_t points_used = 0;           ///< points cast as rays
+  std::size_t dropped_nonfinite = 0;     ///< NaN or infinite coordinates
+  std::size_t dropped_no_return = 0;     ///< exactly at the sensor origin (no return)
   std::size_t refused_out_of_range = 0;  ///< outside the octree's addressable range
-  std::size_t beyond_max_range = 0;    ///< farther than max_range: free ray only, no endpoint
-  std::size_t voxels_changed = 0;      ///< occupied voxels created, removed or re-measured
-  std::size_t voxels_recomputed = 0;   ///< voxels whose traversability was recomputed
-  double seconds_insert = 0.0;         ///< ray casting and tree update
-  double seconds_traversability = 0.0; ///< the incremental traversability update
+  std::size_t beyond_max_range = 0;      ///< farther than max_range: free ray only, no endpoint
+  std::size_t voxels_changed = 0;        ///< occupied voxels created, removed or re-measured
+  std::size_t voxels_recomputed = 0;     ///< voxels whose traversability was recomputed
+  double seconds_insert = 0.0;           ///< ray casting and tree update
+  double seconds_traversability = 0.0;   ///< the incremental traversability update
 };
 
 /// A contact the tactile layer measured, in the map frame.
@@ -39,27 +39,27 @@ struct TouchObservation {
 };
 
 struct TouchStats {
-  std::size_t touched = 0;         ///< voxels marked touched
-  std::size_t filled = 0;          ///< surface voxels created where the LiDAR saw no ground
-  std::size_t refused = 0;         ///< contacts outside the octree's range or non-finite
+  std::size_t touched = 0;  ///< voxels marked touched
+  std::size_t filled = 0;   ///< surface voxels created where the LiDAR saw no ground
+  std::size_t refused = 0;  ///< contacts outside the octree's range or non-finite
   std::size_t voxels_recomputed = 0;
 };
 
 /// Counts over the whole map (octotrav info, the status topic).
 struct MapCounts {
-  std::size_t leaf_nodes = 0;        ///< leaf nodes of the tree (pruned ones count once)
+  std::size_t leaf_nodes = 0;  ///< leaf nodes of the tree (pruned ones count once)
   std::size_t inner_nodes = 0;
-  std::size_t free_voxels = 0;       ///< equation (2), leaf nodes
+  std::size_t free_voxels = 0;  ///< equation (2), leaf nodes
   std::size_t occupied_voxels = 0;
-  std::size_t unknown_voxels = 0;    ///< leaf nodes between m_free and m_occ or too uncertain
+  std::size_t unknown_voxels = 0;  ///< leaf nodes between m_free and m_occ or too uncertain
   std::size_t surface_voxels = 0;
   std::size_t traversable = 0;
   std::size_t non_traversable = 0;
   std::size_t unknown_surface = 0;
   std::size_t touched = 0;
-  double min[3] = {0, 0, 0};         ///< bounds of known space [m]
+  double min[3] = {0, 0, 0};  ///< bounds of known space [m]
   double max[3] = {0, 0, 0};
-  std::size_t memory_bytes = 0;      ///< tree memory as OctoMap's memoryUsage() counts it
+  std::size_t memory_bytes = 0;  ///< tree memory as OctoMap's memoryUsage() counts it
 };
 
 /// The core's facade: one traversability map (the octree, its index and the estimator). The

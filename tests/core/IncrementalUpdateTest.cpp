@@ -1,0 +1,139 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "MapTestUtils.h"
+
+namespace octotrav {
+namespace {
+
+using test::addEndpoints;
+using test::sampleSurface;
+using test::testParams;
+
+struct Box {
+  double x0, x1, y0, y1, z0, z1;
+};
+
+// Casts a simple spherical scan from `o` against the ground plane z = 0 and boxes.
+octomap::Pointcloud castScan(const octomap::point3d& o, const std::vector<Box>& boxes,
+                             std::mt19937& rng, double max_range) {
+  octomap::Pointcloud pc;
+  std::normal_distribution<double> noise(0.0, 0.01);
+  for (int ring = 0; ring < 12; ++ring) {
+    const double el = (-25.0 + 2.5 * ring) * M_PI / 180.0;
+    for (int az = 0; az < 360; az += 2) {
+      const double a = az * M_PI / 180.0;
+      const double dx = std::cos(el) * std::cos(a), dy = std::cos(el) * std::sin(a),
+                   dz = std::sin(el);
+      double best = max_range;
+      if (dz < -1e-6) best = std::min(best, -o.z() / dz);
+      for (const Box& b : boxes) {
+        double t0 = 0, t1 = best;
+        const double org[3] = {o.x(), o.y(), o.z()}, dir[3] = {dx, dy, dz};
+        const double lo[3] = {b.x0, b.y0, b.z0}, hi[3] = {b.x1, b.y1, b.z1};
+        bool hit = true;
+        for (int i = 0; i < 3 && hit; ++i) {
+          if (std::abs(dir[i]) < 1e-12) {
+            hit = org[i] >= lo[i] && org[i] <= hi[i];
+            continue;
+          }
+          double ta = (lo[i] - org[i]) / dir[i], tb = (hi[i] - org[i]) / dir[i];
+          if (ta > tb) std::swap(ta, tb);
+          t0 = std::max(t0, ta);
+          t1 = std::min(t1, tb);
+          hit = t0 <= t1;
+        }
+        if (hit && t0 > 0) best = std::min(best, t0);
+      }
+      if (best >= max_range) continue;
+      const double r = best + noise(rng);
+      pc.push_back(static_cast<float>(o.x() + r * dx), static_cast<float>(o.y() + r * dy),
+                   static_cast<float>(o.z() + r * dz));
+    }
+  }
+  return pc;
+}
+
+// Every voxel's traversability equal to what a full recomputation of the same tree gives.
+void expectEqualToFullRecompute(const TraversabilityMap& inc) {
+  auto copy = std::make_unique<TravOcTree>(inc.resolution());
+  {
+    std::stringstream s(std::ios::in | std::ios::out | std::ios::binary);
+    inc.tree().write(s);
+    auto back = TravOcTree::readStream(s, "copy");
+    ASSERT_TRUE(back.isOk()) << back.status().message();
+    copy = std::move(back.value());
+  }
+  TraversabilityMap full(inc.params(), std::move(copy));
+  full.recomputeAll();
+  std::size_t compared = 0, surface = 0;
+  for (auto it = inc.tree().begin_leafs(), end = inc.tree().end_leafs(); it != end; ++it) {
+    const TravOcTreeNode* f = full.tree().search(it.getKey(), it.getDepth());
+    ASSERT_NE(f, nullptr);
+    ASSERT_EQ(it->scoreQuantized(), f->scoreQuantized()) << "t differs";
+    const bool same =
+        (std::isnan(it->sigma2()) && std::isnan(f->sigma2())) || it->sigma2() == f->sigma2();
+    ASSERT_TRUE(same) << "sigma2 " << it->sigma2() << " vs " << f->sigma2();
+    ASSERT_EQ(it->flags(), f->flags());
+    ++compared;
+    if (it->isSurfaceFlag()) ++surface;
+  }
+  EXPECT_GT(surface, 100u);
+  EXPECT_GT(compared, surface);
+}
+
+TEST(IncrementalUpdate, LongRandomSequenceEqualsFullRecomputation) {
+  RobotParams p = testParams(0.1);
+  p.max_range_m = 12.0;
+  TraversabilityMap map(p);
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> u(-4.0, 4.0);
+  std::vector<Box> boxes = {{1, 1.6, -0.5, 0.5, 0, 0.3},
+                            {-2, -1.5, 1, 3, 0, 1.5},
+                            {-1, 1, -3, -2.6, 0.25, 0.35},
+                            {2.5, 3.5, 2, 3, 0, 0.12}};
+  for (int scan = 0; scan < 40; ++scan) {
+    // The scene changes now and then, so voxels are also removed again (moving obstacles).
+    if (scan % 10 == 5) {
+      boxes[0].x0 += 0.7;
+      boxes[0].x1 += 0.7;
+    }
+    const octomap::point3d o(static_cast<float>(u(rng)), static_cast<float>(u(rng)), 0.6f);
+    auto r = map.insertScanWorld(castScan(o, boxes, rng, p.max_range_m), o);
+    ASSERT_TRUE(r.isOk()) << r.status().message();
+    if (scan % 13 == 12) expectEqualToFullRecompute(map);
+  }
+  expectEqualToFullRecompute(map);
+}
+
+TEST(IncrementalUpdate, RecomputedCountDependsOnTheChangeNotOnTheMapSize) {
+  RobotParams p = testParams(0.1);
+  std::size_t counts[2] = {0, 0};
+  for (int i = 0; i < 2; ++i) {
+    const double half = i == 0 ? 10.0 : 20.0;  // 20 m and 40 m squares
+    TraversabilityMap map(p);
+    addEndpoints(
+        map, sampleSurface(-half, half, -half, half, 0.05, [](double, double) { return 0.012; }));
+    const std::size_t surface = map.counts().surface_voxels;
+    EXPECT_GT(surface, 4 * half * half * 99);
+    // A 30 x 30 cm patch of rubble on the floor.
+    std::vector<octomap::OcTreeKey> keys;
+    auto before = map.revision();
+    addEndpoints(map, test::boxSurface(0.0, 0.3, 0.0, 0.3, 0.1, 0.2, 0.1));
+    (void)before;
+    // addEndpoints returns nothing: measure with refreshKeys on the same patch again.
+    std::vector<octomap::OcTreeKey> patch;
+    for (const auto& q : test::boxSurface(0.0, 0.3, 0.0, 0.3, 0.1, 0.2, 0.1)) {
+      patch.push_back(map.tree().coordToKey(q));
+    }
+    counts[i] = map.refreshKeys(patch);
+    // Around a 0.3 m patch, within the read radius and one index cell: a few thousand voxels.
+    EXPECT_LT(counts[i], 8000u) << "of " << surface;
+    EXPECT_GT(counts[i], 16u);
+  }
+  EXPECT_EQ(counts[0], counts[1]);
+}
+
+}  // namespace
+}  // namespace octotrav

@@ -1,0 +1,61 @@
+#pragma once
+
+#include <octomap/octomap.h>
+
+#include <cmath>
+#include <functional>
+#include <random>
+#include <vector>
+
+#include "octree_trav/TraversabilityMap.h"
+
+namespace octotrav::test {
+
+/// Robot parameters for tests: the defaults at 0.05 m.
+inline RobotParams testParams(double res = 0.05) {
+  RobotParams p;
+  p.resolution_m = res;
+  return p;
+}
+
+/// Puts LiDAR-like endpoints straight into the map (no ray casting) and refreshes what depends
+/// on them: geometry tests control exactly which voxels are occupied.
+inline void addEndpoints(TraversabilityMap& map, const std::vector<octomap::point3d>& pts) {
+  TravOcTree& tree = map.mutableTree();
+  std::vector<octomap::OcTreeKey> keys;
+  for (const auto& p : pts) {
+    octomap::OcTreeKey k;
+    if (!tree.coordToKeyChecked(p, k)) continue;
+    TravOcTreeNode* n = tree.updateNode(k, true);
+    n = tree.search(k);
+    n->addHeightSample(p.z());
+    keys.push_back(k);
+  }
+  map.refreshKeys(keys);
+}
+
+/// Samples z = f(x, y) on a grid of `step` over [x0, x1] x [y0, y1].
+inline std::vector<octomap::point3d> sampleSurface(double x0, double x1, double y0, double y1,
+                                                   double step,
+                                                   const std::function<double(double, double)>& f) {
+  std::vector<octomap::point3d> out;
+  for (double y = y0; y <= y1 + 1e-9; y += step)
+    for (double x = x0; x <= x1 + 1e-9; x += step)
+      out.emplace_back(static_cast<float>(x), static_cast<float>(y), static_cast<float>(f(x, y)));
+  return out;
+}
+
+/// A solid box's voxels (all faces) as endpoints, for obstacles: tables, walls, beams.
+inline std::vector<octomap::point3d> boxSurface(double x0, double x1, double y0, double y1,
+                                                double z0, double z1, double step) {
+  std::vector<octomap::point3d> out;
+  for (double z = z0; z <= z1 + 1e-9; z += step)
+    for (double y = y0; y <= y1 + 1e-9; y += step)
+      for (double x = x0; x <= x1 + 1e-9; x += step)
+        out.emplace_back(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
+  return out;
+}
+
+inline const double kDeg = M_PI / 180.0;
+
+}  // namespace octotrav::test

@@ -1,0 +1,223 @@
+#include "octree_trav/TraversabilityEstimator.h"
+
+#include <gtest/gtest.h>
+
+#include "MapTestUtils.h"
+#include "octree_trav/SparseKernel.h"
+
+namespace octotrav {
+namespace {
+
+using test::addEndpoints;
+using test::boxSurface;
+using test::kDeg;
+using test::sampleSurface;
+using test::testParams;
+
+constexpr double kZ0 = 0.012;  // floors sit inside a voxel layer, not on a boundary
+
+VoxelEstimate explainAt(const TraversabilityMap& map, double x, double y, double z) {
+  const VoxelAnswer a = map.query(x, y, z);
+  EXPECT_TRUE(a.found) << "no surface voxel at " << x << " " << y << " " << z;
+  return map.explain(a.key);
+}
+
+TEST(SparseKernel, IsOneAtZeroAndZeroFromItsLengthOn) {
+  EXPECT_DOUBLE_EQ(sparseKernel(0.0, 1.0), 1.0);
+  EXPECT_DOUBLE_EQ(sparseKernel(1.0, 1.0), 0.0);
+  EXPECT_DOUBLE_EQ(sparseKernel(2.0, 1.0), 0.0);
+  double prev = 1.0;
+  for (double d = 0.05; d < 1.0; d += 0.05) {
+    const double k = sparseKernel(d, 1.0);
+    EXPECT_LT(k, prev);
+    EXPECT_GT(k, 0.0);
+    prev = k;
+  }
+}
+
+TEST(TraversabilityEstimator, FlatFloorIsTraversableWithLowCost) {
+  TraversabilityMap map(testParams());
+  addEndpoints(map, sampleSurface(-2, 2, -2, 2, 0.025, [](double, double) { return kZ0; }));
+  const VoxelAnswer a = map.query(0.0, 0.0, 0.0);
+  ASSERT_TRUE(a.found);
+  EXPECT_EQ(a.state, TravState::kTraversable);
+  EXPECT_LT(a.t, 0.05f);
+  EXPECT_LT(a.sigma2, map.params().sigma2_threshold);
+  const VoxelEstimate e = map.explain(a.key);
+  EXPECT_NEAR(e.slope_rad, 0.0, 1 * kDeg);
+  EXPECT_NEAR(e.step_m, 0.0, 0.005);
+  EXPECT_FALSE(e.blocked);
+}
+
+class TiltedPlane : public ::testing::TestWithParam<double> {};
+
+TEST_P(TiltedPlane, SlopeIsTheTiltWithinOneDegree) {
+  const double deg = GetParam();
+  TraversabilityMap map(testParams());
+  const double g = std::tan(deg * kDeg);
+  addEndpoints(map, sampleSurface(-1.5, 1.5, -1.5, 1.5, 0.02, [&](double x, double y) {
+                 return kZ0 + g * (0.8 * x + 0.6 * y);
+               }));
+  const VoxelEstimate e = explainAt(map, 0.0, 0.0, kZ0);
+  EXPECT_NEAR(e.slope_rad / kDeg, deg, 1.0);
+  const double s_crit = map.params().slope_critical_rad;
+  if (deg * kDeg >= s_crit) {
+    EXPECT_FLOAT_EQ(e.t, 1.f);
+  } else {
+    EXPECT_LT(e.t, 1.f);
+    EXPECT_NEAR(
+        e.t,
+        map.params().weight_slope * e.slope_rad / s_crit +
+            map.params().weight_step * e.step_m / map.params().step_critical_m +
+            map.params().weight_roughness * e.roughness_m / map.params().roughness_critical_m,
+        1e-3);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Angles, TiltedPlane, ::testing::Values(0.0, 5.0, 10.0, 20.0, 25.0, 35.0));
+
+TEST(TraversabilityEstimator, StepHeightIsTheJumpLessTheSlopeAllowance) {
+  TraversabilityMap map(testParams());
+  const double H = 0.12;
+  addEndpoints(map, sampleSurface(-2, 2, -2, 2, 0.025,
+                                  [&](double x, double) { return x < 0 ? kZ0 : kZ0 + H; }));
+  // The voxel right below the edge sees the upper level one voxel away.
+  const VoxelEstimate e = explainAt(map, -0.025, 0.0, kZ0);
+  const double expected = H - 0.05 * std::tan(map.params().slope_critical_rad);
+  EXPECT_NEAR(e.step_m, expected, 0.005);
+  // Far from the edge the step is out of the footprint.
+  EXPECT_NEAR(explainAt(map, -1.0, 0.0, kZ0).step_m, 0.0, 0.005);
+}
+
+TEST(TraversabilityEstimator, RoughnessIsTheRmsResidualOfThePlane) {
+  TraversabilityMap map(testParams(0.05));
+  const double a = 0.008;
+  std::vector<octomap::point3d> pts;
+  for (int i = -40; i <= 40; ++i)
+    for (int j = -40; j <= 40; ++j)
+      pts.emplace_back(0.05f * i + 0.025f, 0.05f * j + 0.025f,
+                       static_cast<float>(kZ0 + 0.012 + (((i + j) & 1) ? a : -a)));
+  addEndpoints(map, pts);
+  const VoxelEstimate e = explainAt(map, 0.025, 0.025, kZ0);
+  EXPECT_NEAR(e.roughness_m, a, 0.0015);
+  EXPECT_NEAR(e.slope_rad, 0.0, 1 * kDeg);
+}
+
+TEST(TraversabilityEstimator, VarianceIsThePriorAloneAndFallsAsSupportGrows) {
+  const RobotParams p = testParams();
+  TraversabilityMap map(p);
+  addEndpoints(map, {octomap::point3d(0.025f, 0.025f, kZ0)});
+  VoxelAnswer a = map.query(0.025, 0.025, kZ0);
+  ASSERT_TRUE(a.found);
+  EXPECT_FLOAT_EQ(a.sigma2, static_cast<float>(p.prior_variance));
+  EXPECT_EQ(a.state, TravState::kUnknown);
+  float prev = a.sigma2;
+  // Grow a patch ring by ring around the voxel: sigma2 never rises and ends below threshold.
+  for (int r = 1; r <= 24; ++r) {
+    std::vector<octomap::point3d> ring;
+    for (int i = -r; i <= r; ++i)
+      for (int j = -r; j <= r; ++j)
+        if (std::max(std::abs(i), std::abs(j)) == r)
+          ring.emplace_back(0.025f + 0.05f * i, 0.025f + 0.05f * j, kZ0);
+    addEndpoints(map, ring);
+    a = map.query(0.025, 0.025, kZ0);
+    EXPECT_LE(a.sigma2, prev) << "ring " << r;
+    prev = a.sigma2;
+  }
+  EXPECT_LT(prev, p.sigma2_threshold);
+  EXPECT_EQ(a.state, TravState::kTraversable);
+  // More endpoints in the same voxels (up to saturation) lower it further or keep it.
+  addEndpoints(map, sampleSurface(-1, 1, -1, 1, 0.05, [](double, double) { return kZ0; }));
+  EXPECT_LE(map.query(0.025, 0.025, kZ0).sigma2, prev);
+}
+
+TEST(TraversabilityEstimator, FloorUnderALowTableIsBlockedByClearance) {
+  TraversabilityMap map(testParams());
+  addEndpoints(map, sampleSurface(-2, 2, -2, 2, 0.025, [](double, double) { return kZ0; }));
+  addEndpoints(map, boxSurface(-0.5, 0.5, -0.5, 0.5, 0.26, 0.29, 0.025));  // table top at 0.25 m
+  const VoxelAnswer under = map.query(0.0, 0.0, 0.0);
+  ASSERT_TRUE(under.found);
+  EXPECT_NEAR(under.z, 0.025, 1e-6);  // the floor, not the table, answers at floor height
+  EXPECT_TRUE(map.explain(under.key).blocked);
+  EXPECT_EQ(under.state, TravState::kNonTraversable);
+  EXPECT_FLOAT_EQ(under.t, 1.f);
+  // Far from the table the floor is fine.
+  EXPECT_EQ(map.query(-1.5, -1.5, 0.0).state, TravState::kTraversable);
+}
+
+TEST(TraversabilityEstimator, BeamAboveTheClearanceDoesNotMatter) {
+  TraversabilityMap map(testParams());
+  addEndpoints(map, sampleSurface(-2, 2, -2, 2, 0.025, [](double, double) { return kZ0; }));
+  addEndpoints(map, boxSurface(-2, 2, -0.1, 0.1, 0.62, 0.7, 0.025));  // beam 0.6 m up
+  const VoxelAnswer a = map.query(0.0, 0.0, 0.0);
+  EXPECT_FALSE(map.explain(a.key).blocked);
+  EXPECT_EQ(a.state, TravState::kTraversable);
+}
+
+TEST(TraversabilityEstimator, WallBesideAVoxelBlocksIt) {
+  TraversabilityMap map(testParams());
+  addEndpoints(map, sampleSurface(-2, 2, -2, 2, 0.025, [](double, double) { return kZ0; }));
+  addEndpoints(map, boxSurface(0.2, 0.3, -2, 2, 0.05, 1.0, 0.025));
+  const VoxelAnswer near_wall = map.query(0.0, 0.0, 0.0);
+  EXPECT_TRUE(map.explain(near_wall.key).blocked);
+  EXPECT_EQ(near_wall.state, TravState::kNonTraversable);
+  EXPECT_EQ(map.query(-1.0, 0.0, 0.0).state, TravState::kTraversable);
+}
+
+TEST(TraversabilityEstimator, DropEdgeIsNotTraversable) {
+  TraversabilityMap map(testParams());
+  addEndpoints(map, sampleSurface(-3, 0, -2, 2, 0.025, [](double, double) { return kZ0; }));
+  addEndpoints(map, sampleSurface(0.05, 3, -2, 2, 0.025, [](double, double) { return kZ0 - 2.0; }));
+  const VoxelAnswer edge = map.query(-0.025, 0.0, 0.0);
+  ASSERT_TRUE(edge.found);
+  EXPECT_NE(edge.state, TravState::kTraversable);
+  EXPECT_GT(map.explain(edge.key).missing_sectors, 1);
+  EXPECT_EQ(map.query(-2.0, 0.0, 0.0).state, TravState::kTraversable);
+}
+
+TEST(TraversabilityEstimator, DeckThreeMetresOverAFloorIsNeverAStep) {
+  TraversabilityMap map(testParams());
+  addEndpoints(map, sampleSurface(-2, 2, -2, 2, 0.025, [](double, double) { return kZ0; }));
+  addEndpoints(map, sampleSurface(0.0, 2, -2, 2, 0.025, [](double, double) { return kZ0 + 3.0; }));
+  const VoxelAnswer floor = map.query(0.5, 0.0, 0.0);
+  const VoxelAnswer deck = map.query(0.5, 0.0, 3.0);
+  ASSERT_TRUE(floor.found);
+  ASSERT_TRUE(deck.found);
+  EXPECT_NEAR(floor.z, 0.025, 1e-6);
+  EXPECT_NEAR(deck.z, 3.025, 1e-6);
+  EXPECT_EQ(floor.state, TravState::kTraversable);
+  EXPECT_EQ(deck.state, TravState::kTraversable);
+  EXPECT_NEAR(map.explain(floor.key).step_m, 0.0, 0.005);
+  EXPECT_EQ(map.column(0.5, 0.0).size(), 2u);
+}
+
+// LiDAR rings: dense along a ring, far apart across rings. The support grows to span rings.
+std::vector<octomap::point3d> rings(const std::vector<double>& radii) {
+  std::vector<octomap::point3d> pts;
+  for (double r : radii)
+    for (double a = -0.5; a <= 0.5; a += 0.02 / r)
+      pts.emplace_back(static_cast<float>(r * std::cos(a)), static_cast<float>(r * std::sin(a)),
+                       static_cast<float>(kZ0));
+  return pts;
+}
+
+TEST(TraversabilityEstimator, OpenGroundBetweenLidarRingsIsTraversable) {
+  TraversabilityMap map(testParams());
+  addEndpoints(map, rings({10.0, 10.7, 11.4, 12.1, 12.8, 13.5}));
+  const VoxelAnswer on_ring = map.query(11.39, 0.0, 0.0);
+  ASSERT_TRUE(on_ring.found);
+  const VoxelEstimate e = map.explain(on_ring.key);
+  EXPECT_GT(e.support_radius_m, map.params().footprint_radius_m);
+  EXPECT_EQ(on_ring.state, TravState::kTraversable);
+  // Between two rings there is no voxel: nothing answers.
+  EXPECT_FALSE(map.query(11.75, 0.0, 0.0).found);
+}
+
+TEST(TraversabilityEstimator, LoneRingWithNothingAroundStaysUnknown) {
+  TraversabilityMap map(testParams());
+  addEndpoints(map, rings({10.0, 20.0}));
+  EXPECT_EQ(map.query(20.0, 0.0, 0.0).state, TravState::kUnknown);
+}
+
+}  // namespace
+}  // namespace octotrav
