@@ -13,6 +13,11 @@ namespace octotrav::robot {
 
 /// The robot's kinematic tree from its URDF (urdfdom): fixed joints and the flipper joints
 /// (continuous, or revolute over 0..2pi) evaluated at given angles.
+///
+/// Supported joint types: fixed, continuous, revolute, prismatic. Floating and planar joints
+/// are refused when the URDF is loaded (they have no single position). A revolute joint whose
+/// limits span a full turn takes any angle (wrapped into its range); a narrower one refuses an
+/// angle outside [lower, upper].
 class RobotModel {
  public:
   static Result<std::shared_ptr<const RobotModel>> fromUrdfFile(const std::string& path);
@@ -28,6 +33,15 @@ class RobotModel {
   /// Movable (non-fixed) joints by name.
   std::vector<std::string> movableJoints() const;
   bool hasLink(const std::string& link) const;
+
+  /// Name of the robot as the URDF's <robot name=...> gives it.
+  const std::string& name() const;
+  /// All link names, sorted.
+  std::vector<std::string> links() const;
+  /// True when `joint` exists and is not fixed.
+  bool isMovableJoint(const std::string& joint) const;
+  /// Sum of the <inertial> masses of all links [kg] (0 when the URDF gives none).
+  double totalMassKg() const;
 
   struct Impl;
   explicit RobotModel(std::unique_ptr<Impl> impl);
