@@ -1,0 +1,21 @@
+# octotrav-server: MapService (no DDS) <- the DDS adapter <- main.cpp.
+# The service is a library of its own so that other programs and tests can use it without DDS.
+octotrav_library(octotrav_map_service SHARED SOURCES service/MapService.cpp)
+target_include_directories(octotrav_map_service PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(octotrav_map_service PUBLIC octotrav::octotrav_core)
+if(TARGET octotrav::octotrav_tactile)
+  target_link_libraries(octotrav_map_service PUBLIC octotrav::octotrav_tactile)
+endif()
+
+if(NOT OCTOTRAV_BUILD_DDS)
+  return()
+endif()
+
+# The only code that includes dds/dds.h or a generated IDL header.
+octotrav_library(octotrav_dds_adapter STATIC SOURCES dds/Conversions.cpp dds/DdsServer.cpp)
+target_link_libraries(octotrav_dds_adapter PUBLIC octotrav::octotrav_map_service octotrav::idl)
+
+add_executable(octotrav-server main.cpp ServerOptions.cpp)
+octotrav_set_warnings(octotrav-server)
+target_link_libraries(octotrav-server PRIVATE octotrav::octotrav_dds_adapter octotrav::octotrav_robot)
+install(TARGETS octotrav-server RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,44 @@
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "server/service/MapService.h"
+
+namespace octotrav::dds {
+
+/// The DDS side of octotrav-server: one participant, the input readers, the update and status
+/// writers and the service endpoints (DESIGN.md section 4). Two threads: one folds inputs into
+/// the map, one answers requests, so that queries are answered while a scan is folded in.
+/// Every request is answered, with its result or a status and message; a malformed sample is
+/// refused and counted, never fatal.
+class DdsServer {
+ public:
+  struct Options {
+    std::optional<uint32_t> domain;  ///< DDS domain id; none: the configuration's (or 0)
+    std::string map_frame = "map";   ///< frame_id of outgoing samples
+  };
+
+  /// Creates every entity. @throws DdsError when Cyclone DDS refuses one
+  DdsServer(server::MapService& service, Options options);
+  ~DdsServer();
+  DdsServer(const DdsServer&) = delete;
+  DdsServer& operator=(const DdsServer&) = delete;
+
+  /// Starts the input and request threads.
+  void start();
+  /// Wakes both threads through a guard condition and joins them. Idempotent.
+  void stop();
+  /// Publishes the status sample now (transient-local: late readers get the last one).
+  void publishStatus();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace octotrav::dds

@@ -1,0 +1,460 @@
+#include "server/service/MapService.h"
+
+#include <octomap/Pointcloud.h>
+#include <octomap/math/Pose6D.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace octotrav::server {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr std::size_t kMaxPathSamples = 2000000;
+
+bool finite3(double x, double y, double z) {
+  return std::isfinite(x) && std::isfinite(y) && std::isfinite(z);
+}
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+/// The wire's view of one voxel, read from the index (the MapUpdate entries).
+VoxelAnswer answerForKey(const TraversabilityMap& map, const octomap::OcTreeKey& key) {
+  VoxelAnswer a;
+  a.key = key;
+  const octomap::point3d c = map.tree().keyToCoord(key);
+  a.x = c.x();
+  a.y = c.y();
+  a.z = c.z();
+  const IndexedVoxel* v = map.index().find(key);
+  if (v != nullptr && v->surface()) {
+    a.found = true;
+    a.t = v->t_q == TravOcTreeNode::kNoScore ? std::numeric_limits<float>::quiet_NaN()
+                                             : static_cast<float>(v->t_q) / 65534.f;
+    a.sigma2 = v->sigma2;
+    a.state = map.state(a.t, a.sigma2);
+    a.flags = v->flags;
+    a.touch_count = v->touches;
+  }
+  return a;
+}
+
+std::vector<octomap::OcTreeKey> surfaceKeys(const TraversabilityMap& map) {
+  std::vector<octomap::OcTreeKey> keys;
+  map.index().forEach([&](const IndexedVoxel& v) {
+    if (v.surface()) keys.push_back(v.key());
+  });
+  return keys;
+}
+
+/// A deep copy through the .ot stream format. (Copy-constructing an OcTree would slice the
+/// nodes: OctoMap's node copy constructor allocates base-class children.)
+Result<std::unique_ptr<TraversabilityMap>> copyMap(const TraversabilityMap& map,
+                                                   const RobotParams& params) {
+  std::stringstream s;
+  if (!map.tree().write(s)) return Status::io("MapService: could not serialise the map");
+  auto tree = TravOcTree::readStream(s, "map copy");
+  if (!tree) return tree.status();
+  return std::make_unique<TraversabilityMap>(params, std::move(tree.value()));
+}
+
+std::unique_ptr<TraversabilityMap> makeMap(const RobotParams& params) {
+  return std::make_unique<TraversabilityMap>(params);
+}
+
+}  // namespace
+
+MapService::MapService(const RobotParams& params, MapServiceConfig config)
+    : params_(params), config_(std::move(config)), map_(makeMap(params), makeMap(params)) {}
+
+Status MapService::refuse(const std::string& reason, Status s) const {
+  counters_.refused(reason, s.message());
+  return s;
+}
+
+Status MapService::checkStamp(double stamp_s, std::optional<double>& last, const char* what) {
+  if (!std::isfinite(stamp_s)) {
+    return refuse("bad_stamp", Status::invalid(std::string(what) + ": time stamp is not finite"));
+  }
+  std::lock_guard<std::mutex> lock(inputs_mutex_);
+  if (last && stamp_s < *last - config_.stamp_backwards_tolerance_s) {
+    return refuse("stamp_out_of_order",
+                  Status::invalid(std::string(what) + ": time stamp " + fmt(stamp_s) +
+                                  " s is more than " + fmt(config_.stamp_backwards_tolerance_s) +
+                                  " s older than the last one (" + fmt(*last) + " s)"));
+  }
+  last = last ? std::max(*last, stamp_s) : stamp_s;
+  return Status::ok();
+}
+
+Status MapService::checkPose(const PoseIn& p, const char* what) const {
+  if (!finite3(p.x, p.y, p.z) || !std::isfinite(p.qw) || !finite3(p.qx, p.qy, p.qz)) {
+    return refuse("bad_pose", Status::invalid(std::string(what) + ": pose is not finite"));
+  }
+  const double n = std::sqrt(p.qw * p.qw + p.qx * p.qx + p.qy * p.qy + p.qz * p.qz);
+  if (std::abs(n - 1.0) > config_.quaternion_tolerance) {
+    return refuse("bad_quaternion",
+                  Status::invalid(std::string(what) + ": quaternion is not unit length (norm " +
+                                  fmt(n) + ")"));
+  }
+  return Status::ok();
+}
+
+Status MapService::checkPoint(const TraversabilityMap& map, double x, double y, double z,
+                              const char* what) const {
+  if (!finite3(x, y, z)) {
+    return refuse("nonfinite_point",
+                  Status::invalid(std::string(what) + ": point (" + fmt(x) + ", " + fmt(y) + ", " +
+                                  fmt(z) + ") is not finite"));
+  }
+  octomap::OcTreeKey key;
+  if (!map.tree().coordToKeyChecked(
+          octomap::point3d(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)),
+          key)) {
+    return refuse("out_of_range_point",
+                  Status::outOfRange(std::string(what) + ": point (" + fmt(x) + ", " + fmt(y) +
+                                     ", " + fmt(z) + ") is outside the octree's range"));
+  }
+  return Status::ok();
+}
+
+Result<MapChange> MapService::applyChange(const LeftRightMap::Change& change,
+                                          bool report_all_surface_before) {
+  std::vector<octomap::OcTreeKey> before;
+  if (report_all_surface_before) {
+    before = map_.read([](const TraversabilityMap& m, uint64_t) { return surfaceKeys(m); });
+  }
+  MapChange out;
+  Status s = map_.write(change, [&](const TraversabilityMap& m, uint64_t revision) {
+    out.revision = revision;
+    out.resolution = m.resolution();
+    if (report_all_surface_before) {
+      // A whole-map change (load, clear): every surface voxel before and after.
+      std::set<octomap::OcTreeKey, bool (*)(const octomap::OcTreeKey&, const octomap::OcTreeKey&)>
+          keys([](const octomap::OcTreeKey& a, const octomap::OcTreeKey& b) {
+            return std::lexicographical_compare(&a[0], &a[0] + 3, &b[0], &b[0] + 3);
+          });
+      keys.insert(before.begin(), before.end());
+      for (const auto& k : surfaceKeys(m)) keys.insert(k);
+      for (const auto& k : keys) out.changed.push_back(answerForKey(m, k));
+    } else {
+      for (const auto& k : m.lastChangedVoxels()) out.changed.push_back(answerForKey(m, k));
+    }
+  });
+  if (!s.isOk()) return s;
+  return out;
+}
+
+Result<MapChange> MapService::insertScan(const ScanIn& scan) {
+  if (Status s = checkPose(scan.sensor_pose, "scan"); !s.isOk()) return s;
+  if (scan.xyz.size() % 3 != 0) {
+    return refuse("bad_scan_size", Status::invalid("scan: " + std::to_string(scan.xyz.size()) +
+                                                   " coordinates, not a multiple of 3"));
+  }
+  if (Status s = checkStamp(scan.stamp_s, last_scan_s_, "scan"); !s.isOk()) return s;
+  octomap::Pointcloud cloud;
+  cloud.reserve(scan.xyz.size() / 3);
+  for (std::size_t i = 0; i + 2 < scan.xyz.size(); i += 3) {
+    cloud.push_back(scan.xyz[i], scan.xyz[i + 1], scan.xyz[i + 2]);
+  }
+  const PoseIn& p = scan.sensor_pose;
+  const octomap::pose6d T_W_S(
+      octomap::point3d(static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)),
+      octomath::Quaternion(static_cast<float>(p.qw), static_cast<float>(p.qx),
+                           static_cast<float>(p.qy), static_cast<float>(p.qz)));
+  ScanInsertStats stats;
+  auto r = applyChange(
+      [&](std::unique_ptr<TraversabilityMap>& map, bool first) {
+        auto ins = map->insertScan(cloud, T_W_S);
+        if (!ins) return ins.status();
+        if (first) stats = ins.value();
+        return Status::ok();
+      },
+      false);
+  if (!r) return refuse("scan_refused", r.status());
+  counters_.accepted(InputCounters::kScan);
+  if (stats.dropped_nonfinite > 0) {
+    counters_.refused("nonfinite_point",
+                      "scan: " + std::to_string(stats.dropped_nonfinite) +
+                          " points with NaN or infinite coordinates dropped",
+                      stats.dropped_nonfinite);
+  }
+  if (stats.refused_out_of_range > 0) {
+    counters_.refused("out_of_range_point",
+                      "scan: " + std::to_string(stats.refused_out_of_range) +
+                          " points outside the octree's range dropped",
+                      stats.refused_out_of_range);
+  }
+  return r;
+}
+
+Status MapService::setPose(const PoseStampedIn& pose) {
+  if (Status s = checkPose(pose.pose, "pose"); !s.isOk()) return s;
+  if (Status s = checkStamp(pose.stamp_s, last_pose_s_, "pose"); !s.isOk()) return s;
+  {
+    std::lock_guard<std::mutex> lock(inputs_mutex_);
+    last_pose_ = pose;
+  }
+  counters_.accepted(InputCounters::kPose);
+  return Status::ok();
+}
+
+Status MapService::setFlippers(const FlippersIn& flippers) {
+  for (double a : flippers.angles_rad) {
+    if (!std::isfinite(a)) {
+      return refuse("bad_flipper_angle", Status::invalid("flippers: angle is not finite"));
+    }
+  }
+  if (Status s = checkStamp(flippers.stamp_s, last_flippers_s_, "flippers"); !s.isOk()) return s;
+  {
+    std::lock_guard<std::mutex> lock(inputs_mutex_);
+    last_flippers_ = flippers;
+  }
+  counters_.accepted(InputCounters::kFlippers);
+  return Status::ok();
+}
+
+Result<MapChange> MapService::insertTactile(const TactileIn& frame) {
+  const TactileModuleParams* module = nullptr;
+  for (const auto& m : params_.tactile_modules) {
+    if (m.id == frame.module_id) module = &m;
+  }
+  if (module == nullptr) {
+    return refuse("unknown_module",
+                  Status::invalid("tactile: unknown module id '" + frame.module_id +
+                                  "' (not in the robot configuration)"));
+  }
+  if (frame.rows != module->rows || frame.cols != module->cols ||
+      frame.raw.size() != static_cast<std::size_t>(module->rows) * module->cols) {
+    return refuse("bad_frame_size",
+                  Status::invalid("tactile: module '" + frame.module_id + "' (" + module->name +
+                                  ") sends " + std::to_string(module->rows) + " x " +
+                                  std::to_string(module->cols) + " values, got " +
+                                  std::to_string(frame.rows) + " x " + std::to_string(frame.cols) +
+                                  " with " + std::to_string(frame.raw.size()) + " values"));
+  }
+  for (float v : frame.raw) {
+    if (!std::isfinite(v)) {
+      return refuse("bad_tactile_value", Status::invalid("tactile: a value is not finite"));
+    }
+  }
+  if (!config_.tactile_layer_built) {
+    return refuse("tactile_layer_not_built",
+                  Status(StatusCode::kInternal, "tactile layer not built"));
+  }
+  return refuse("tactile_layer_not_built",
+                Status(StatusCode::kInternal, "tactile layer not built"));
+}
+
+Result<VoxelList> MapService::queryPoints(const std::vector<std::array<double, 3>>& points) const {
+  if (points.size() > config_.query_max_points) {
+    return refuse("request_too_large",
+                  Status::invalid("query_points: " + std::to_string(points.size()) +
+                                  " points, at most " + std::to_string(config_.query_max_points)));
+  }
+  return map_.read([&](const TraversabilityMap& m, uint64_t revision) -> Result<VoxelList> {
+    VoxelList out;
+    out.revision = revision;
+    out.voxels.reserve(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const auto& p = points[i];
+      const std::string what = "query_points: point " + std::to_string(i);
+      if (Status s = checkPoint(m, p[0], p[1], p[2], what.c_str()); !s.isOk()) return s;
+      out.voxels.push_back(m.query(p[0], p[1], p[2]));
+    }
+    return out;
+  });
+}
+
+Result<VoxelList> MapService::queryColumn(double x, double y) const {
+  return map_.read([&](const TraversabilityMap& m, uint64_t revision) -> Result<VoxelList> {
+    if (Status s = checkPoint(m, x, y, 0.0, "query_column"); !s.isOk()) return s;
+    return VoxelList{revision, m.column(x, y)};
+  });
+}
+
+Result<BoxPage> MapService::queryBox(const std::array<double, 3>& lo,
+                                     const std::array<double, 3>& hi, uint32_t offset,
+                                     uint32_t limit) const {
+  return map_.read([&](const TraversabilityMap& m, uint64_t revision) -> Result<BoxPage> {
+    if (Status s = checkPoint(m, lo[0], lo[1], lo[2], "query_box: lo"); !s.isOk()) return s;
+    if (Status s = checkPoint(m, hi[0], hi[1], hi[2], "query_box: hi"); !s.isOk()) return s;
+    for (int i = 0; i < 3; ++i) {
+      if (lo[i] > hi[i]) {
+        return refuse("bad_box",
+                      Status::invalid("query_box: lo[" + std::to_string(i) + "] = " + fmt(lo[i]) +
+                                      " is above hi[" + std::to_string(i) + "] = " + fmt(hi[i])));
+      }
+    }
+    const auto all = m.box(octomap::point3d(static_cast<float>(lo[0]), static_cast<float>(lo[1]),
+                                            static_cast<float>(lo[2])),
+                           octomap::point3d(static_cast<float>(hi[0]), static_cast<float>(hi[1]),
+                                            static_cast<float>(hi[2])));
+    BoxPage page;
+    page.revision = revision;
+    page.total = static_cast<uint32_t>(all.size());
+    const uint32_t n =
+        limit == 0 ? config_.box_page_limit : std::min(limit, config_.box_page_limit);
+    const uint32_t begin = std::min(offset, page.total);
+    const uint32_t end = static_cast<uint32_t>(std::min<uint64_t>(uint64_t{begin} + n, page.total));
+    page.voxels.assign(all.begin() + begin, all.begin() + end);
+    page.next_offset = end;
+    page.more = end < page.total;
+    return page;
+  });
+}
+
+Result<PathCost> MapService::pathCost(const std::vector<std::array<double, 3>>& polyline) const {
+  if (polyline.empty()) {
+    return refuse("bad_path", Status::invalid("path_cost: the polyline has no points"));
+  }
+  return map_.read([&](const TraversabilityMap& m, uint64_t revision) -> Result<PathCost> {
+    for (std::size_t i = 0; i < polyline.size(); ++i) {
+      const auto& p = polyline[i];
+      const std::string what = "path_cost: vertex " + std::to_string(i);
+      if (Status s = checkPoint(m, p[0], p[1], p[2], what.c_str()); !s.isOk()) return s;
+    }
+    const double res = m.resolution();
+    PathCost out;
+    out.revision = revision;
+    out.max_t = kNaN;
+    out.first_blocked = {kNaN, kNaN, kNaN};
+    double total = 0;
+    for (std::size_t i = 1; i < polyline.size(); ++i) {
+      const auto& a = polyline[i - 1];
+      const auto& b = polyline[i];
+      total += std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) +
+                         (b[2] - a[2]) * (b[2] - a[2]));
+    }
+    if (total / res > kMaxPathSamples) {
+      return refuse("bad_path",
+                    Status::invalid("path_cost: the polyline is " + fmt(total) +
+                                    " m long, too long to sample at " + fmt(res) + " m"));
+    }
+    out.length = total;
+    std::size_t touched = 0;
+    auto sample = [&](double x, double y, double z, double step) {
+      const VoxelAnswer v = m.query(x, y, z);
+      ++out.samples;
+      const bool known = v.found && v.state != TravState::kUnknown && std::isfinite(v.t);
+      if (known) out.max_t = std::isnan(out.max_t) ? v.t : std::max<double>(out.max_t, v.t);
+      // Unknown ground costs as much as an obstacle: a planner should not prefer it.
+      out.cost += (known ? v.t : 1.0) * step;
+      if (v.flags & kFlagTouched) ++touched;
+      if (v.state != TravState::kTraversable && !out.blocked) {
+        out.blocked = true;
+        out.first_blocked = {x, y, z};
+      }
+    };
+    const auto& p0 = polyline.front();
+    sample(p0[0], p0[1], p0[2], 0.0);
+    for (std::size_t i = 1; i < polyline.size(); ++i) {
+      const auto& a = polyline[i - 1];
+      const auto& b = polyline[i];
+      const double len = std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) +
+                                   (b[2] - a[2]) * (b[2] - a[2]));
+      const std::size_t n =
+          std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(len / res)));
+      for (std::size_t k = 1; k <= n; ++k) {
+        const double f = static_cast<double>(k) / static_cast<double>(n);
+        sample(a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]), a[2] + f * (b[2] - a[2]),
+               len / static_cast<double>(n));
+      }
+    }
+    out.touched_share = static_cast<double>(touched) / static_cast<double>(out.samples);
+    return out;
+  });
+}
+
+Result<GridAnswer> MapService::grid2d(double height,
+                                      const std::optional<std::array<double, 4>>& bounds) const {
+  if (!std::isfinite(height)) {
+    return refuse("bad_grid", Status::invalid("grid2d: height is not finite"));
+  }
+  return map_.read([&](const TraversabilityMap& m, uint64_t revision) -> Result<GridAnswer> {
+    GridAnswer out;
+    out.revision = revision;
+    const double res = m.resolution();
+    if (bounds) {
+      const auto& b = *bounds;
+      if (Status s = checkPoint(m, b[0], b[1], height, "grid2d: min corner"); !s.isOk()) return s;
+      if (Status s = checkPoint(m, b[2], b[3], height, "grid2d: max corner"); !s.isOk()) return s;
+      const double cells =
+          (std::abs(b[2] - b[0]) / res + 1.0) * (std::abs(b[3] - b[1]) / res + 1.0);
+      if (cells > static_cast<double>(config_.grid_max_cells)) {
+        return refuse("request_too_large",
+                      Status::invalid("grid2d: " + fmt(cells) + " cells, at most " +
+                                      std::to_string(config_.grid_max_cells)));
+      }
+      out.grid = m.project(height, b[0], b[1], b[2], b[3]);
+    } else {
+      out.grid = m.project(height);
+    }
+    return out;
+  });
+}
+
+Result<std::string> MapService::save(const std::string& path) const {
+  const std::string target = path.empty() ? config_.save_to : path;
+  if (target.empty()) {
+    return refuse("bad_path",
+                  Status::invalid("save: no path given and the server has no --save-to file"));
+  }
+  Status s = map_.read([&](const TraversabilityMap& m, uint64_t) { return m.save(target); });
+  if (!s.isOk()) return refuse("save_failed", s);
+  return target;
+}
+
+Result<MapChange> MapService::load(const std::string& path) {
+  if (path.empty()) return refuse("bad_path", Status::invalid("load: no path given"));
+  auto first = TraversabilityMap::load(path, params_);
+  if (!first) return refuse("bad_map_file", first.status());
+  auto second = copyMap(*first.value(), params_);
+  if (!second) return refuse("bad_map_file", second.status());
+  return applyChange(
+      [&](std::unique_ptr<TraversabilityMap>& map, bool is_first) {
+        map = is_first ? std::move(first.value()) : std::move(second.value());
+        return Status::ok();
+      },
+      true);
+}
+
+Result<MapChange> MapService::clear() {
+  return applyChange(
+      [](std::unique_ptr<TraversabilityMap>& map, bool) {
+        map->clear();
+        return Status::ok();
+      },
+      true);
+}
+
+ServiceStats MapService::stats() const {
+  ServiceStats s = map_.read([](const TraversabilityMap& m, uint64_t revision) {
+    ServiceStats out;
+    out.revision = revision;
+    out.resolution = m.resolution();
+    out.counts = m.counts();
+    return out;
+  });
+  s.scans = counters_.count(InputCounters::kScan);
+  s.poses = counters_.count(InputCounters::kPose);
+  s.flipper_states = counters_.count(InputCounters::kFlippers);
+  s.tactile_frames = counters_.count(InputCounters::kTactile);
+  s.scan_rate_hz = counters_.rateHz(InputCounters::kScan);
+  s.pose_rate_hz = counters_.rateHz(InputCounters::kPose);
+  s.flipper_rate_hz = counters_.rateHz(InputCounters::kFlippers);
+  s.tactile_rate_hz = counters_.rateHz(InputCounters::kTactile);
+  s.refused = counters_.refusedByReason();
+  s.last_error = counters_.lastError();
+  return s;
+}
+
+}  // namespace octotrav::server

@@ -1,0 +1,29 @@
+#pragma once
+
+#include <cstdint>
+#include <sstream>
+#include <string>
+
+namespace octotrav::server {
+
+/// Settings of the MapService; the command line fills them.
+struct MapServiceConfig {
+  std::string save_to;                       ///< default file of save requests and autosave
+  uint32_t box_page_limit = 100000;          ///< voxels in one query_box page at most
+  uint64_t grid_max_cells = 16u << 20;       ///< larger grid2d requests are refused
+  uint32_t query_max_points = 1000000;       ///< larger query_points requests are refused
+  double stamp_backwards_tolerance_s = 1.0;  ///< inputs older than the last by more: refused
+  double quaternion_tolerance = 1e-3;        ///< | |q| - 1 | above it: refused
+  bool tactile_layer_built = false;          ///< set by the build when the tactile layer exists
+
+  std::string print() const {
+    std::ostringstream s;
+    s << "save_to: " << save_to << "\nbox_page_limit: " << box_page_limit
+      << "\ngrid_max_cells: " << grid_max_cells << "\nquery_max_points: " << query_max_points
+      << "\nstamp_backwards_tolerance_s: " << stamp_backwards_tolerance_s
+      << "\nquaternion_tolerance: " << quaternion_tolerance << "\n";
+    return s.str();
+  }
+};
+
+}  // namespace octotrav::server
