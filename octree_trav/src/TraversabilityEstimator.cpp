@@ -54,69 +54,84 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
   const double r_foot2 = radius_vox_ * radius_vox_ + 1e-9;
   const int n_sat = std::max(1, p_.saturation_points);
 
-  // One pass over everything the estimate may read. Neighbours come in canonical index order.
+  // Gathers, within support radius r: the surface voxels of the neighbourhood (in canonical
+  // index order), which of the 8 sectors around the voxel hold any observation in the
+  // footprint's height range (ground, or an obstacle that blocks it: a drop leaves its sectors
+  // empty), and whether an obstacle stands inside the footprint between step and clearance.
   thread_local std::vector<Neighbour> nbrs;
-  nbrs.clear();
   std::array<bool, 8> covered{};
   bool blocked = false;
-  index.forEachInDisc(v.kx, v.ky, rmax_vox_, static_cast<int>(v.kz) - band_k_,
-                      static_cast<int>(v.kz) + up_k_, [&](const IndexedVoxel& u) {
-                        const double dxv = static_cast<double>(u.kx) - v.kx;
-                        const double dyv = static_cast<double>(u.ky) - v.ky;
-                        const double d2v = dxv * dxv + dyv * dyv;
-                        const double dz = static_cast<double>(u.z) - zs;
-                        if (d2v > 0.0 && dz >= -band && dz <= clearance) {
-                          // Anything observed in the footprint's height range covers its sector:
-                          // ground, or an obstacle that blocks it. A drop leaves its sectors empty.
-                          double a = std::atan2(dyv, dxv);
-                          if (a < 0) a += 2 * kPi;
-                          covered[std::min(7, static_cast<int>(a / (kPi / 4)))] = true;
-                        }
-                        if (d2v <= r_foot2 && dz > h_crit && dz <= clearance) blocked = true;
-                        if (u.surface() && std::abs(dz) <= band) {
-                          const int n_eff =
-                              (u.flags & kFlagFilled) ? n_sat : std::min<int>(u.n, n_sat);
-                          if (n_eff <= 0) return;
-                          Neighbour nb;
-                          nb.dx = static_cast<float>(dxv * res_);
-                          nb.dy = static_cast<float>(dyv * res_);
-                          nb.dz = static_cast<float>(dz);
-                          nb.d = static_cast<float>(std::sqrt(d2v) * res_);
-                          nb.w_count = static_cast<float>(n_eff) / static_cast<float>(n_sat);
-                          nbrs.push_back(nb);
-                        }
-                      });
-  e.blocked = blocked;
-  e.missing_sectors = 8 - static_cast<int>(std::count(covered.begin(), covered.end(), true));
+  auto gather = [&](double r_m) {
+    nbrs.clear();
+    covered.fill(false);
+    blocked = false;
+    const double r_vox = r_m / res_;
+    index.forEachInDisc(v.kx, v.ky, r_vox, static_cast<int>(v.kz) - band_k_,
+                        static_cast<int>(v.kz) + up_k_, [&](const IndexedVoxel& u) {
+                          const double dxv = static_cast<double>(u.kx) - v.kx;
+                          const double dyv = static_cast<double>(u.ky) - v.ky;
+                          const double d2v = dxv * dxv + dyv * dyv;
+                          const double dz = static_cast<double>(u.z) - zs;
+                          if (d2v > 0.0 && dz >= -band && dz <= clearance) {
+                            double a = std::atan2(dyv, dxv);
+                            if (a < 0) a += 2 * kPi;
+                            covered[std::min(7, static_cast<int>(a / (kPi / 4)))] = true;
+                          }
+                          if (d2v <= r_foot2 && dz > h_crit && dz <= clearance) blocked = true;
+                          if (u.surface() && std::abs(dz) <= band) {
+                            const int n_eff =
+                                (u.flags & kFlagFilled) ? n_sat : std::min<int>(u.n, n_sat);
+                            if (n_eff <= 0) return;
+                            Neighbour nb;
+                            nb.dx = static_cast<float>(dxv * res_);
+                            nb.dy = static_cast<float>(dyv * res_);
+                            nb.dz = static_cast<float>(dz);
+                            nb.d = static_cast<float>(std::sqrt(d2v) * res_);
+                            nb.w_count = static_cast<float>(n_eff) / static_cast<float>(n_sat);
+                            nbrs.push_back(nb);
+                          }
+                        });
+  };
 
-  // Support: the footprint first, grown (x2) up to the largest radius while it cannot fit a
-  // plane (a LiDAR ring is a line) or leaves sectors unobserved.
+  // Support: the footprint first, grown (x2) up to the largest radius only while it cannot fit
+  // a plane (too few voxels, or all on a line: one LiDAR ring). A dense but one-sided footprint
+  // (the edge of a drop) is not grown, so its empty sectors keep it unknown.
   const double r_max = rmax_vox_ * res_;
   double r = std::min(p_.footprint_radius_m, r_max);
   PlaneFit fit;
   bool ok = false;
   int support = 0;
-  for (;;) {
+  bool blocked_foot = false;
+  double W = 0.0;
+  for (bool first = true;; first = false) {
+    gather(r);
+    if (first) blocked_foot = blocked;
     PlaneFitAccumulator acc;
+    W = 0.0;
     for (const Neighbour& nb : nbrs) {
-      if (nb.d > r + 1e-6) continue;
+      // Bayesian generalized kernel inference: each supporting voxel is a pseudo-observation
+      // of weight k(d) * min(n, n_sat) / n_sat; the same weights fit the plane.
       const double w = sparseKernel(nb.d, r + 0.5 * res_) * nb.w_count;
       acc.add(Eigen::Vector3d(nb.dx, nb.dy, nb.dz), w);
+      W += w;
     }
     support = acc.count();
     ok =
         support >= p_.min_support_voxels && acc.solve(fit) && fit.wellConditioned(kWellConditioned);
-    if (ok || r >= r_max - 1e-9) break;
+    // A sparse support (fewer voxels than a quarter of the disc's columns: rings, not a
+    // surface) with unobserved sectors also grows; a dense one-sided support does not.
+    const int missing = 8 - static_cast<int>(std::count(covered.begin(), covered.end(), true));
+    const double disc_columns = kPi * (r / res_) * (r / res_);
+    const bool sparse = support < 0.25 * disc_columns;
+    if ((ok && !(sparse && missing > 1)) || r >= r_max - 1e-9) break;
     r = std::min(2.0 * r, r_max);
   }
+  blocked = blocked_foot;
+  e.blocked = blocked;
+  e.missing_sectors = 8 - static_cast<int>(std::count(covered.begin(), covered.end(), true));
   e.support_radius_m = static_cast<float>(r);
   e.support_voxels = support;
   e.degenerate = !ok;
-
-  // Bayesian generalized kernel inference: every supporting voxel within the largest radius is
-  // a pseudo-observation of weight k(d) * min(n, n_sat) / n_sat; precisions add.
-  double W = 0.0;
-  for (const Neighbour& nb : nbrs) W += sparseKernel(nb.d, r_max + 0.5 * res_) * nb.w_count;
   e.support_weight = static_cast<float>(W);
 
   double t_lidar = std::numeric_limits<double>::quiet_NaN();

@@ -52,7 +52,7 @@ struct RobotParams {
 
   // --- estimator (see docs/traversability.md) ---------------------------------------------
   double neighbour_band_m = 0.35;     ///< |dz| of a neighbour surface voxel to count
-  double support_radius_max_m = 1.2;  ///< the support may grow to this to span LiDAR rings
+  double support_radius_max_m = 3.2;  ///< the support may grow to this to span LiDAR rings
   int min_support_voxels = 6;         ///< fewer voxels than this cannot fit a plane
   double prior_variance = 0.1;        ///< sigma2 with no support
   double measurement_variance = 0.1;  ///< variance of one fully weighted supporting voxel
