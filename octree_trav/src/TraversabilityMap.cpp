@@ -330,8 +330,8 @@ Result<ScanInsertStats> TraversabilityMap::insertScanWorld(const octomap::Pointc
 
   std::vector<octomap::OcTreeKey> changed;
   for (const auto& key : free_cells) {
-    const TravOcTreeNode* before = tree_->search(key);
-    const bool was_occ = before && tree_->isNodeOccupied(before);
+    // The index holds exactly the occupied leaves: cheaper than a second tree descent.
+    const bool was_occ = index_.contains(key);
     const TravOcTreeNode* after = tree_->updateNode(key, false);
     if (was_occ && !(after && tree_->isNodeOccupied(after))) changed.push_back(key);
   }
