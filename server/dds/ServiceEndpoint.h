@@ -84,9 +84,14 @@ class ServiceEndpoint {
     if (requester == nullptr) return;  // the client is already gone: nobody to wait for
     const dds_guid_t participant = requester->participant_key;
     dds_builtintopic_free_endpoint(requester);
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(3);
+    // Bounded: a client that vanished mid-request costs at most the deadline, and less when
+    // its request writer is seen to go.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
     while (!hasReaderOf(participant) && std::chrono::steady_clock::now() < deadline) {
-      // Bounded: a client that vanished mid-request costs at most the deadline.
+      dds_builtintopic_endpoint_t* still =
+          dds_get_matched_publication_data(reader_.get(), info.publication_handle);
+      if (still == nullptr) return;
+      dds_builtintopic_free_endpoint(still);
       dds_sleepfor(DDS_MSECS(2));
     }
   }

@@ -159,6 +159,11 @@ struct OutputReader {
     waitset = DdsEntity(ddsCheck(dds_create_waitset(participant), "dds_create_waitset"));
     ddsCheck(dds_waitset_attach(waitset.get(), ready.get(), 0), "dds_waitset_attach");
   }
+  bool matched() const {
+    dds_subscription_matched_status_t sm;
+    if (dds_get_subscription_matched_status(reader.get(), &sm) < 0) return false;
+    return sm.current_count > 0;
+  }
   /// Takes (or, for the latest status, reads) one sample and calls f on it; false on timeout.
   template <typename T, typename F>
   bool next(double timeout_s, bool take, F&& f) {
@@ -270,7 +275,7 @@ struct Client::Impl {
   bool allMatched() const {
     return query_points->matched() && query_box->matched() && query_column->matched() &&
            path_cost->matched() && grid2d->matched() && save->matched() && load->matched() &&
-           stats->matched() && clear->matched();
+           stats->matched() && clear->matched() && updates.matched() && status.matched();
   }
 };
 

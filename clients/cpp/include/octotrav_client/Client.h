@@ -30,7 +30,8 @@ class Client {
   Client(const Client&) = delete;
   Client& operator=(const Client&) = delete;
 
-  /// Waits until every service endpoint has matched the server's. @return false on timeout
+  /// Waits until every service endpoint and the update and status readers have matched the
+  /// server's. @return false on timeout
   bool waitForServer(double timeout_s);
 
   // --- services ------------------------------------------------------------------------------

@@ -1,0 +1,22 @@
+# dds. tests: the real octotrav-server process and clients over config/cyclonedds-loopback.xml,
+# one DDS domain per test (support/TestDomains.h).
+if(NOT OCTOTRAV_BUILD_DDS OR NOT TARGET octotrav-server OR NOT TARGET octotrav_client)
+  return()
+endif()
+
+add_executable(octotrav_dds_vanishing_client VanishingClient.cpp)
+octotrav_set_warnings(octotrav_dds_vanishing_client)
+target_link_libraries(octotrav_dds_vanishing_client PRIVATE octotrav::octotrav_client)
+
+set(_dds_env "CYCLONEDDS_URI=file://${PROJECT_SOURCE_DIR}/config/cyclonedds-loopback.xml")
+octotrav_add_test(dds_server_test PREFIX dds
+  SOURCES DdsServerTest.cpp support/ServerProcess.cpp
+  LIBS octotrav::octotrav_client octotrav::octotrav_core
+  ENV ${_dds_env}
+  TIMEOUT 120)
+target_include_directories(dds_server_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(dds_server_test PRIVATE
+  OCTOTRAV_SERVER_PATH="$<TARGET_FILE:octotrav-server>"
+  OCTOTRAV_VANISHING_CLIENT_PATH="$<TARGET_FILE:octotrav_dds_vanishing_client>"
+  OCTOTRAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(dds_server_test octotrav-server octotrav_dds_vanishing_client)

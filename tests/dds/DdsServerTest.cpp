@@ -1,0 +1,433 @@
+// Integration tests: the real octotrav-server process and clients over Cyclone DDS on the
+// loopback configuration, each test in its own domain (support/TestDomains.h).
+#include <gtest/gtest.h>
+#include <octomap/AbstractOcTree.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <set>
+#include <thread>
+
+#include "DdsTestSupport.h"
+#include "octree_trav/TravOcTree.h"
+
+namespace octotrav::test {
+namespace {
+
+using client::Point;
+using client::ServiceError;
+using client::State;
+using client::Voxel;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+using KeyTuple = std::tuple<uint16_t, uint16_t, uint16_t>;
+KeyTuple keyOf(const Voxel& v) { return {v.key[0], v.key[1], v.key[2]}; }
+
+bool sameVoxel(const Voxel& a, const Voxel& b) {
+  auto eqf = [](float x, float y) { return (std::isnan(x) && std::isnan(y)) || x == y; };
+  return a.found == b.found && a.state == b.state && eqf(a.t, b.t) && eqf(a.sigma2, b.sigma2) &&
+         a.flags == b.flags;
+}
+
+/// Every surface voxel of the area of the test scenes, keyed by OctoMap key (all pages).
+std::map<KeyTuple, Voxel> surfaceSnapshot(client::Client& c) {
+  std::map<KeyTuple, Voxel> out;
+  uint32_t offset = 0;
+  for (;;) {
+    auto page = c.queryBox({-3, -3, -1}, {3, 3, 1.5}, offset, 0);
+    for (const auto& v : page.voxels) out[keyOf(v)] = v;
+    if (!page.more) break;
+    offset = page.next_offset;
+  }
+  return out;
+}
+
+TEST(DdsServer, ScanPublishedThenItsVoxelsQueried) {
+  Session s(kDomainScanQuery);
+  s.insertFloor();
+  auto answers = s.client->queryPoints({{0.0, 0.0, 0.0}, {0.5, -0.5, 0.1}, {50.0, 50.0, 0.0}});
+  ASSERT_EQ(answers.size(), 3u);
+  EXPECT_TRUE(answers[0].found);
+  EXPECT_NEAR(answers[0].z, 0.0, 0.05);
+  EXPECT_EQ(answers[0].state, State::kTraversable);
+  EXPECT_LT(answers[0].t, 0.5f);
+  EXPECT_TRUE(answers[1].found);
+  EXPECT_NEAR(answers[1].x, 0.5, 0.05);
+  // Outside the mapped area: unknown, the query point echoed.
+  EXPECT_FALSE(answers[2].found);
+  EXPECT_EQ(answers[2].state, State::kUnknown);
+  EXPECT_DOUBLE_EQ(answers[2].x, 50.0);
+  EXPECT_TRUE(std::isnan(answers[2].t));
+}
+
+TEST(DdsServer, UpdatesCarryExactlyTheChangedVoxels) {
+  Session s(kDomainUpdates);
+  s.client->publishScan(flatFloorScan(), sensorAboveOrigin(), 1.0);
+  auto first = s.client->nextUpdate(kCallTimeoutS);
+  ASSERT_TRUE(first.has_value());
+  EXPECT_EQ(first->revision, 1u);
+  // The first scan changes every surface voxel there is.
+  auto before = surfaceSnapshot(*s.client);
+  ASSERT_FALSE(before.empty());
+  std::set<KeyTuple> first_keys;
+  for (const auto& v : first->voxels) {
+    if (v.found) first_keys.insert(keyOf(v));
+  }
+  for (const auto& [k, v] : before) EXPECT_TRUE(first_keys.count(k)) << "missing from update";
+
+  // A box on the floor changes the voxels around it, not the far floor.
+  s.client->publishScan(boxTopScan(1.0, 1.4, 1.0, 1.4, 0.3), sensorAboveOrigin(), 2.0);
+  auto second = s.client->nextUpdate(kCallTimeoutS);
+  ASSERT_TRUE(second.has_value());
+  EXPECT_EQ(second->revision, 2u);
+  auto after = surfaceSnapshot(*s.client);
+  std::set<KeyTuple> changed;
+  for (const auto& [k, v] : after) {
+    auto it = before.find(k);
+    if (it == before.end() || !sameVoxel(it->second, v)) changed.insert(k);
+  }
+  for (const auto& [k, v] : before) {
+    if (!after.count(k)) changed.insert(k);
+  }
+  std::set<KeyTuple> reported;
+  for (const auto& v : second->voxels) reported.insert(keyOf(v));
+  EXPECT_FALSE(changed.empty());
+  EXPECT_LT(changed.size(), before.size() / 2) << "a local change must stay local";
+  EXPECT_EQ(reported, changed);
+  // Every reported voxel carries its new state.
+  for (const auto& v : second->voxels) {
+    auto it = after.find(keyOf(v));
+    if (it != after.end()) {
+      EXPECT_TRUE(sameVoxel(it->second, v));
+    }
+  }
+}
+
+TEST(DdsServer, SaveLoadAndTheFileReadBackByOctomap) {
+  Session s(kDomainSaveLoad);
+  s.insertFloor();
+  const std::string path = s.dir.file("saved.ot");
+  EXPECT_EQ(s.client->save(path), path);
+  {
+    std::unique_ptr<octomap::AbstractOcTree> tree(octomap::AbstractOcTree::read(path));
+    ASSERT_NE(tree, nullptr);
+    auto* trav = dynamic_cast<TravOcTree*>(tree.get());
+    ASSERT_NE(trav, nullptr) << "tree type " << tree->getTreeType();
+    EXPECT_GT(trav->getNumLeafNodes(), 100u);
+  }
+  const auto full = s.client->queryPoints({{0, 0, 0}}).front();
+  s.client->clear();
+  EXPECT_FALSE(s.client->queryPoints({{0, 0, 0}}).front().found);
+  const uint64_t surface = s.client->load(path);
+  EXPECT_GT(surface, 100u);
+  const auto again = s.client->queryPoints({{0, 0, 0}}).front();
+  EXPECT_TRUE(again.found);
+  EXPECT_EQ(again.key, full.key);
+  EXPECT_FLOAT_EQ(again.t, full.t);
+  EXPECT_EQ(s.client->stats().surface_voxels, surface);
+}
+
+TEST(DdsServer, EveryRequestKindIsAnswered) {
+  Session s(kDomainEveryRequest, {});
+  s.insertFloor();
+  EXPECT_EQ(s.client->queryPoints({{0, 0, 0}}).size(), 1u);
+  const auto column = s.client->queryColumn(0.3, 0.3);
+  ASSERT_EQ(column.size(), 1u);
+  EXPECT_NEAR(column[0].z, 0.0, 0.05);
+  const auto page = s.client->queryBox({-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5});
+  EXPECT_GT(page.total, 300u);
+  EXPECT_EQ(page.voxels.size(), page.total);
+  EXPECT_FALSE(page.more);
+  const auto cost = s.client->pathCost({{-1, 0, 0}, {1, 0, 0}});
+  EXPECT_NEAR(cost.length, 2.0, 1e-9);
+  EXPECT_GE(cost.samples, 40u);
+  EXPECT_FALSE(cost.blocked);
+  EXPECT_LT(cost.max_t, 0.5);
+  EXPECT_GE(cost.cost, 0.0);
+  EXPECT_LT(cost.cost, 1.0);
+  const auto grid = s.client->grid2d(0.0);
+  EXPECT_GT(grid.width, 70u);
+  EXPECT_EQ(grid.data.size(), std::size_t{grid.width} * grid.rows);
+  EXPECT_NEAR(grid.resolution, 0.05, 1e-9);
+  const std::string path = s.dir.file("every.ot");
+  EXPECT_EQ(s.client->save(path), path);
+  EXPECT_GT(s.client->load(path), 0u);
+  const auto stats = s.client->stats();
+  EXPECT_EQ(stats.scans, 1u);
+  EXPECT_GT(stats.traversable, 0u);
+  s.client->clear();
+  EXPECT_EQ(s.client->stats().surface_voxels, 0u);
+}
+
+TEST(DdsServer, BadArgumentsAreAnsweredWithTheirError) {
+  Session s(kDomainBadArguments);
+  s.insertFloor();
+  const uint64_t rev = s.client->stats().revision;
+  auto expectError = [](auto&& call, const std::string& needle) {
+    try {
+      call();
+      ADD_FAILURE() << "no error for " << needle;
+    } catch (const ServiceError& e) {
+      EXPECT_NE(e.status(), 0);
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  auto& c = *s.client;
+  expectError([&] { c.queryPoints({{0, 0, 0}, {kNaN, 0, 0}}); }, "not finite");
+  expectError([&] { c.queryPoints({{1e7, 0, 0}}); }, "outside the octree's range");
+  expectError([&] { c.queryBox({1, 1, 1}, {0, 0, 0}); }, "is above");
+  expectError([&] { c.queryColumn(kNaN, 0); }, "not finite");
+  expectError([&] { c.pathCost({}); }, "no points");
+  expectError([&] { c.grid2d(kNaN); }, "height is not finite");
+  expectError([&] { c.grid2d(0.0, std::array<double, 4>{-500, -500, 500, 500}); }, "cells");
+  expectError([&] { c.save(""); }, "no path given");
+  expectError([&] { c.load(s.dir.file("missing.ot")); }, "missing.ot");
+  const std::string text = s.dir.file("not_a_map.ot");
+  std::ofstream(text) << "this is not an octree\n";
+  expectError([&] { c.load(text); }, "not_a_map.ot");
+  // Nothing of it changed the map, and the server is still there.
+  const auto stats = c.stats();
+  EXPECT_EQ(stats.revision, rev);
+  EXPECT_GT(stats.surface_voxels, 0u);
+  EXPECT_GE(stats.refused.at("nonfinite_point"), 2u);
+  EXPECT_GE(stats.refused.at("bad_map_file"), 2u);
+  EXPECT_FALSE(stats.last_error.empty());
+  EXPECT_TRUE(s.server->running());
+}
+
+TEST(DdsServer, BadInputsAreRefusedCountedAndLeaveTheMapAlone) {
+  Session s(kDomainBadInputs);
+  s.insertFloor(10.0);
+  auto& c = *s.client;
+  const auto before = c.stats();
+  client::Pose tilted = sensorAboveOrigin();
+  tilted.qw = 0.5;  // not unit length
+  c.publishScan(boxTopScan(0, 0.5, 0, 0.5, 0.3), tilted, 11.0);
+  c.publishScan(boxTopScan(0, 0.5, 0, 0.5, 0.3), sensorAboveOrigin(), 2.0);  // far too old
+  client::Pose bad_pose;
+  bad_pose.qx = 1.0;
+  bad_pose.qw = 1.0;
+  c.publishPose(bad_pose, 11.0);
+  c.publishTactile("00:00:00:00:00:00", 15, 15, std::vector<float>(225, 1.0f), 11.0);
+  c.publishFlippers({0.1, kNaN, 0.0, 0.0}, 11.0);
+  // A good pose after them: once it is counted, every sample before it has been handled.
+  c.publishPose(sensorAboveOrigin(), 12.0);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  auto stats = c.stats();
+  while (stats.poses < 1 && std::chrono::steady_clock::now() < deadline) stats = c.stats();
+  EXPECT_EQ(stats.poses, 1u);
+  EXPECT_EQ(stats.revision, before.revision);
+  EXPECT_EQ(stats.surface_voxels, before.surface_voxels);
+  EXPECT_EQ(stats.refused["bad_quaternion"], 2u);
+  EXPECT_EQ(stats.refused["stamp_out_of_order"], 1u);
+  EXPECT_EQ(stats.refused["unknown_module"], 1u);
+  EXPECT_EQ(stats.refused["bad_flipper_angle"], 1u);
+  EXPECT_TRUE(s.server->running());
+}
+
+TEST(DdsServer, ReplyOverOneMebibyte) {
+  Session s(kDomainLargeReply);
+  s.insertFloor();
+  // 60 m x 60 m at 5 cm: 1201 x 1201 cells, 1.4 MB of grid.
+  const auto grid = s.client->grid2d(0.0, std::array<double, 4>{-30, -30, 30, 30});
+  EXPECT_GT(grid.data.size(), std::size_t{1} << 20);
+  EXPECT_EQ(grid.data.size(), std::size_t{grid.width} * grid.rows);
+  // The floor is in it, known space around it is not.
+  const auto cell = [&](double x, double y) {
+    const auto i = static_cast<std::size_t>((x - grid.origin_x) / grid.resolution);
+    const auto j = static_cast<std::size_t>((y - grid.origin_y) / grid.resolution);
+    return grid.data[j * grid.width + i];
+  };
+  EXPECT_GE(cell(0.01, 0.01), 0);
+  EXPECT_LT(cell(0.01, 0.01), 50);
+  EXPECT_EQ(cell(20.0, 20.0), -1);
+}
+
+TEST(DdsServer, BoxQueriesArePagedNeverTruncated) {
+  Session s(kDomainBoxPaging);
+  s.insertFloor();
+  const auto all = s.client->queryBox({-3, -3, -1}, {3, 3, 1});
+  ASSERT_GT(all.total, 1000u);
+  std::vector<Voxel> paged;
+  uint32_t offset = 0;
+  int pages = 0;
+  for (;;) {
+    auto page = s.client->queryBox({-3, -3, -1}, {3, 3, 1}, offset, 500);
+    EXPECT_LE(page.voxels.size(), 500u);
+    EXPECT_EQ(page.total, all.total);
+    paged.insert(paged.end(), page.voxels.begin(), page.voxels.end());
+    ++pages;
+    if (!page.more) break;
+    offset = page.next_offset;
+  }
+  EXPECT_EQ(pages, static_cast<int>((all.total + 499) / 500));
+  ASSERT_EQ(paged.size(), all.voxels.size());
+  for (std::size_t i = 0; i < paged.size(); ++i) EXPECT_EQ(paged[i].key, all.voxels[i].key);
+}
+
+TEST(DdsServer, TwoClientsAtOnceGetOnlyTheirOwnReplies) {
+  Session s(kDomainTwoClients);
+  auto other = s.newClient();
+  // Both start at sequence number 1: only the guid tells their replies apart.
+  auto ask = [](client::Client& c, double x0, std::vector<std::vector<Voxel>>& out) {
+    for (int i = 0; i < 40; ++i) {
+      const double x = x0 + i;  // far from any voxel: the answer echoes the query point
+      out.push_back(c.queryPoints({{x, 7.0, 0.0}, {x, 8.0, 0.0}}));
+    }
+  };
+  std::vector<std::vector<Voxel>> a, b;
+  std::thread ta([&] { ask(*s.client, 100.0, a); });
+  std::thread tb([&] { ask(*other, 500.0, b); });
+  ta.join();
+  tb.join();
+  ASSERT_EQ(a.size(), 40u);
+  ASSERT_EQ(b.size(), 40u);
+  for (int i = 0; i < 40; ++i) {
+    ASSERT_EQ(a[i].size(), 2u);
+    ASSERT_EQ(b[i].size(), 2u);
+    EXPECT_DOUBLE_EQ(a[i][0].x, 100.0 + i);
+    EXPECT_DOUBLE_EQ(b[i][0].x, 500.0 + i);
+  }
+  EXPECT_NE(s.client->guid(), other->guid());
+}
+
+TEST(DdsServer, KilledDuringAutosaveTheRestartedServerLoadsThePreviousMap) {
+  TempDir dir;
+  const std::string map = dir.file("auto.ot");
+  uint64_t surface_saved = 0;
+  {
+    Session s(kDomainKillDuringAutosave, {"--save-to", map, "--autosave", "0.05"});
+    s.insertFloor();
+    surface_saved = s.client->stats().surface_voxels;
+    ASSERT_GT(surface_saved, 0u);
+    // Wait until an autosave holds the floor, then keep the server saving and kill it.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    bool saved = false;
+    while (!saved && std::chrono::steady_clock::now() < deadline) {
+      auto tree = TravOcTree::readFile(map);
+      saved = tree && tree.value()->getNumLeafNodes() > 100;
+    }
+    ASSERT_TRUE(saved);
+    // Saves run every 50 ms; a few more round trips put the kill at an arbitrary point.
+    for (int i = 0; i < 5; ++i) s.client->stats();
+    EXPECT_EQ(s.server->stop(SIGKILL), -SIGKILL);
+  }
+  auto tree = TravOcTree::readFile(map);
+  ASSERT_TRUE(tree) << tree.status().message();
+  // No temporary file is left looking like a map under the map's name.
+  Session again(kDomainKillDuringAutosave, {"--map", map});
+  EXPECT_EQ(again.client->stats().surface_voxels, surface_saved);
+  EXPECT_TRUE(again.client->queryPoints({{0, 0, 0}}).front().found);
+}
+
+TEST(DdsServer, SigtermSavesAtomicallyAndExitsZero) {
+  TempDir dir;
+  const std::string map = dir.file("on_exit.ot");
+  Session s(kDomainSignalSave, {"--save-to", map});
+  s.insertFloor();
+  const uint64_t surface = s.client->stats().surface_voxels;
+  EXPECT_EQ(s.server->stop(SIGTERM), 0);
+  auto tree = TravOcTree::readFile(map);
+  ASSERT_TRUE(tree) << tree.status().message();
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path())) {
+    EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos)
+        << "left behind: " << entry.path();
+  }
+  Session again(kDomainSignalSave, {"--map", map});
+  EXPECT_EQ(again.client->stats().surface_voxels, surface);
+  EXPECT_EQ(again.server->stop(SIGINT), 0);
+}
+
+TEST(DdsServer, AFileThatIsNotAMapIsRefusedAtStart) {
+  TempDir dir;
+  const std::string text = dir.file("text.ot");
+  std::ofstream(text) << "# Octomap OcTree binary file\nid OcTree\nsize 3\nres nan\ndata\n";
+  ServerProcess server(kDomainBadMapAtStart, {"--map", text}, dir.file("server.log"));
+  EXPECT_EQ(server.wait(20.0), 2);
+  std::ifstream log(dir.file("server.log"));
+  const std::string message((std::istreambuf_iterator<char>(log)),
+                            std::istreambuf_iterator<char>());
+  EXPECT_NE(message.find("text.ot"), std::string::npos) << message;
+}
+
+TEST(DdsServer, AClientThatVanishesMidRequestDoesNotDisturbTheServer) {
+  Session s(kDomainVanishingClient);
+  s.insertFloor();
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    execl(OCTOTRAV_VANISHING_CLIENT_PATH, OCTOTRAV_VANISHING_CLIENT_PATH,
+          std::to_string(kDomainVanishingClient).c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "the vanishing client could not send its requests";
+  // The server goes on answering, with the map intact.
+  for (int i = 0; i < 3; ++i) EXPECT_TRUE(s.client->queryPoints({{0, 0, 0}}).front().found);
+  EXPECT_TRUE(s.server->running());
+  EXPECT_EQ(s.server->stop(SIGTERM), 0);
+}
+
+TEST(DdsServer, TheFirstRequestOfAFreshClientIsAnsweredWithoutRetry) {
+  TempDir dir;
+  ServerProcess server(kDomainFirstRequest, {}, dir.file("server.log"));
+  for (int i = 0; i < 5; ++i) {
+    client::ClientOptions o;
+    o.domain = kDomainFirstRequest;
+    o.timeout_s = kCallTimeoutS;
+    client::Client fresh(o);
+    // No waitForServer and no retry: the call itself waits for its endpoints to match.
+    EXPECT_EQ(fresh.nextSequenceNumber(), 1);
+    EXPECT_NO_THROW(fresh.stats());
+    EXPECT_EQ(fresh.nextSequenceNumber(), 2);
+  }
+}
+
+TEST(DdsServer, ARetriedMutationIsNotAppliedTwice) {
+  Session s(kDomainRetriedMutation);
+  s.insertFloor();
+  auto& c = *s.client;
+  const int64_t seq = c.nextSequenceNumber();
+  c.clear();
+  const uint64_t rev = c.lastRevision();
+  s.insertFloor(2.0);
+  // The same clear again under its old number: answered from the first time, not applied.
+  c.setNextSequenceNumber(seq);
+  c.clear();
+  EXPECT_EQ(c.lastRevision(), rev);
+  c.setNextSequenceNumber(seq + 100);
+  EXPECT_GT(c.stats().surface_voxels, 0u);
+  c.clear();
+  EXPECT_GT(c.lastRevision(), rev);
+  EXPECT_EQ(c.stats().surface_voxels, 0u);
+}
+
+TEST(DdsServer, StatusTopicIsTransientLocal) {
+  Session s(kDomainStatusTopic);
+  s.insertFloor();
+  // A client that joins after the scan still gets the last status.
+  auto late = s.newClient();
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  std::optional<client::Stats> st = late->latestStatus(kCallTimeoutS);
+  while (st && st->revision < 1 && std::chrono::steady_clock::now() < deadline) {
+    st = late->latestStatus(1.0);
+  }
+  ASSERT_TRUE(st.has_value());
+  EXPECT_GE(st->revision, 1u);
+  EXPECT_EQ(st->scans, 1u);
+  EXPECT_NEAR(st->resolution, 0.05, 1e-9);
+  EXPECT_GT(st->surface_voxels, 0u);
+  EXPECT_LT(st->bounds_min.x, -1.5);
+}
+
+}  // namespace
+}  // namespace octotrav::test
