@@ -20,6 +20,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kWeightSumTolerance = 1e-6;
+constexpr int kMaxContactsPerSide = 1024;
 
 std::string fmt(double v) {
   std::ostringstream o;
@@ -143,6 +144,16 @@ void readEstimator(YamlSection est, RobotParams& p) {
   est.finish();
 }
 
+/// Contact points along one side of a pad: bounded so that rows x cols stays a sane frame size.
+int readContactCount(YamlSection& m, const std::string& key) {
+  const int n = m.requiredInt(key);
+  if (n <= 0 || n > kMaxContactsPerSide) {
+    m.fail(key, "is " + std::to_string(n) + ": must be in [1, " +
+                    std::to_string(kMaxContactsPerSide) + "]");
+  }
+  return n;
+}
+
 TactileModuleParams readModule(YamlSection m) {
   TactileModuleParams module;
   module.id = m.requiredString("id");
@@ -152,10 +163,8 @@ TactileModuleParams readModule(YamlSection m) {
   module.id = lower(module.id);
   module.name = m.requiredString("name");
   module.link = m.requiredString("link");
-  module.rows = m.requiredInt("rows");
-  if (module.rows <= 0) m.fail("rows", "is " + std::to_string(module.rows) + ": must be > 0");
-  module.cols = m.requiredInt("cols");
-  if (module.cols <= 0) m.fail("cols", "is " + std::to_string(module.cols) + ": must be > 0");
+  module.rows = readContactCount(m, "rows");
+  module.cols = readContactCount(m, "cols");
   module.size_x_m = positive(m, "size_x_m");
   module.size_y_m = positive(m, "size_y_m");
   m.finish();

@@ -163,8 +163,14 @@ std::vector<std::string> YamlSection::keys() const {
 
 void YamlSection::finish() const {
   if (!node_.IsDefined()) return;
+  std::set<std::string> seen;
   for (const auto& entry : node_) {
     const std::string key = entry.first.Scalar();
+    // yaml-cpp keeps one of two equal keys without a word; a repeated key is a mistake.
+    if (!seen.insert(key).second) {
+      throw ConfigError(StatusCode::kInvalidArgument, file_ + lineOf(entry.first) + ": key '" +
+                                                          keyPath(key) + "' is given twice");
+    }
     if (read_.count(key) != 0) continue;
     std::ostringstream known;
     for (auto it = read_.begin(); it != read_.end(); ++it)
