@@ -39,6 +39,15 @@ std::string fmt(double v, int decimals) {
   return buf;
 }
 
+// A tick label with as few decimals as it needs (at most 3): 1.25, 2.5, 5.
+std::string tick(double v) {
+  for (int d = 0; d < 3; ++d) {
+    const double scale = std::pow(10.0, d);
+    if (std::abs(std::round(v * scale) - v * scale) < 1e-9) return fmt(v, d);
+  }
+  return fmt(v, 3);
+}
+
 Status writeSurface(cairo_surface_t* s, const std::string& path) {
   cairo_surface_flush(s);
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
@@ -167,13 +176,12 @@ Status PressureRenderer::writeRobotPng(const RobotPressure& robot, const std::st
   cairo_set_source_rgb(cr, 0, 0, 0);
   cairo_rectangle(cr, bar_x, bar_top, bar_w, bar_h);
   cairo_stroke(cr);
-  const int decimals = L.scale_max_kpa < 2 ? 2 : (L.scale_max_kpa < 20 ? 1 : 0);
   for (int k = 0; k <= 4; ++k) {
     const double y = bar_top + bar_h * (1.0 - k / 4.0);
     cairo_move_to(cr, bar_x + bar_w, y);
     cairo_line_to(cr, bar_x + bar_w + 5, y);
     cairo_stroke(cr);
-    text(cr, bar_x + bar_w + 8, y + 4, fmt(L.scale_max_kpa * k / 4.0, decimals), 11);
+    text(cr, bar_x + bar_w + 8, y + 4, tick(L.scale_max_kpa * k / 4.0), 11);
   }
   text(cr, bar_x - 10, bar_top - 10, "pressure [kPa]", 12);
   return writeSurface(surface.get(), path);
@@ -215,7 +223,7 @@ Status PressureRenderer::writeProfilePng(const ProfileSection& profile, const st
     cairo_line_to(cr, R, y);
     cairo_stroke(cr);
     cairo_set_source_rgb(cr, 0, 0, 0);
-    text(cr, L - 45, y + 4, fmt(p, top < 5 ? 2 : 1), 11);
+    text(cr, L - 45, y + 4, tick(p), 11);
     const double x = x0 + (x1 - x0) * k / 5.0;
     text(cr, px(x), B + 18, fmt(x, 2), 11, true);
   }

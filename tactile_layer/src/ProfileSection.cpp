@@ -11,7 +11,9 @@ namespace {
 template <typename Keep>
 void addRows(const PadPressure& p, Keep keep, SideProfile& out) {
   const RefinedGrid& g = p.refined;
-  for (int i = 0; i < g.rows; ++i) {
+  // Rows in the order of increasing top-view x (a back flipper's pad x points backwards).
+  for (int step = 0; step < g.rows; ++step) {
+    const int i = p.sign_x < 0 ? g.rows - 1 - step : step;
     double mx = 0.0, sum = 0.0;
     int n = 0;
     for (int j = 0; j < g.cols; ++j) {

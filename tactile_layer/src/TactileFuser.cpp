@@ -13,13 +13,8 @@ void note(FusionStats& s, Refusal r, const Status& status) {
   if (s.messages.size() < FusionStats::kMaxMessages) s.messages.push_back(status.message());
 }
 
-struct KeyLess {
-  bool operator()(const octomap::OcTreeKey& a, const octomap::OcTreeKey& b) const {
-    if (a[0] != b[0]) return a[0] < b[0];
-    if (a[1] != b[1]) return a[1] < b[1];
-    return a[2] < b[2];
-  }
-};
+// Columns (x and y keys) of the map: one module frame touches a column once.
+using ColumnKey = std::pair<uint16_t, uint16_t>;
 
 }  // namespace
 
@@ -166,7 +161,7 @@ std::vector<FusedContact> TactileFuser::contactsOf(const RobotFrame& frame, cons
       note(stats, Refusal::kNoFlipperAngle, p_B.status());
       continue;
     }
-    std::set<octomap::OcTreeKey, KeyLess> keys;
+    std::set<ColumnKey> columns;
     for (int r = 0; r < pm.rows; ++r) {
       for (int c = 0; c < pm.cols; ++c) {
         const std::size_t k = static_cast<std::size_t>(r * pm.cols + c);
@@ -179,7 +174,7 @@ std::vector<FusedContact> TactileFuser::contactsOf(const RobotFrame& frame, cons
                 octomap::point3d(static_cast<float>(p_W.x()), static_cast<float>(p_W.y()),
                                  static_cast<float>(p_W.z())),
                 key) &&
-            !keys.insert(key).second)
+            !columns.insert(ColumnKey(key[0], key[1])).second)
           continue;
         out.push_back(FusedContact{pad.name, mf.stamp_s, r, c, p_W, pm.pressure_kpa[k],
                                    pm.saturated[k] != 0});

@@ -57,8 +57,8 @@ struct FusedContact {
 ///  4. the frame is calibrated; its contacts above RobotParams::tactile_pressure_threshold_kpa are
 ///     carried into the map frame with the base pose at the frame's stamp (PoseBuffer) and the
 ///     flipper angles at that stamp (FlipperBuffer); no pose or angle: refused and counted;
-///  5. of the contacts of one module frame that fall in the same voxel, one is fused: one module
-///     frame touches a voxel once, so k frames over a voxel give sigma2 = 1 / (1/sigma2_lidar +
+///  5. of the contacts of one module frame that fall in the same map column (voxel x and y), the
+///     first is fused: one module frame touches a voxel once, so k frames over a voxel give sigma2 = 1 / (1/sigma2_lidar +
 ///     k / tactile_variance).
 class TactileFuser {
  public:
