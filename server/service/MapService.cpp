@@ -127,7 +127,8 @@ Status MapService::checkPoint(const TraversabilityMap& map, double x, double y, 
 }
 
 Result<MapChange> MapService::applyChange(const LeftRightMap::Change& change,
-                                          bool report_all_surface_before) {
+                                          bool report_all_surface_before,
+                                          const std::function<void()>& on_applied) {
   std::vector<octomap::OcTreeKey> before;
   if (report_all_surface_before) {
     before = map_.read([](const TraversabilityMap& m, uint64_t) { return surfaceKeys(m); });
@@ -148,6 +149,7 @@ Result<MapChange> MapService::applyChange(const LeftRightMap::Change& change,
     } else {
       for (const auto& k : m.lastChangedVoxels()) out.changed.push_back(answerForKey(m, k));
     }
+    if (on_applied) on_applied();
   });
   if (!s.isOk()) return s;
   return out;
@@ -178,9 +180,8 @@ Result<MapChange> MapService::insertScan(const ScanIn& scan) {
         if (first) stats = ins.value();
         return Status::ok();
       },
-      false);
+      false, [&] { counters_.accepted(InputCounters::kScan); });
   if (!r) return refuse("scan_refused", r.status());
-  counters_.accepted(InputCounters::kScan);
   if (stats.dropped_nonfinite > 0) {
     counters_.refused("nonfinite_point",
                       "scan: " + std::to_string(stats.dropped_nonfinite) +

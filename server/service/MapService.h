@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -62,7 +63,10 @@ class MapService {
   Status checkPose(const PoseIn& p, const char* what) const;
   Status checkPoint(const TraversabilityMap& map, double x, double y, double z,
                     const char* what) const;
-  Result<MapChange> applyChange(const LeftRightMap::Change& change, bool report_all_surface_before);
+  /// Applies a change to the map; on_applied runs before readers can see the new revision
+  /// (so that counters and revision agree for every reader).
+  Result<MapChange> applyChange(const LeftRightMap::Change& change, bool report_all_surface_before,
+                                const std::function<void()>& on_applied = {});
 
   RobotParams params_;
   MapServiceConfig config_;
