@@ -1,0 +1,39 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace octotrav::cli {
+
+/// Exit codes of every subcommand (DESIGN.md section 5).
+enum ExitCode : int {
+  kExitOk = 0,
+  kExitFailedCheck = 1,
+  kExitBadInput = 2,
+};
+
+/// The arguments of one subcommand, without the program and subcommand names.
+using Args = std::vector<std::string>;
+
+/// Prints "octotrav <command>: <message>" on stderr and returns kExitBadInput.
+int failUsage(const std::string& command, const std::string& message);
+
+bool isHelpFlag(const std::string& arg);
+
+/// Parses a whole string as a finite decimal number; false for trailing text, NaN or infinity.
+bool parseFiniteDouble(const std::string& text, double& out);
+
+/// Parses a positive finite number given to `option` (e.g. "--resolution"); on failure fills
+/// `error` with a message naming the option and the value.
+bool parsePositiveOption(const std::string& option, const std::string& text, double& out,
+                         std::string& error);
+
+/// Splits "a,b,c" at commas.
+std::vector<std::string> splitCommas(const std::string& text);
+
+bool endsWith(const std::string& s, const std::string& suffix);
+
+/// True when stderr is a terminal (progress lines are drawn only then).
+bool stderrIsTerminal();
+
+}  // namespace octotrav::cli
