@@ -33,6 +33,10 @@ Status FlipperBuffer::add(double stamp_s, const FlipperAngles& angles) {
   }
   stamps_.insert(it, stamp_s);
   angles_.insert(angles_.begin() + i, w);
+  if (stamps_.size() > config_.max_size && config_.max_size > 0) {
+    stamps_.erase(stamps_.begin());
+    angles_.erase(angles_.begin());
+  }
   return Status::ok();
 }
 

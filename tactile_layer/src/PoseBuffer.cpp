@@ -31,6 +31,11 @@ Status PoseBuffer::add(double stamp_s, const Eigen::Vector3d& p, const Eigen::Qu
   stamps_.insert(it, stamp_s);
   positions_.insert(positions_.begin() + static_cast<std::ptrdiff_t>(i), p);
   rotations_.insert(rotations_.begin() + static_cast<std::ptrdiff_t>(i), q.normalized());
+  if (stamps_.size() > config_.max_size && config_.max_size > 0) {
+    stamps_.erase(stamps_.begin());
+    positions_.erase(positions_.begin());
+    rotations_.erase(rotations_.begin());
+  }
   return Status::ok();
 }
 

@@ -108,10 +108,11 @@ void TactileFuser::remember(const std::string& id, double stamp_s) {
   while (q.size() > config_.duplicate_memory) q.pop_front();
 }
 
-std::vector<FusedContact> TactileFuser::contactsOf(const RobotFrame& frame, const PoseBuffer& poses,
-                                                   const FlipperBuffer& flippers,
-                                                   const TraversabilityMap& map,
-                                                   FusionStats* stats_out) {
+std::vector<FusedContact> TactileFuser::selectContacts(const RobotFrame& frame,
+                                                       const PoseBuffer& poses,
+                                                       const FlipperBuffer& flippers,
+                                                       const TraversabilityMap& map,
+                                                       FusionStats* stats_out) {
   FusionStats stats;
   std::vector<FusedContact> out;
   const std::vector<FrameCheck> checks = validator_.check(frame);
@@ -189,7 +190,7 @@ std::vector<FusedContact> TactileFuser::contactsOf(const RobotFrame& frame, cons
 Result<FusionStats> TactileFuser::fuse(const RobotFrame& frame, const PoseBuffer& poses,
                                        const FlipperBuffer& flippers, TraversabilityMap& map) {
   FusionStats stats;
-  const std::vector<FusedContact> contacts = contactsOf(frame, poses, flippers, map, &stats);
+  const std::vector<FusedContact> contacts = selectContacts(frame, poses, flippers, map, &stats);
   if (!contacts.empty()) {
     std::vector<TouchObservation> obs;
     obs.reserve(contacts.size());

@@ -67,3 +67,20 @@ TEST(FlipperBuffer, InterpolatesOnTheShorterArc) {
 
 }  // namespace
 }  // namespace octotrav::tactile
+
+namespace octotrav::tactile {
+namespace {
+
+TEST(PoseBuffer, KeepsAtMostMaxSizePoses) {
+  PoseBuffer::Config c;
+  c.max_size = 3;
+  PoseBuffer b(c);
+  for (int k = 0; k < 5; ++k)
+    ASSERT_TRUE(b.add(0.1 * k, {double(k), 0, 0}, Eigen::Quaterniond::Identity()).isOk());
+  EXPECT_EQ(b.size(), 3u);
+  EXPECT_FALSE(b.lookup(0.0).isOk());  // dropped
+  EXPECT_NEAR(b.lookup(0.25)->translation().x(), 2.5, 1e-12);
+}
+
+}  // namespace
+}  // namespace octotrav::tactile

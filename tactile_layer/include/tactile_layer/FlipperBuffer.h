@@ -19,12 +19,14 @@ class FlipperBuffer {
   struct Config {
     double max_interval_s = 1.0;
     double max_extrapolation_s = 0.05;
+    std::size_t max_size = 4096;  ///< oldest records are dropped beyond this (live use)
   };
 
   FlipperBuffer() = default;
   explicit FlipperBuffer(Config config) : config_(config) {}
 
-  /// Angles are wrapped into [0, 2pi). Refuses non-finite values.
+  /// Angles are wrapped into [0, 2pi); beyond max_size the oldest record is dropped. Refuses
+  /// non-finite values.
   Status add(double stamp_s, const FlipperAngles& angles_rad);
   Result<FlipperAngles> lookup(double stamp_s) const;
   std::size_t size() const { return stamps_.size(); }

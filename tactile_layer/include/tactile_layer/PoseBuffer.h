@@ -18,14 +18,16 @@ class PoseBuffer {
   struct Config {
     double max_interval_s = 1.0;        ///< widest gap between two poses to interpolate across
     double max_extrapolation_s = 0.05;  ///< how far before the first / after the last pose
+    std::size_t max_size = 4096;        ///< oldest poses are dropped beyond this (live use)
     std::string print() const;
   };
 
   PoseBuffer() = default;
   explicit PoseBuffer(Config config) : config_(config) {}
 
-  /// Adds a pose; a stamp seen before replaces its pose. Refuses a non-finite value or a
-  /// quaternion whose norm differs from 1 by more than 1e-3 (the message names the stamp).
+  /// Adds a pose; a stamp seen before replaces its pose; beyond max_size the oldest is dropped.
+  /// Refuses a non-finite value or a quaternion whose norm differs from 1 by more than 1e-3 (the
+  /// message names the stamp).
   Status add(double stamp_s, const Eigen::Vector3d& p_W_B, const Eigen::Quaterniond& q_W_B);
   Result<Eigen::Isometry3d> lookup(double stamp_s) const;
 

@@ -58,8 +58,8 @@ struct FusedContact {
 ///     carried into the map frame with the base pose at the frame's stamp (PoseBuffer) and the
 ///     flipper angles at that stamp (FlipperBuffer); no pose or angle: refused and counted;
 ///  5. of the contacts of one module frame that fall in the same map column (voxel x and y), the
-///     first is fused: one module frame touches a voxel once, so k frames over a voxel give sigma2 = 1 / (1/sigma2_lidar +
-///     k / tactile_variance).
+///     first is fused: one module frame touches a voxel once, so k frames over a voxel give sigma2
+///     = 1 / (1/sigma2_lidar + k / tactile_variance).
 class TactileFuser {
  public:
   struct Config {
@@ -80,11 +80,6 @@ class TactileFuser {
   Result<FusionStats> fuse(const RobotFrame& frame, const PoseBuffer& poses,
                            const FlipperBuffer& flippers, TraversabilityMap& map);
 
-  /// Steps 1-5 without touching the map: the contacts that fuse() would pass in.
-  std::vector<FusedContact> contactsOf(const RobotFrame& frame, const PoseBuffer& poses,
-                                       const FlipperBuffer& flippers, const TraversabilityMap& map,
-                                       FusionStats* stats);
-
   const FusionStats& totals() const { return totals_; }
   const ModuleRegistry& registry() const { return validator_.registry(); }
   const PadCalibration& calibration() const { return calibration_; }
@@ -92,6 +87,10 @@ class TactileFuser {
   const Config& config() const { return config_; }
 
  private:
+  // Steps 1-5: the contacts fuse() passes to the map (remembers the frames as fused).
+  std::vector<FusedContact> selectContacts(const RobotFrame& frame, const PoseBuffer& poses,
+                                           const FlipperBuffer& flippers,
+                                           const TraversabilityMap& map, FusionStats* stats);
   TactileFuser(FrameValidator validator, PadCalibration calibration, ContactKinematics kinematics,
                Config config);
   bool seenBefore(const std::string& id, double stamp_s) const;
