@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <sstream>
 
 #include "TempDir.h"
 #include "octree_trav/robot/RobotDescription.h"
@@ -100,6 +102,27 @@ TEST(RobotConfig, DescriptionCarriesTheModelFramesAndFlippers) {
                 {"bl", "bl_joint"}, {"br", "br_joint"}, {"fl", "fl_joint"}, {"fr", "fr_joint"}}));
   for (const auto& m : d->params.tactile_modules) EXPECT_TRUE(d->model->hasLink(m.link));
   EXPECT_TRUE(fs::path(d->yaml_path).is_absolute());
+}
+
+TEST(RobotConfig, ShippedCalibrationHasTheShapeOfTableOne) {
+  // The tactile layer parses the numbers; here only that the file the YAML names is the table:
+  // a header with weight and max/avg per zone, then ten loads from 0 to 10.2 kg.
+  auto loaded = loadRobotConfig(test::shippedYaml());
+  ASSERT_TRUE(loaded.isOk()) << loaded.status().message();
+  std::istringstream csv(test::readText(loaded->calibration_path));
+  std::string line;
+  ASSERT_TRUE(std::getline(csv, line));
+  EXPECT_EQ(line,
+            "weight_g,zone11_max,zone11_avg,zone12_max,zone12_avg,zone21_max,zone21_avg,zone22_max,"
+            "zone22_avg");
+  std::vector<std::string> weights;
+  while (std::getline(csv, line)) {
+    if (line.empty()) continue;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 8) << line;
+    weights.push_back(line.substr(0, line.find(',')));
+  }
+  EXPECT_EQ(weights, (std::vector<std::string>{"0", "1300", "2600", "3900", "5200", "6200", "7200",
+                                               "8200", "9200", "10200"}));
 }
 
 TEST(RobotConfig, OptionalSectionsFallBackToTheCoreDefaults) {

@@ -115,6 +115,32 @@ TEST(RobotModel, RearFlipperTurnsItsTipDownForPositiveAngles) {
   EXPECT_TRUE(others->isApprox(at0.value(), 1e-12));
 }
 
+// The convention docs/robot.md gives and the tactile layer relies on: for every flipper the
+// bottom pad faces the ground while cos(q) > 0, the top pad while cos(q) < 0; the left and right
+// flippers mirror each other in y, the front and rear ones in x.
+TEST(RobotModel, FlipperPadsFaceTheGroundAsTheAngleConventionSays) {
+  auto model = shippedModel();
+  ASSERT_TRUE(model);
+  for (int deg = 0; deg < 360; deg += 5) {
+    const double q = deg * kDeg;
+    for (const std::string f : {"fl", "fr", "bl", "br"}) {
+      SCOPED_TRACE(f + " at " + std::to_string(deg));
+      auto top = model->linkPose(f + "_top_pad", {{f + "_joint", q}});
+      auto bottom = model->linkPose(f + "_bottom_pad", {{f + "_joint", q}});
+      ASSERT_TRUE(top.isOk() && bottom.isOk());
+      EXPECT_NEAR(top->linear().col(2).z(), std::cos(q), 1e-12);
+      EXPECT_NEAR(bottom->linear().col(2).z(), -std::cos(q), 1e-12);
+      // Both pads 0.15 m out along the flipper, 0.075 m off its centre line.
+      const double out = f[0] == 'f' ? 1.0 : -1.0;
+      const double side = f[1] == 'l' ? 0.29 : -0.29;
+      expectNear(bottom->translation(), {out * (0.25 + 0.15 * std::cos(q) - 0.075 * std::sin(q)),
+                                         side, -0.15 * std::sin(q) - 0.075 * std::cos(q)});
+      expectNear(top->translation(), {out * (0.25 + 0.15 * std::cos(q) + 0.075 * std::sin(q)), side,
+                                      -0.15 * std::sin(q) + 0.075 * std::cos(q)});
+    }
+  }
+}
+
 TEST(RobotModel, ContinuousJointTakesAnyTurn) {
   auto model = shippedModel();
   ASSERT_TRUE(model);
