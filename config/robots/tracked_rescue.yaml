@@ -41,12 +41,12 @@ thresholds:                    # equations (2) and (3)
 
 estimator:
   neighbour_band_m: 0.35
-  support_radius_max_m: 1.2
+  support_radius_max_m: 3.2
   min_support_voxels: 6
   prior_variance: 0.1
-  measurement_variance: 0.1
+  measurement_variance: 0.02
   coverage_variance: 0.2
-  saturation_points: 4
+  saturation_points: 2
 
 tactile:
   calibration: ../calibration/chassis_table1.csv

@@ -103,6 +103,9 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
   int support = 0;
   bool blocked_foot = false;
   double W = 0.0;
+  // A pseudo-observation stands for the area of one voxel, so that the variance of a fully seen
+  // floor does not depend on the resolution: measurement_variance is per 0.1 m x 0.1 m.
+  const double area_scale = res_ * res_ / 0.01;
   for (bool first = true;; first = false) {
     gather(r);
     if (first) blocked_foot = blocked;
@@ -113,7 +116,7 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
       // of weight k(d) * min(n, n_sat) / n_sat; the same weights fit the plane.
       const double w = sparseKernel(nb.d, r + 0.5 * res_) * nb.w_count;
       acc.add(Eigen::Vector3d(nb.dx, nb.dy, nb.dz), w);
-      W += w;
+      W += w * area_scale;
     }
     support = acc.count();
     ok =
