@@ -52,6 +52,11 @@ if(OCTOTRAV_BUILD_DDS)
 endif()
 
 if(OCTOTRAV_BUILD_PYTHON)
+  # Debian's interpreter is the one with python3-numpy and python3-pytest; another python3 may
+  # come first on PATH.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
   find_package(Python3 REQUIRED COMPONENTS Interpreter Development NumPy)
   find_package(pybind11 CONFIG REQUIRED)
 endif()
