@@ -1,0 +1,51 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "octree_trav/RobotParams.h"
+#include "octree_trav/Status.h"
+#include "octree_trav/TraversabilityMap.h"
+#include "scenarios/GroundTruth.h"
+#include "scenarios/ScenarioScores.h"
+#include "scenarios/Scene.h"
+
+namespace octotrav::scenarios {
+
+struct RunOptions {
+  int max_scans = 0;      ///< stop after this many scans (0: the whole path)
+  bool progress = false;  ///< a progress line on stderr
+};
+
+/// Everything one run produced: the map, the truth, the scores and the verdict.
+struct ScenarioResult {
+  std::string name;
+  SceneKind kind = SceneKind::kTraversable;
+  double resolution_m = 0;
+  int scans = 0;
+  std::size_t rays = 0, returns = 0;
+  double seconds_sensor = 0, seconds_insert = 0, seconds_truth = 0, seconds_score = 0;
+  std::vector<ScoreSet> scores;       ///< "all" first, then one per level
+  std::vector<std::string> failures;  ///< missed expectations, each in words; empty: passed
+  std::unique_ptr<TraversabilityMap> map;
+  std::unique_ptr<GroundTruth> truth;
+  bool passed() const { return failures.empty(); }
+};
+
+/// The sensor in the footprint frame: from the robot's URDF (scene.sensor_link relative to
+/// scene.footprint_link) when the robot config names a URDF with both links, else the scene's
+/// own mount.
+Eigen::Isometry3d sensorMount(const Scene& scene, const RobotParams& robot);
+
+/// Drives the robot along the path, scanning at the sensor's rate, inserts each scan into a
+/// fresh map, computes the truth around the driven path and scores the map against it.
+Result<ScenarioResult> runScenario(const Scene& scene, const RobotParams& robot,
+                                   const RunOptions& options);
+
+/// The scene's expectations against its scores; returns the misses in words.
+std::vector<std::string> checkExpectations(const Scene& scene, const std::vector<ScoreSet>& s);
+
+}  // namespace octotrav::scenarios

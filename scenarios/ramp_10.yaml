@@ -1,0 +1,16 @@
+# A 10 deg ramp (below the 30 deg slope limit) leading onto a platform 0.7053 m high; the robot
+# drives up it. Resolution 0.1 m to keep the ctest run short.
+description: 10 deg ramp, driven up onto its platform
+kind: traversable
+resolution_m: 0.1
+max_range_m: 15.0
+sensor: {range_noise_m: 0.03, seed: 110}
+path:
+  - {x: 0.0, y: 0.0, z: 0.0, speed: 1.0}
+  - {x: 3.0, y: 0.0, z: 0.0}
+  - {x: 7.0, y: 0.0, z: 0.7053}
+  - {x: 9.0, y: 0.0, z: 0.7053}
+solids:
+  - slab: {x: [-8.0, 16.0], y: [-8.0, 8.0], top: 0.0, thickness: 0.2}
+  - ramp: {foot: [3.0, 0.0, 0.0], length: 4.0, width: 3.0, angle_deg: 10, yaw_deg: 0}
+  - box: {min: [7.0, -1.5, 0.0], max: [11.0, 1.5, 0.7053]}

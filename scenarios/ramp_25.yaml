@@ -1,0 +1,16 @@
+# A 25 deg ramp (below the 30 deg slope limit) leading onto a platform 1.3989 m high; the robot
+# drives up it. Resolution 0.1 m to keep the ctest run short.
+description: 25 deg ramp, driven up onto its platform
+kind: traversable
+resolution_m: 0.1
+max_range_m: 15.0
+sensor: {range_noise_m: 0.03, seed: 125}
+path:
+  - {x: 0.0, y: 0.0, z: 0.0, speed: 1.0}
+  - {x: 3.0, y: 0.0, z: 0.0}
+  - {x: 6.0, y: 0.0, z: 1.3989}
+  - {x: 8.0, y: 0.0, z: 1.3989}
+solids:
+  - slab: {x: [-8.0, 16.0], y: [-8.0, 8.0], top: 0.0, thickness: 0.2}
+  - ramp: {foot: [3.0, 0.0, 0.0], length: 3.0, width: 3.0, angle_deg: 25, yaw_deg: 0}
+  - box: {min: [6.0, -1.5, 0.0], max: [10.0, 1.5, 1.3989]}

@@ -1,0 +1,115 @@
+#include "scenarios/SolidBvh.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace octotrav::scenarios {
+
+namespace {
+constexpr int kLeafSize = 4;
+constexpr double kTouch = 1e-9;  // intervals closer than this are one solid
+}  // namespace
+
+SolidBvh::SolidBvh(std::vector<std::unique_ptr<Solid>> solids) : solids_(std::move(solids)) {
+  for (const auto& s : solids_) solid_boxes_.push_back(s->bounds());
+  order_.resize(solids_.size());
+  for (std::size_t i = 0; i < order_.size(); ++i) order_[i] = static_cast<int>(i);
+  if (!solids_.empty()) {
+    nodes_.reserve(2 * solids_.size());
+    build(0, static_cast<int>(solids_.size()), 0);
+  }
+}
+
+int SolidBvh::build(int first, int count, int depth) {
+  const int id = static_cast<int>(nodes_.size());
+  nodes_.emplace_back();
+  Aabb box, centres;
+  for (int i = first; i < first + count; ++i) {
+    box.extend(solid_boxes_[order_[i]]);
+    centres.extend(solid_boxes_[order_[i]].centre());
+  }
+  nodes_[id].box = box;
+  if (count <= kLeafSize || depth > 40) {
+    nodes_[id].first = first;
+    nodes_[id].count = count;
+    return id;
+  }
+  int axis = 0;
+  const Eigen::Vector3d ext = centres.hi - centres.lo;
+  if (ext.y() > ext[axis]) axis = 1;
+  if (ext.z() > ext[axis]) axis = 2;
+  const int mid = first + count / 2;
+  std::nth_element(order_.begin() + first, order_.begin() + mid, order_.begin() + first + count,
+                   [&](int a, int b) {
+                     return solid_boxes_[a].centre()[axis] < solid_boxes_[b].centre()[axis];
+                   });
+  const int left = build(first, mid - first, depth + 1);
+  const int right = build(mid, first + count - mid, depth + 1);
+  nodes_[id].left = left;
+  nodes_[id].right = right;
+  return id;
+}
+
+bool SolidBvh::castRay(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t_max,
+                       double& t_hit) const {
+  if (nodes_.empty()) return false;
+  const double inf = std::numeric_limits<double>::infinity();
+  const Eigen::Vector3d inv(d.x() != 0 ? 1.0 / d.x() : inf, d.y() != 0 ? 1.0 / d.y() : inf,
+                            d.z() != 0 ? 1.0 / d.z() : inf);
+  double best = t_max;
+  bool hit = false;
+  int stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& n = nodes_[stack[--top]];
+    if (!n.box.hitByRay(o, inv, best)) continue;
+    if (n.left < 0) {
+      for (int i = n.first; i < n.first + n.count; ++i) {
+        double t;
+        if (solids_[order_[i]]->intersectRay(o, d, best, t) && t < best) {
+          best = t;
+          hit = true;
+        }
+      }
+    } else {
+      stack[top++] = n.left;
+      stack[top++] = n.right;
+    }
+  }
+  if (hit) t_hit = best;
+  return hit;
+}
+
+std::vector<Eigen::Vector2d> SolidBvh::columnIntervals(double x, double y) const {
+  std::vector<Eigen::Vector2d> iv;
+  if (nodes_.empty()) return iv;
+  int stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& n = nodes_[stack[--top]];
+    if (!n.box.containsXY(x, y)) continue;
+    if (n.left < 0) {
+      for (int i = n.first; i < n.first + n.count; ++i) {
+        double lo, hi;
+        if (solids_[order_[i]]->columnInterval(x, y, lo, hi)) iv.emplace_back(lo, hi);
+      }
+    } else {
+      stack[top++] = n.left;
+      stack[top++] = n.right;
+    }
+  }
+  std::sort(iv.begin(), iv.end(), [](const auto& a, const auto& b) { return a.x() < b.x(); });
+  std::vector<Eigen::Vector2d> merged;
+  for (const auto& v : iv) {
+    if (!merged.empty() && v.x() <= merged.back().y() + kTouch) {
+      merged.back().y() = std::max(merged.back().y(), v.y());
+    } else {
+      merged.push_back(v);
+    }
+  }
+  return merged;
+}
+
+}  // namespace octotrav::scenarios

@@ -1,0 +1,75 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "octree_trav/TraversabilityMap.h"
+#include "scenarios/ScenarioRunner.h"
+#include "scenarios/ScenarioScores.h"
+#include "scenarios/SceneLoader.h"
+
+using namespace octotrav::scenarios;
+
+TEST(ScenarioScoresTest, RatesFromCounts) {
+  ScoreSet s;
+  s.cells = 1000;
+  s.truth_traversable = 800;
+  s.true_pos = 720;
+  s.false_neg = 80;
+  s.false_pos = 4;
+  s.map_unknown = 50;
+  EXPECT_NEAR(s.precision(), 720.0 / 724.0, 1e-12);
+  EXPECT_NEAR(s.recall(), 0.9, 1e-12);
+  EXPECT_NEAR(s.f1(), 2 * s.precision() * 0.9 / (s.precision() + 0.9), 1e-12);
+  EXPECT_NEAR(s.unsafeRate(), 0.004, 1e-12);
+  EXPECT_NEAR(s.unsafeShareOfHazards(), 0.02, 1e-12);
+  EXPECT_NEAR(s.coverage(), 0.95, 1e-12);
+  s.overlap_answers = 200;
+  s.mixups = 2;
+  EXPECT_NEAR(s.mixupRate(), 0.01, 1e-12);
+}
+
+TEST(ScenarioScoresTest, ExpectationsNameWhatWasMissed) {
+  auto scene = parseScene(
+      "kind: multi_level\npath: [{x: 0, y: 0}, {x: 1, y: 0}]\n"
+      "levels: [{name: floor, z_max: 1.5}, {name: deck, z_min: 1.5}]\n"
+      "solids: [{box: {min: [0,0,0], max: [1,1,1]}}]\n",
+      "m.yaml");
+  ASSERT_TRUE(scene.isOk()) << scene.status().message();
+  std::vector<ScoreSet> s(3);
+  s[0].cells = s[1].cells = 100;
+  s[0].truth_traversable = s[1].truth_traversable = 100;
+  s[0].true_pos = s[1].true_pos = 100;
+  s[0].overlap_answers = 100;
+  s[0].mixups = 1;  // 1% > 0.5%
+  s[1].name = "floor";
+  s[2].name = "deck";  // no cells: a level never scored is a miss
+  const auto miss = checkExpectations(*scene, s);
+  ASSERT_EQ(miss.size(), 2u);
+  EXPECT_NE(miss[0].find("mix-up"), std::string::npos);
+  EXPECT_NE(miss[1].find("deck"), std::string::npos);
+}
+
+TEST(ScenarioScoresTest, AnEmptyMapAnswersNothingAndIsNeverUnsafe) {
+  auto scene = parseScene(
+      "kind: rough\npath: [{x: 0, y: 0, z: 0}, {x: 1, y: 0, z: 0}]\n"
+      "solids: [{slab: {x: [-3, 3], y: [-3, 3], top: 0.0, thickness: 0.2}},\n"
+      "         {box: {min: [1, -3, 0], max: [3, 3, 0.3]}}]\n",
+      "e.yaml");
+  ASSERT_TRUE(scene.isOk()) << scene.status().message();
+  octotrav::RobotParams params;
+  params.resolution_m = 0.1;
+  const octotrav::TraversabilityMap map(params);
+  const GroundTruth truth(*scene, params, 0.1,
+                          [](double x, double y) { return std::abs(x) < 2 && std::abs(y) < 2; });
+  const auto sets = scoreMap(map, truth, *scene);
+  ASSERT_EQ(sets.size(), 2u);
+  const ScoreSet& all = sets[0];
+  EXPECT_EQ(all.cells + all.border, truth.cells().size());
+  EXPECT_GT(all.border, 0u) << "the step's edge is a truth border";
+  EXPECT_EQ(all.map_unknown, all.cells);
+  EXPECT_EQ(all.false_pos, 0u);
+  EXPECT_DOUBLE_EQ(all.coverage(), 0.0);
+  EXPECT_DOUBLE_EQ(all.recall(), 0.0);
+  EXPECT_GT(all.truth_traversable, 0u);
+  EXPECT_LT(all.truth_traversable, all.cells);
+}
