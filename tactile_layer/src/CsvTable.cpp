@@ -56,16 +56,16 @@ Result<CsvTable> CsvTable::parse(const std::string& text, const std::string& nam
     table.rows.push_back(splitCells(t));
     table.line_numbers.push_back(number);
   }
-  if (!have_header) return Status::badFile("CsvTable: '" + name + "' has no header line");
+  if (!have_header) return Status::badFile("'" + name + "' has no header line");
   return table;
 }
 
 Result<CsvTable> CsvTable::read(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
-  if (!f) return Status::notFound("CsvTable: cannot open '" + path + "'");
+  if (!f) return Status::notFound("cannot open '" + path + "'");
   std::ostringstream text;
   text << f.rdbuf();
-  if (f.bad()) return Status::io("CsvTable: error reading '" + path + "'");
+  if (f.bad()) return Status::io("error reading '" + path + "'");
   return parse(text.str(), path);
 }
 

@@ -38,8 +38,10 @@ Result<std::vector<double>> numbers(const CsvTable& t, std::size_t i, std::size_
   return v;
 }
 
+Status prefixed(const Status& s) { return Status(s.code(), "TactileRecords: " + s.message()); }
+
 Result<std::vector<RobotFrame>> framesFrom(const Result<CsvTable>& table) {
-  if (!table) return table.status();
+  if (!table) return prefixed(table.status());
   const CsvTable& t = table.value();
   if (auto s = needColumns(t, {"stamp", "module", "rows", "cols", "values"}); !s) return s;
   std::vector<RobotFrame> frames;
@@ -95,7 +97,7 @@ Result<std::vector<RobotFrame>> TactileRecords::parseTactile(const std::string& 
 
 Status TactileRecords::readFlippers(const std::string& path, FlipperBuffer& out) {
   auto table = CsvTable::read(path);
-  if (!table) return table.status();
+  if (!table) return prefixed(table.status());
   const CsvTable& t = *table;
   if (auto s = needColumns(t, {"stamp", "fl", "fr", "bl", "br"}); !s) return s;
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
@@ -110,7 +112,7 @@ Status TactileRecords::readFlippers(const std::string& path, FlipperBuffer& out)
 
 Status TactileRecords::readBasePoses(const std::string& path, PoseBuffer& out) {
   auto table = CsvTable::read(path);
-  if (!table) return table.status();
+  if (!table) return prefixed(table.status());
   const CsvTable& t = *table;
   if (auto s = needColumns(t, {"stamp", "x", "y", "z", "qw", "qx", "qy", "qz"}); !s) return s;
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
