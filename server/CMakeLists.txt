@@ -1,10 +1,12 @@
 # octotrav-server: MapService (no DDS) <- the DDS adapter <- main.cpp.
 # The service is a library of its own so that other programs and tests can use it without DDS.
-octotrav_library(octotrav_map_service SHARED SOURCES service/MapService.cpp)
+octotrav_library(octotrav_map_service SHARED SOURCES service/MapService.cpp service/TactileInput.cpp)
 target_include_directories(octotrav_map_service PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(octotrav_map_service PUBLIC octotrav::octotrav_core)
 if(TARGET octotrav::octotrav_tactile)
-  target_link_libraries(octotrav_map_service PUBLIC octotrav::octotrav_tactile)
+  # Tactile frames are fused only where the tactile layer is built; elsewhere they are refused.
+  target_link_libraries(octotrav_map_service PRIVATE octotrav::octotrav_tactile)
+  target_compile_definitions(octotrav_map_service PRIVATE OCTOTRAV_HAVE_TACTILE)
 endif()
 
 if(NOT OCTOTRAV_BUILD_DDS)

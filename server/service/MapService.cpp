@@ -73,7 +73,12 @@ std::unique_ptr<TraversabilityMap> makeMap(const RobotParams& params) {
 }  // namespace
 
 MapService::MapService(const RobotParams& params, MapServiceConfig config)
-    : params_(params), config_(std::move(config)), map_(makeMap(params), makeMap(params)) {}
+    : params_(params),
+      config_(std::move(config)),
+      map_(makeMap(params), makeMap(params)),
+      tactile_(std::make_unique<TactileInput>(params)) {}
+
+MapService::~MapService() = default;
 
 Status MapService::refuse(const std::string& reason, Status s) const {
   counters_.refused(reason, s.message());
@@ -203,6 +208,7 @@ Status MapService::setPose(const PoseStampedIn& pose) {
   {
     std::lock_guard<std::mutex> lock(inputs_mutex_);
     last_pose_ = pose;
+    tactile_->addPose(pose);
   }
   counters_.accepted(InputCounters::kPose);
   return Status::ok();
@@ -218,6 +224,7 @@ Status MapService::setFlippers(const FlippersIn& flippers) {
   {
     std::lock_guard<std::mutex> lock(inputs_mutex_);
     last_flippers_ = flippers;
+    tactile_->addFlippers(flippers);
   }
   counters_.accepted(InputCounters::kFlippers);
   return Status::ok();
@@ -247,12 +254,35 @@ Result<MapChange> MapService::insertTactile(const TactileIn& frame) {
       return refuse("bad_tactile_value", Status::invalid("tactile: a value is not finite"));
     }
   }
-  if (!config_.tactile_layer_built) {
-    return refuse("tactile_layer_not_built",
-                  Status(StatusCode::kInternal, "tactile layer not built"));
+  if (Status s = tactile_->availability(); !s.isOk()) {
+    return refuse(s.message() == "tactile layer not built" ? "tactile_layer_not_built"
+                                                           : "tactile_unavailable",
+                  s);
   }
-  return refuse("tactile_layer_not_built",
-                Status(StatusCode::kInternal, "tactile layer not built"));
+  // A frame with no contact above the threshold leaves the map as it is: no new revision.
+  static const std::string kNoChange = "tactile: no contact to fuse";
+  TactileOutcome outcome;
+  auto r = applyChange(
+      [&](std::unique_ptr<TraversabilityMap>& map, bool first) {
+        std::lock_guard<std::mutex> lock(inputs_mutex_);
+        auto o = tactile_->fuse(frame, *map, first);
+        if (!o) return o.status();
+        if (first) outcome = o.value();
+        if (o->refused > 0 && o->touches == 0) return Status::invalid("tactile: " + o->refusal);
+        if (o->touches == 0) return Status(StatusCode::kNotFound, kNoChange);
+        return Status::ok();
+      },
+      false, [&] { counters_.accepted(InputCounters::kTactile); });
+  if (!r) {
+    if (r.status().message() == kNoChange) {
+      counters_.accepted(InputCounters::kTactile);
+      MapChange none;
+      none.revision = map_.revision();
+      return none;
+    }
+    return refuse("tactile_refused", r.status());
+  }
+  return r;
 }
 
 Result<VoxelList> MapService::queryPoints(const std::vector<std::array<double, 3>>& points) const {

@@ -14,6 +14,7 @@
 #include "server/service/LeftRightMap.h"
 #include "server/service/MapServiceConfig.h"
 #include "server/service/MapServiceTypes.h"
+#include "server/service/TactileInput.h"
 
 namespace octotrav::server {
 
@@ -25,6 +26,7 @@ class MapService {
  public:
   /// @throws std::invalid_argument when params do not validate
   MapService(const RobotParams& params, MapServiceConfig config);
+  ~MapService();
 
   // --- inputs (each refusal is counted under its reason and leaves the map unchanged) -------
   Result<MapChange> insertScan(const ScanIn& scan);
@@ -76,6 +78,7 @@ class MapService {
   std::optional<double> last_scan_s_, last_pose_s_, last_flippers_s_;
   std::optional<PoseStampedIn> last_pose_;
   std::optional<FlippersIn> last_flippers_;
+  std::unique_ptr<TactileInput> tactile_;  // guarded by inputs_mutex_
 };
 
 }  // namespace octotrav::server

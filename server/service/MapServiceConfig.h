@@ -14,7 +14,6 @@ struct MapServiceConfig {
   uint32_t query_max_points = 1000000;       ///< larger query_points requests are refused
   double stamp_backwards_tolerance_s = 1.0;  ///< inputs older than the last by more: refused
   double quaternion_tolerance = 1e-3;        ///< | |q| - 1 | above it: refused
-  bool tactile_layer_built = false;          ///< set by the build when the tactile layer exists
 
   std::string print() const {
     std::ostringstream s;

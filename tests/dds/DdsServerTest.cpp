@@ -411,6 +411,36 @@ TEST(DdsServer, ARetriedMutationIsNotAppliedTwice) {
   EXPECT_EQ(c.stats().surface_voxels, 0u);
 }
 
+TEST(DdsServer, TactileFramesMarkTheVoxelsUnderThePadTouched) {
+  Session s(kDomainTactile);
+  s.insertFloor();
+  auto& c = *s.client;
+  const uint64_t rev = c.stats().revision;
+  EXPECT_FALSE(c.queryPoints({{0, 0, 0}}).front().flags & client::kFlagTouched);
+  // The chassis pad is 6 cm under base_link (config/robots/tracked_rescue.urdf): the base
+  // 6 cm over the floor puts the pad on it. Raw 140 is above the threshold in every zone of the
+  // calibration.
+  client::Pose base;
+  base.z = 0.06;
+  c.publishPose(base, 20.0);
+  c.publishFlippers({0.0, 0.0, 0.0, 0.0}, 20.0);
+  c.publishTactile("02:0c:7a:00:00:01", 15, 15, std::vector<float>(225, 140.0f), 20.0);
+  const auto st = s.waitForRevision(rev + 1);
+  EXPECT_EQ(st.tactile_frames, 1u);
+  EXPECT_GT(st.touched, 0u);
+  const auto v = c.queryPoints({{0, 0, 0}}).front();
+  EXPECT_TRUE(v.found);
+  EXPECT_TRUE(v.flags & client::kFlagTouched);
+  // A frame of the wrong size for its module is refused and changes nothing.
+  c.publishTactile("02:0c:7a:00:00:01", 4, 4, std::vector<float>(16, 70.0f), 20.5);
+  c.publishPose(base, 21.0);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  auto after = c.stats();
+  while (after.poses < 2 && std::chrono::steady_clock::now() < deadline) after = c.stats();
+  EXPECT_EQ(after.refused["bad_frame_size"], 1u);
+  EXPECT_EQ(after.revision, st.revision);
+}
+
 TEST(DdsServer, StatusTopicIsTransientLocal) {
   Session s(kDomainStatusTopic);
   s.insertFloor();

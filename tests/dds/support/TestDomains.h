@@ -24,6 +24,7 @@ enum TestDomain : uint32_t {
   kDomainSignalSave = 124,
   kDomainBadMapAtStart = 125,
   kDomainExamplePlanner = 126,
+  kDomainTactile = 127,
 };
 
 }  // namespace octotrav::test
