@@ -20,3 +20,11 @@ target_compile_definitions(dds_server_test PRIVATE
   OCTOTRAV_VANISHING_CLIENT_PATH="$<TARGET_FILE:octotrav_dds_vanishing_client>"
   OCTOTRAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(dds_server_test octotrav-server octotrav_dds_vanishing_client)
+if(TARGET octotrav::octotrav_tactile)
+  target_compile_definitions(dds_server_test PRIVATE OCTOTRAV_HAVE_TACTILE)
+endif()
+
+# The server's map scheme, without DDS.
+octotrav_add_test(dds_left_right_map_test PREFIX dds
+  SOURCES LeftRightMapTest.cpp
+  LIBS octotrav::octotrav_map_service)

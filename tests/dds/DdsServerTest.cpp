@@ -412,6 +412,9 @@ TEST(DdsServer, ARetriedMutationIsNotAppliedTwice) {
 }
 
 TEST(DdsServer, TactileFramesMarkTheVoxelsUnderThePadTouched) {
+#ifndef OCTOTRAV_HAVE_TACTILE
+  GTEST_SKIP() << "the tactile layer is not built: the server refuses tactile frames";
+#endif
   Session s(kDomainTactile);
   s.insertFloor();
   auto& c = *s.client;
