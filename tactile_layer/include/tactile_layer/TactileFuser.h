@@ -58,8 +58,10 @@ struct FusedContact {
 ///     carried into the map frame with the base pose at the frame's stamp (PoseBuffer) and the
 ///     flipper angles at that stamp (FlipperBuffer); no pose or angle: refused and counted;
 ///  5. of the contacts of one module frame that fall in the same map column (voxel x and y), the
-///     first is fused: one module frame touches a voxel once, so k frames over a voxel give sigma2
-///     = 1 / (1/sigma2_lidar + k / tactile_variance).
+///     first is fused: one module frame touches a voxel once, so k frames over a voxel give
+///     sigma2 = 1 / (1/sigma2_lidar + k / tactile_variance).
+///
+/// Not thread-safe: one fuser per map, called under the map's write lock.
 class TactileFuser {
  public:
   struct Config {
