@@ -45,12 +45,12 @@ TEST(RobotConfig, ShippedConfigHasTheDocumentedValues) {
   EXPECT_DOUBLE_EQ(p.m_free, 0.3);
   EXPECT_DOUBLE_EQ(p.m_occ, 0.7);
   EXPECT_DOUBLE_EQ(p.neighbour_band_m, 0.35);
-  EXPECT_DOUBLE_EQ(p.support_radius_max_m, 1.2);
+  EXPECT_DOUBLE_EQ(p.support_radius_max_m, 3.2);
   EXPECT_EQ(p.min_support_voxels, 6);
   EXPECT_DOUBLE_EQ(p.prior_variance, 0.1);
-  EXPECT_DOUBLE_EQ(p.measurement_variance, 0.1);
+  EXPECT_DOUBLE_EQ(p.measurement_variance, 0.02);
   EXPECT_DOUBLE_EQ(p.coverage_variance, 0.2);
-  EXPECT_EQ(p.saturation_points, 4);
+  EXPECT_EQ(p.saturation_points, 2);
   EXPECT_DOUBLE_EQ(p.tactile_pressure_threshold_kpa, 2.0);
   EXPECT_DOUBLE_EQ(p.tactile_variance, 0.01);
   EXPECT_DOUBLE_EQ(p.tactile_t, 0.0);
