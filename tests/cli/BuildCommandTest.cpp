@@ -99,6 +99,20 @@ TEST(BuildCommand, ScanGraphInput) {
   EXPECT_EQ(q.out.substr(0, 18), "0.050 0.050 0.050 ") << q.out;
 }
 
+TEST(BuildCommand, GarbageScanGraphIsRefused) {
+  TempDir dir;
+  std::mt19937 rng(7);
+  std::string junk(2048, '\0');
+  for (char& c : junk) c = static_cast<char>(rng() & 0xFF);
+  writeText(dir.file("junk.graph"), junk);
+  writeText(dir.file("empty.graph"), "");
+  for (const char* name : {"junk.graph", "empty.graph"}) {
+    const RunResult r = runOctotrav({"build", "--out", dir.file("m.ot"), dir.file(name)});
+    EXPECT_EQ(r.exit_code, 2) << name << ": " << r.err;
+    EXPECT_NE(r.err.find(name), std::string::npos) << r.err;
+  }
+}
+
 TEST(BuildCommand, PlyInput) {
   TempDir dir;
   buildSceneMap(dir, dir.file("m.ot"));

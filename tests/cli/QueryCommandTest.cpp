@@ -4,6 +4,7 @@
 #include <regex>
 
 #include "CliTestSupport.h"
+#include "octree_trav/TraversabilityMap.h"
 
 namespace octotrav::cli_test {
 namespace {
@@ -46,6 +47,33 @@ TEST_F(QueryCommand, JsonOneObjectALine) {
   EXPECT_EQ(
       l[1],
       R"({"x":100.000,"y":100.000,"z":0.000,"state":"unknown","t":null,"sigma2":null,"flags":[]})");
+}
+
+TEST_F(QueryCommand, TouchedFlagInTextAndJson) {
+  // Touch the floor through the core, as the tactile layer does, and save the map again.
+  Result<std::unique_ptr<TraversabilityMap>> map = TraversabilityMap::load(map_, RobotParams{});
+  ASSERT_TRUE(map.isOk()) << map.status().message();
+  TouchObservation touch;
+  touch.x = 0.05;
+  touch.y = 0.05;
+  touch.z = 0.1;
+  touch.stamp_s = 12.0;
+  Result<TouchStats> touched = map.value()->applyTouches({touch});
+  ASSERT_TRUE(touched.isOk()) << touched.status().message();
+  ASSERT_GT(touched->touched, 0u);
+  const std::string path = dir_.file("touched.ot");
+  ASSERT_TRUE(map.value()->save(path).isOk());
+
+  const RunResult text = runOctotrav({"query", path, "0", "0", "0", "-1", "-2", "0"});
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  const std::vector<std::string> l = lines(text.out);
+  ASSERT_EQ(l.size(), 2u);
+  EXPECT_EQ(l[0].substr(0, 18), "0.050 0.050 0.050 ") << l[0];
+  EXPECT_EQ(l[0].substr(l[0].size() - 8), " touched") << l[0];
+  EXPECT_EQ(l[1].substr(l[1].size() - 2), " -") << l[1];
+  const RunResult json = runOctotrav({"query", "--json", path, "0", "0", "0"});
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  EXPECT_NE(json.out.find(R"("flags":["touched"]})"), std::string::npos) << json.out;
 }
 
 TEST_F(QueryCommand, BadPointsFailTheWholeCommand) {
