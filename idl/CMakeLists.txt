@@ -39,5 +39,5 @@ add_library(octotrav::idl ALIAS octotrav_idl)
 set_target_properties(octotrav_idl PROPERTIES POSITION_INDEPENDENT_CODE ON LINKER_LANGUAGE C)
 target_include_directories(octotrav_idl SYSTEM PUBLIC $<BUILD_INTERFACE:${_gen_dir}>)
 target_link_libraries(octotrav_idl PUBLIC CycloneDDS::ddsc)
-# Hand-written helpers shared by both ends of the wire: names, QoS, error handling.
+# Hand-written code shared by both ends of the wire: names, QoS, error handling.
 target_include_directories(octotrav_idl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

@@ -18,8 +18,10 @@ target_include_directories(dds_server_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(dds_server_test PRIVATE
   OCTOTRAV_SERVER_PATH="$<TARGET_FILE:octotrav-server>"
   OCTOTRAV_VANISHING_CLIENT_PATH="$<TARGET_FILE:octotrav_dds_vanishing_client>"
+  OCTOTRAV_EXAMPLE_PLANNER_PATH="$<TARGET_FILE:octotrav_example_planner>"
   OCTOTRAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(dds_server_test octotrav-server octotrav_dds_vanishing_client)
+add_dependencies(dds_server_test octotrav-server octotrav_dds_vanishing_client
+  octotrav_example_planner)
 if(TARGET octotrav::octotrav_tactile)
   target_compile_definitions(dds_server_test PRIVATE OCTOTRAV_HAVE_TACTILE)
 endif()

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -50,7 +51,7 @@ std::map<KeyTuple, Voxel> surfaceSnapshot(client::Client& c) {
 }
 
 TEST(DdsServer, ScanPublishedThenItsVoxelsQueried) {
-  Session s(kDomainScanQuery);
+  LiveServer s(kDomainScanQuery);
   s.insertFloor();
   auto answers = s.client->queryPoints({{0.0, 0.0, 0.0}, {0.5, -0.5, 0.1}, {50.0, 50.0, 0.0}});
   ASSERT_EQ(answers.size(), 3u);
@@ -68,7 +69,7 @@ TEST(DdsServer, ScanPublishedThenItsVoxelsQueried) {
 }
 
 TEST(DdsServer, UpdatesCarryExactlyTheChangedVoxels) {
-  Session s(kDomainUpdates);
+  LiveServer s(kDomainUpdates);
   s.client->publishScan(flatFloorScan(), sensorAboveOrigin(), 1.0);
   auto first = s.client->nextUpdate(kCallTimeoutS);
   ASSERT_TRUE(first.has_value());
@@ -111,7 +112,7 @@ TEST(DdsServer, UpdatesCarryExactlyTheChangedVoxels) {
 }
 
 TEST(DdsServer, SaveLoadAndTheFileReadBackByOctomap) {
-  Session s(kDomainSaveLoad);
+  LiveServer s(kDomainSaveLoad);
   s.insertFloor();
   const std::string path = s.dir.file("saved.ot");
   EXPECT_EQ(s.client->save(path), path);
@@ -135,7 +136,7 @@ TEST(DdsServer, SaveLoadAndTheFileReadBackByOctomap) {
 }
 
 TEST(DdsServer, EveryRequestKindIsAnswered) {
-  Session s(kDomainEveryRequest, {});
+  LiveServer s(kDomainEveryRequest, {});
   s.insertFloor();
   EXPECT_EQ(s.client->queryPoints({{0, 0, 0}}).size(), 1u);
   const auto column = s.client->queryColumn(0.3, 0.3);
@@ -167,7 +168,7 @@ TEST(DdsServer, EveryRequestKindIsAnswered) {
 }
 
 TEST(DdsServer, BadArgumentsAreAnsweredWithTheirError) {
-  Session s(kDomainBadArguments);
+  LiveServer s(kDomainBadArguments);
   s.insertFloor();
   const uint64_t rev = s.client->stats().revision;
   auto expectError = [](auto&& call, const std::string& needle) {
@@ -203,7 +204,7 @@ TEST(DdsServer, BadArgumentsAreAnsweredWithTheirError) {
 }
 
 TEST(DdsServer, BadInputsAreRefusedCountedAndLeaveTheMapAlone) {
-  Session s(kDomainBadInputs);
+  LiveServer s(kDomainBadInputs);
   s.insertFloor(10.0);
   auto& c = *s.client;
   const auto before = c.stats();
@@ -233,7 +234,7 @@ TEST(DdsServer, BadInputsAreRefusedCountedAndLeaveTheMapAlone) {
 }
 
 TEST(DdsServer, ReplyOverOneMebibyte) {
-  Session s(kDomainLargeReply);
+  LiveServer s(kDomainLargeReply);
   s.insertFloor();
   // 60 m x 60 m at 5 cm: 1201 x 1201 cells, 1.4 MB of grid.
   const auto grid = s.client->grid2d(0.0, std::array<double, 4>{-30, -30, 30, 30});
@@ -251,7 +252,7 @@ TEST(DdsServer, ReplyOverOneMebibyte) {
 }
 
 TEST(DdsServer, BoxQueriesArePagedNeverTruncated) {
-  Session s(kDomainBoxPaging);
+  LiveServer s(kDomainBoxPaging);
   s.insertFloor();
   const auto all = s.client->queryBox({-3, -3, -1}, {3, 3, 1});
   ASSERT_GT(all.total, 1000u);
@@ -273,7 +274,7 @@ TEST(DdsServer, BoxQueriesArePagedNeverTruncated) {
 }
 
 TEST(DdsServer, TwoClientsAtOnceGetOnlyTheirOwnReplies) {
-  Session s(kDomainTwoClients);
+  LiveServer s(kDomainTwoClients);
   auto other = s.newClient();
   // Both start at sequence number 1: only the guid tells their replies apart.
   auto ask = [](client::Client& c, double x0, std::vector<std::vector<Voxel>>& out) {
@@ -303,7 +304,7 @@ TEST(DdsServer, KilledDuringAutosaveTheRestartedServerLoadsThePreviousMap) {
   const std::string map = dir.file("auto.ot");
   uint64_t surface_saved = 0;
   {
-    Session s(kDomainKillDuringAutosave, {"--save-to", map, "--autosave", "0.05"});
+    LiveServer s(kDomainKillDuringAutosave, {"--save-to", map, "--autosave", "0.05"});
     s.insertFloor();
     surface_saved = s.client->stats().surface_voxels;
     ASSERT_GT(surface_saved, 0u);
@@ -322,7 +323,7 @@ TEST(DdsServer, KilledDuringAutosaveTheRestartedServerLoadsThePreviousMap) {
   auto tree = TravOcTree::readFile(map);
   ASSERT_TRUE(tree) << tree.status().message();
   // No temporary file is left looking like a map under the map's name.
-  Session again(kDomainKillDuringAutosave, {"--map", map});
+  LiveServer again(kDomainKillDuringAutosave, {"--map", map});
   EXPECT_EQ(again.client->stats().surface_voxels, surface_saved);
   EXPECT_TRUE(again.client->queryPoints({{0, 0, 0}}).front().found);
 }
@@ -330,7 +331,7 @@ TEST(DdsServer, KilledDuringAutosaveTheRestartedServerLoadsThePreviousMap) {
 TEST(DdsServer, SigtermSavesAtomicallyAndExitsZero) {
   TempDir dir;
   const std::string map = dir.file("on_exit.ot");
-  Session s(kDomainSignalSave, {"--save-to", map});
+  LiveServer s(kDomainSignalSave, {"--save-to", map});
   s.insertFloor();
   const uint64_t surface = s.client->stats().surface_voxels;
   EXPECT_EQ(s.server->stop(SIGTERM), 0);
@@ -340,7 +341,7 @@ TEST(DdsServer, SigtermSavesAtomicallyAndExitsZero) {
     EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos)
         << "left behind: " << entry.path();
   }
-  Session again(kDomainSignalSave, {"--map", map});
+  LiveServer again(kDomainSignalSave, {"--map", map});
   EXPECT_EQ(again.client->stats().surface_voxels, surface);
   EXPECT_EQ(again.server->stop(SIGINT), 0);
 }
@@ -358,7 +359,7 @@ TEST(DdsServer, AFileThatIsNotAMapIsRefusedAtStart) {
 }
 
 TEST(DdsServer, AClientThatVanishesMidRequestDoesNotDisturbTheServer) {
-  Session s(kDomainVanishingClient);
+  LiveServer s(kDomainVanishingClient);
   s.insertFloor();
   const pid_t child = fork();
   ASSERT_GE(child, 0);
@@ -393,7 +394,7 @@ TEST(DdsServer, TheFirstRequestOfAFreshClientIsAnsweredWithoutRetry) {
 }
 
 TEST(DdsServer, ARetriedMutationIsNotAppliedTwice) {
-  Session s(kDomainRetriedMutation);
+  LiveServer s(kDomainRetriedMutation);
   s.insertFloor();
   auto& c = *s.client;
   const int64_t seq = c.nextSequenceNumber();
@@ -415,7 +416,7 @@ TEST(DdsServer, TactileFramesMarkTheVoxelsUnderThePadTouched) {
 #ifndef OCTOTRAV_HAVE_TACTILE
   GTEST_SKIP() << "the tactile layer is not built: the server refuses tactile frames";
 #endif
-  Session s(kDomainTactile);
+  LiveServer s(kDomainTactile);
   s.insertFloor();
   auto& c = *s.client;
   const uint64_t rev = c.stats().revision;
@@ -444,8 +445,25 @@ TEST(DdsServer, TactileFramesMarkTheVoxelsUnderThePadTouched) {
   EXPECT_EQ(after.revision, st.revision);
 }
 
+TEST(DdsServer, TheExamplePlannerPrintsThePathCost) {
+  LiveServer s(kDomainExamplePlanner);
+  s.insertFloor();
+  const std::string cmd = std::string(OCTOTRAV_EXAMPLE_PLANNER_PATH) + " --domain " +
+                          std::to_string(kDomainExamplePlanner) + " -1,0,0 1,0,0 2>&1";
+  FILE* out = popen(cmd.c_str(), "r");
+  ASSERT_NE(out, nullptr);
+  std::string text;
+  char buf[256];
+  while (fgets(buf, sizeof buf, out) != nullptr) text += buf;
+  const int rc = pclose(out);
+  EXPECT_EQ(WEXITSTATUS(rc), 0) << text;
+  EXPECT_NE(text.find("length 2.000 m"), std::string::npos) << text;
+  EXPECT_NE(text.find(", free,"), std::string::npos) << text;
+  EXPECT_NE(text.find("map revision 1"), std::string::npos) << text;
+}
+
 TEST(DdsServer, StatusTopicIsTransientLocal) {
-  Session s(kDomainStatusTopic);
+  LiveServer s(kDomainStatusTopic);
   s.insertFloor();
   // A client that joins after the scan still gets the last status.
   auto late = s.newClient();

@@ -18,13 +18,13 @@ namespace octotrav::test {
 constexpr double kCallTimeoutS = 10.0;
 
 /// A started server and a client that has matched it.
-struct Session {
+struct LiveServer {
   TempDir dir;
   std::unique_ptr<ServerProcess> server;
   std::unique_ptr<client::Client> client;
   uint32_t domain;
 
-  explicit Session(uint32_t d, std::vector<std::string> args = {}) : domain(d) {
+  explicit LiveServer(uint32_t d, std::vector<std::string> args = {}) : domain(d) {
     server = std::make_unique<ServerProcess>(domain, args, dir.file("server.log"));
     client = newClient();
   }

@@ -32,7 +32,7 @@ def _server_path() -> str:
     return path
 
 
-@pytest.fixture(autouse=True, scope="session")
+@pytest.fixture(autouse=True, scope="module")
 def loopback_config():
     os.environ.setdefault(
         "CYCLONEDDS_URI", "file://" + str(REPO / "config" / "cyclonedds-loopback.xml")
