@@ -55,6 +55,27 @@ TEST(BuildCommand, ScanSequenceFolderBinaryAndAsciiPcd) {
   EXPECT_EQ(number(r.err, "scans_skipped"), 0u);
 }
 
+TEST(BuildCommand, CompressedPcdGivesTheSameMapAsBinary) {
+  TempDir dir;
+  writePcd(dir.file("c.pcd"), floorAndWallScene(), PcdData::kBinaryCompressed, true);
+  writePcd(dir.file("b.pcd"), floorAndWallScene(), PcdData::kBinary, true);
+  const RunResult c = runOctotrav({"build", "--resolution", "0.1", "--pose", kScenePose, "--out",
+                                   dir.file("c.ot"), dir.file("c.pcd")});
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  EXPECT_EQ(number(c.err, "points_inserted"), floorAndWallScene().size());
+  const RunResult b = runOctotrav({"build", "--resolution", "0.1", "--pose", kScenePose, "--out",
+                                   dir.file("b.ot"), dir.file("b.pcd")});
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_EQ(readText(dir.file("c.ot")), readText(dir.file("b.ot")));
+  // Cut short, the compressed file is refused like any other.
+  const std::string full = readText(dir.file("c.pcd"));
+  writeText(dir.file("cut.pcd"), full.substr(0, full.size() - 1000));
+  const RunResult cut =
+      runOctotrav({"build", "--pose", kScenePose, "--out", dir.file("x.ot"), dir.file("cut.pcd")});
+  EXPECT_EQ(cut.exit_code, 2) << cut.err;
+  EXPECT_NE(cut.err.find("cut.pcd"), std::string::npos) << cut.err;
+}
+
 TEST(BuildCommand, BundledSequenceCountsNoReturnPoints) {
   TempDir dir;
   const RunResult r = runOctotrav({"build", "--resolution", "0.2", "--max-range", "12",

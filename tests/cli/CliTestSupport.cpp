@@ -5,6 +5,7 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -67,20 +68,55 @@ RunResult runProgram(const std::string& program, const std::vector<std::string>&
   return r;
 }
 
+namespace {
+
+// LZF data made of literal runs only (a control byte below 32 is a run of ctrl + 1 bytes): valid
+// LZF that any LZF decoder, PCL's included, expands to `raw`.
+std::string lzfLiterals(const std::string& raw) {
+  std::string out;
+  for (std::size_t i = 0; i < raw.size(); i += 32) {
+    const std::size_t n = std::min<std::size_t>(32, raw.size() - i);
+    out.push_back(static_cast<char>(n - 1));
+    out.append(raw, i, n);
+  }
+  return out;
+}
+
+}  // namespace
+
 void writePcd(const std::string& path, const std::vector<Point>& points, PcdData data,
               bool with_intensity) {
   std::ofstream f(path, std::ios::binary);
   f << "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\n";
   f << (with_intensity ? "FIELDS x y z intensity\nSIZE 4 4 4 4\nTYPE F F F F\nCOUNT 1 1 1 1\n"
                        : "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n");
+  const char* name = data == PcdData::kAscii    ? "ascii"
+                     : data == PcdData::kBinary ? "binary"
+                                                : "binary_compressed";
   f << "WIDTH " << points.size() << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << points.size()
-    << "\nDATA " << (data == PcdData::kAscii ? "ascii" : "binary") << "\n";
+    << "\nDATA " << name << "\n";
+  const float intensity = 0.5f;
+  if (data == PcdData::kBinaryCompressed) {
+    std::string raw;
+    for (int field = 0; field < (with_intensity ? 4 : 3); ++field) {
+      for (const Point& p : points) {
+        const float v = field < 3 ? p[static_cast<std::size_t>(field)] : intensity;
+        raw.append(reinterpret_cast<const char*>(&v), sizeof v);
+      }
+    }
+    const std::string packed = lzfLiterals(raw);
+    const auto packed_size = static_cast<uint32_t>(packed.size());
+    const auto raw_size = static_cast<uint32_t>(raw.size());
+    f.write(reinterpret_cast<const char*>(&packed_size), sizeof packed_size);
+    f.write(reinterpret_cast<const char*>(&raw_size), sizeof raw_size);
+    f << packed;
+    return;
+  }
   for (const Point& p : points) {
     if (data == PcdData::kAscii) {
       f << p[0] << " " << p[1] << " " << p[2] << (with_intensity ? " 0.5\n" : "\n");
     } else {
       f.write(reinterpret_cast<const char*>(p.data()), sizeof(float) * 3);
-      const float intensity = 0.5f;
       if (with_intensity) f.write(reinterpret_cast<const char*>(&intensity), sizeof intensity);
     }
   }

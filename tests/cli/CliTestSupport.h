@@ -34,9 +34,10 @@ class TempDir {
 
 using Point = std::array<float, 3>;
 
-enum class PcdData { kAscii, kBinary };
+enum class PcdData { kAscii, kBinary, kBinaryCompressed };
 
-/// Writes a PCD v0.7 file with fields x y z (and intensity = 0.5 when asked).
+/// Writes a PCD v0.7 file with fields x y z (and intensity = 0.5 when asked). binary_compressed
+/// is written as PCL lays it out (fields one after another, LZF) with LZF literal runs only.
 void writePcd(const std::string& path, const std::vector<Point>& points, PcdData data,
               bool with_intensity);
 
