@@ -70,6 +70,9 @@ TEST(DdsServer, ScanPublishedThenItsVoxelsQueried) {
 
 TEST(DdsServer, UpdatesCarryExactlyTheChangedVoxels) {
   LiveServer s(kDomainUpdates);
+  // One round trip first: the server has then seen this client's endpoints, the update
+  // reader among them (a volatile topic sends nothing to a reader it does not know yet).
+  s.client->stats();
   s.client->publishScan(flatFloorScan(), sensorAboveOrigin(), 1.0);
   auto first = s.client->nextUpdate(kCallTimeoutS);
   ASSERT_TRUE(first.has_value());
