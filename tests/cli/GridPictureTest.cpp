@@ -95,6 +95,15 @@ TEST(GridPicture, RefusesEmptyOrInconsistentGrids) {
   Grid2D g = smallGrid();
   g.t.pop_back();
   EXPECT_EQ(renderGridPicture(g, {}).status().code(), StatusCode::kInvalidArgument);
+  // A picture past 2^28 pixels is refused before anything is allocated.
+  Grid2D huge = smallGrid();
+  huge.width = 40000;
+  huge.rows = 40000;
+  GridPictureOptions opt;
+  opt.cell_pixels = 1;
+  const Status too_big = renderGridPicture(huge, opt).status();
+  EXPECT_EQ(too_big.code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(too_big.message().find("too large"), std::string::npos) << too_big.message();
 }
 
 }  // namespace

@@ -17,6 +17,7 @@ constexpr int kBelowMap = 48;  // scale bar and its label
 constexpr int kLegendWidth = 190;
 constexpr int kLegendHeight = 300;
 constexpr int kTargetMapPixels = 800;
+constexpr uint64_t kMaxImagePixels = uint64_t{1} << 28;
 
 const Rgba kRed{205, 35, 35, 255};
 const Rgba kGrey{150, 150, 150, 255};
@@ -74,11 +75,18 @@ GridPictureLayout layoutGridPicture(const Grid2D& grid, const GridPictureOptions
 Result<RgbaImage> renderGridPicture(const Grid2D& grid, const GridPictureOptions& options) {
   const std::size_t n = static_cast<std::size_t>(grid.width) * grid.rows;
   if (n == 0) return Status::invalid("renderGridPicture: the 2D projection has no cells");
+  const GridPictureLayout l = layoutGridPicture(grid, options);
+  // Refuse rather than try to allocate gigabytes for a picture nobody can open.
+  if (static_cast<uint64_t>(l.image_width) * l.image_height > kMaxImagePixels) {
+    return Status::invalid("renderGridPicture: a " + std::to_string(l.image_width) + " x " +
+                           std::to_string(l.image_height) +
+                           " pixel picture is too large; use fewer pixels per cell or a coarser "
+                           "resolution");
+  }
   if (grid.state.size() != n || grid.t.size() != n) {
     return Status::invalid("renderGridPicture: the grid's state/t arrays do not match " +
                            std::to_string(grid.width) + " x " + std::to_string(grid.rows));
   }
-  const GridPictureLayout l = layoutGridPicture(grid, options);
 
   // The map itself at one pixel per cell, north up; the canvas scales it without smoothing.
   RgbaImage cells(grid.width, grid.rows);

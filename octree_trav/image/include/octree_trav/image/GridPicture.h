@@ -36,7 +36,8 @@ GridPictureLayout layoutGridPicture(const Grid2D& grid, const GridPictureOptions
 
 /// The 2D projection as a picture: the map, a title, a north arrow, a scale bar and a legend
 /// with the colour scale of t.
-/// @retval kInvalidArgument when the grid has no cells or its arrays do not match its size
+/// @retval kInvalidArgument when the grid has no cells, its arrays do not match its size, or the
+///         picture would exceed 2^28 pixels
 Result<RgbaImage> renderGridPicture(const Grid2D& grid, const GridPictureOptions& options);
 
 /// renderGridPicture, then writePng (atomic).
