@@ -6,6 +6,7 @@
 #include <cstring>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "octotrav_wire/DdsError.h"
 #include "octotrav_wire/Names.h"
@@ -97,9 +98,13 @@ class ServiceEndpoint {
   }
 
   bool hasReaderOf(const dds_guid_t& participant) const {
-    dds_instance_handle_t handles[64];
-    const dds_return_t n = dds_get_matched_subscriptions(writer_.get(), handles, 64);
-    for (dds_return_t i = 0; i < n && i < 64; ++i) {
+    std::vector<dds_instance_handle_t> handles(64);
+    dds_return_t n = dds_get_matched_subscriptions(writer_.get(), handles.data(), handles.size());
+    if (n > static_cast<dds_return_t>(handles.size())) {
+      handles.resize(static_cast<std::size_t>(n));  // more clients than expected: ask again
+      n = dds_get_matched_subscriptions(writer_.get(), handles.data(), handles.size());
+    }
+    for (dds_return_t i = 0; i < n && i < static_cast<dds_return_t>(handles.size()); ++i) {
       dds_builtintopic_endpoint_t* ep =
           dds_get_matched_subscription_data(writer_.get(), handles[i]);
       if (ep == nullptr) continue;

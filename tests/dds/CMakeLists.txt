@@ -30,3 +30,7 @@ endif()
 octotrav_add_test(dds_left_right_map_test PREFIX dds
   SOURCES LeftRightMapTest.cpp
   LIBS octotrav::octotrav_map_service)
+
+octotrav_add_test(dds_server_options_test PREFIX dds
+  SOURCES ServerOptionsTest.cpp ${PROJECT_SOURCE_DIR}/server/ServerOptions.cpp
+  LIBS octotrav::octotrav_map_service)
