@@ -198,5 +198,36 @@ int main(int argc, char** argv) {
     std::printf("%2d-%-2d   %7d  %19.1f%%  %25.1f%%\n", kv.first, kv.first + 5, kv.second[0],
                 100.0 * kv.second[1] / kv.second[0], 100.0 * kv.second[2] / kv.second[0]);
   std::printf("all     %7d  %19.1f%%  %25.1f%%\n", n, 100.0 * ours / n, 100.0 * flat / n);
+
+  // Open ground as places, not points: a 0.25 m grid over the open 1 m columns, queried at the
+  // column's ground height. Most of these places lie between rings, where no endpoint fell.
+  const octomap::point3d o0 = scans.front().origin;
+  std::map<int, std::array<int, 3>> places;
+  int pn = 0, pours = 0, pflat = 0;
+  for (const auto& kv : zmin) {
+    if (!open(kv.first.first, kv.first.second)) continue;
+    for (double fx = 0.125; fx < 1.0; fx += 0.25)
+      for (double fy = 0.125; fy < 1.0; fy += 0.25) {
+        const double x = kv.first.first + fx, y = kv.first.second + fy;
+        const double r = std::hypot(x - o0.x(), y - o0.y());
+        if (r < 3 || r > 30) continue;
+        const bool a = map.query(x, y, kv.second + 0.05).state == octotrav::TravState::kTraversable;
+        const bool b = grid.state(x, y) == 0;
+        ++pn;
+        pours += a;
+        pflat += b;
+        auto& br = places[static_cast<int>(r / 5) * 5];
+        ++br[0];
+        br[1] += a;
+        br[2] += b;
+      }
+  }
+  std::printf("\nopen ground places on a 0.25 m grid: %d\n", pn);
+  std::printf("range_m   places  octotrav_traversable  elevation_grid_traversable\n");
+  for (auto& kv : places)
+    std::printf("%2d-%-2d   %7d  %19.1f%%  %25.1f%%\n", kv.first, kv.first + 5, kv.second[0],
+                100.0 * kv.second[1] / kv.second[0], 100.0 * kv.second[2] / kv.second[0]);
+  if (pn > 0)
+    std::printf("all     %7d  %19.1f%%  %25.1f%%\n", pn, 100.0 * pours / pn, 100.0 * pflat / pn);
   return 0;
 }

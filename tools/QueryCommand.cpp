@@ -19,7 +19,7 @@ Answers for places on the ground, one line per point in input order, no header:
 The surface voxel of the point's column nearest to Z within the robot's clearance height
 answers; x y z are its centre (three decimals), or the query point itself when none answers.
 state is traversable, non_traversable or unknown; t (four decimals) and sigma2 (six decimals)
-are nan when no surface voxel answers; flags is - or a comma list (touched).
+are nan when no surface voxel answers; flags is - or a comma list (touched, filled, inferred).
 --json prints one object a line with keys x y z state t sigma2 flags (null for nan, flags a
 list).
 

@@ -26,6 +26,8 @@ std::string fixedOr(double v, int decimals, const char* none) {
 std::vector<std::string> flagNames(uint8_t flags) {
   std::vector<std::string> names;
   if (flags & kFlagTouched) names.emplace_back("touched");
+  if (flags & kFlagFilled) names.emplace_back("filled");
+  if (flags & kFlagInferred) names.emplace_back("inferred");
   return names;
 }
 

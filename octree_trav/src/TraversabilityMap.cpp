@@ -461,8 +461,15 @@ VoxelAnswer TraversabilityMap::query(double x, double y, double z) const {
                              best = &v;
                            }
                          });
-  if (!best) return a;
-  return answerFrom(*best);
+  if (best) return answerFrom(*best);
+  // No voxel in this column near z: between two LiDAR rings, predict from the ones around.
+  VoxelAnswer inferred = estimator_.infer(index_, key, z, res);
+  if (!inferred.found) return a;
+  const octomap::point3d c = tree_->keyToCoord(inferred.key);
+  inferred.x = c.x();
+  inferred.y = c.y();
+  inferred.z = c.z();
+  return inferred;
 }
 
 Result<VoxelAnswer> TraversabilityMap::queryChecked(double x, double y, double z) const {

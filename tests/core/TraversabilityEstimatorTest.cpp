@@ -209,14 +209,32 @@ TEST(TraversabilityEstimator, OpenGroundBetweenLidarRingsIsTraversable) {
   const VoxelEstimate e = map.explain(on_ring.key);
   EXPECT_GT(e.support_radius_m, map.params().footprint_radius_m);
   EXPECT_EQ(on_ring.state, TravState::kTraversable);
-  // Between two rings there is no voxel: nothing answers.
-  EXPECT_FALSE(map.query(11.75, 0.0, 0.0).found);
+  // Between two rings there is no voxel: the rings around it agree, the prediction answers.
+  const VoxelAnswer between = map.query(11.75, 0.0, 0.0);
+  ASSERT_TRUE(between.found);
+  EXPECT_TRUE(between.flags & kFlagInferred);
+  EXPECT_EQ(between.state, TravState::kTraversable);
+  EXPECT_NEAR(between.z, 0.025, 1e-6);
+  // Inside the innermost ring (the blind spot) and past the outermost no ring crosses: unknown.
+  EXPECT_EQ(map.query(5.0, 0.0, 0.0).state, TravState::kUnknown);
+  EXPECT_FALSE(map.query(5.0, 0.0, 0.0).found);
+  EXPECT_EQ(map.query(17.5, 0.0, 0.0).state, TravState::kUnknown);
+}
+
+TEST(TraversabilityEstimator, GapBetweenRingsThatDisagreeIsNotTraversable) {
+  TraversabilityMap map(testParams());
+  // Rings on flat ground, then a wall standing on the outer ring: the ground between the rings
+  // next to the wall is blocked by it, and the rings do not agree.
+  addEndpoints(map, rings({10.0, 10.7, 11.4}));
+  addEndpoints(map, boxSurface(11.4, 11.5, -1.0, 1.0, 0.05, 1.0, 0.025));
+  EXPECT_NE(map.query(11.2, 0.0, 0.0).state, TravState::kTraversable);
 }
 
 TEST(TraversabilityEstimator, LoneRingWithNothingAroundStaysUnknown) {
   TraversabilityMap map(testParams());
   addEndpoints(map, rings({10.0, 20.0}));
-  EXPECT_EQ(map.query(20.0, 0.0, 0.0).state, TravState::kUnknown);
+  EXPECT_EQ(map.query(19.99, 0.0, 0.0).state, TravState::kUnknown);
+  EXPECT_EQ(map.query(15.0, 0.0, 0.0).state, TravState::kUnknown);  // the gap no ring crosses
 }
 
 }  // namespace

@@ -136,7 +136,10 @@ TEST_F(TactileFuserTest, ARepeatedFrameIsCountedAsADuplicateAndChangesNothing) {
 TEST_F(TactileFuserTest, FillsTheBlindSpotUnderTheRobot) {
   // No LiDAR ground under the robot (the body hides it); the pad sits on the ground's top layer.
   auto map = test::flatGroundMap(params_, kX - 0.3, kX + 0.3, kY - 0.25, kY + 0.25);
-  ASSERT_FALSE(map->query(kX, kY, 0.05).found);
+  // Nothing measured there: at most a prediction from the ground around (flag inferred).
+  const VoxelAnswer before = map->query(kX, kY, 0.05);
+  ASSERT_TRUE(!before.found || (before.flags & kFlagInferred));
+  ASSERT_EQ(map->index().find(before.key), nullptr);
   PoseBuffer low;
   ASSERT_TRUE(low.add(0.9, {kX, kY, 0.085}, Eigen::Quaterniond::Identity()).isOk());
   ASSERT_TRUE(low.add(1.1, {kX, kY, 0.085}, Eigen::Quaterniond::Identity()).isOk());

@@ -51,13 +51,13 @@ struct RobotParams {
   double m_occ = 0.7;              ///< at or above it: occupied
 
   // --- estimator (see docs/traversability.md) ---------------------------------------------
-  double neighbour_band_m = 0.35;     ///< |dz| of a neighbour surface voxel to count
-  double support_radius_max_m = 3.2;  ///< the support may grow to this to span LiDAR rings
-  int min_support_voxels = 6;         ///< fewer voxels than this cannot fit a plane
-  double prior_variance = 0.1;        ///< sigma2 with no support
+  double neighbour_band_m = 0.35;      ///< |dz| of a neighbour surface voxel to count
+  double support_radius_max_m = 3.2;   ///< the support may grow to this to span LiDAR rings
+  int min_support_voxels = 6;          ///< fewer voxels than this cannot fit a plane
+  double prior_variance = 0.1;         ///< sigma2 with no support
   double measurement_variance = 0.02;  ///< per 0.1 m x 0.1 m of fully seen support
-  double coverage_variance = 0.2;     ///< added per unobserved footprint sector (of 8)
-  int saturation_points = 2;          ///< endpoints at which a voxel counts fully
+  double coverage_variance = 0.2;      ///< added per unobserved footprint sector (of 8)
+  int saturation_points = 2;           ///< endpoints at which a voxel counts fully
 
   // --- tactile ----------------------------------------------------------------------------
   std::string urdf_path;         ///< absolute after loading

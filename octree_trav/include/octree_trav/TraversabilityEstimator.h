@@ -6,6 +6,7 @@
 #include "octree_trav/RobotParams.h"
 #include "octree_trav/TravOcTreeNode.h"
 #include "octree_trav/TraversabilityState.h"
+#include "octree_trav/VoxelAnswer.h"
 #include "octree_trav/VoxelIndex.h"
 
 namespace octotrav {
@@ -40,6 +41,13 @@ class TraversabilityEstimator {
   TraversabilityEstimator(const RobotParams& params, double resolution);
 
   VoxelEstimate estimate(const VoxelIndex& index, const IndexedVoxel& v) const;
+
+  /// Prediction for a column that holds no surface voxel near z_hint (the ground between two
+  /// LiDAR rings): Bayesian generalized kernel inference from the surface voxels around it,
+  /// answered only when they surround the column (at most one of 8 sectors empty). The answer's
+  /// key is the predicted ground voxel; found is false when nothing surrounds the column.
+  VoxelAnswer infer(const VoxelIndex& index, const octomap::OcTreeKey& column_key, double z_hint,
+                    double resolution) const;
 
   /// Surface test on the index: no occupied voxel directly above.
   static bool isSurface(const VoxelIndex& index, const octomap::OcTreeKey& k) {
