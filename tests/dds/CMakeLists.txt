@@ -34,3 +34,8 @@ octotrav_add_test(dds_left_right_map_test PREFIX dds
 octotrav_add_test(dds_server_options_test PREFIX dds
   SOURCES ServerOptionsTest.cpp ${PROJECT_SOURCE_DIR}/server/ServerOptions.cpp
   LIBS octotrav::octotrav_map_service)
+
+# The ROS 2 interface files of idl/octotrav_msgs/ are what the IDL says.
+add_test(NAME dds.idl_matches_ros2_interfaces
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/idl/tools/idl_to_ros2.py --check)
+set_tests_properties(dds.idl_matches_ros2_interfaces PROPERTIES LABELS dds TIMEOUT 60)

@@ -1,0 +1,19 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>octotrav_msgs</name>
+  <version>0.1.0</version>
+  <description>OctoTrav's topic and service types for ROS 2: the same types as the project's
+    IDL (idl/*.idl), from which idl/tools/idl_to_ros2.py derives these files.</description>
+  <maintainer email="octotrav@example.org">OctoTrav engineers</maintainer>
+  <license>Apache-2.0</license>
+  <buildtool_depend>ament_cmake</buildtool_depend>
+  <buildtool_depend>rosidl_default_generators</buildtool_depend>
+  <depend>builtin_interfaces</depend>
+  <depend>std_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <exec_depend>rosidl_default_runtime</exec_depend>
+  <member_of_group>rosidl_interface_packages</member_of_group>
+  <export>
+    <build_type>ament_cmake</build_type>
+  </export>
+</package>
