@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <utility>
 
 namespace octotrav::scenarios {
 
@@ -58,12 +59,17 @@ bool SolidBvh::castRay(const Eigen::Vector3d& o, const Eigen::Vector3d& d, doubl
                             d.z() != 0 ? 1.0 / d.z() : inf);
   double best = t_max;
   bool hit = false;
-  int stack[128];
+  // Stack of (node, entry distance); the nearer child is visited first so that the best hit
+  // shrinks early and prunes the farther subtrees.
+  std::pair<int, double> stack[128];
   int top = 0;
-  stack[top++] = 0;
+  double t_root;
+  if (!nodes_[0].box.rayEntry(o, inv, best, t_root)) return false;
+  stack[top++] = {0, t_root};
   while (top > 0) {
-    const Node& n = nodes_[stack[--top]];
-    if (!n.box.hitByRay(o, inv, best)) continue;
+    const auto [id, t_entry] = stack[--top];
+    if (t_entry > best) continue;
+    const Node& n = nodes_[id];
     if (n.left < 0) {
       for (int i = n.first; i < n.first + n.count; ++i) {
         double t;
@@ -72,9 +78,23 @@ bool SolidBvh::castRay(const Eigen::Vector3d& o, const Eigen::Vector3d& d, doubl
           hit = true;
         }
       }
-    } else {
-      stack[top++] = n.left;
-      stack[top++] = n.right;
+      continue;
+    }
+    double tl, tr;
+    const bool hl = nodes_[n.left].box.rayEntry(o, inv, best, tl);
+    const bool hr = nodes_[n.right].box.rayEntry(o, inv, best, tr);
+    if (hl && hr) {
+      if (tl <= tr) {
+        stack[top++] = {n.right, tr};
+        stack[top++] = {n.left, tl};
+      } else {
+        stack[top++] = {n.left, tl};
+        stack[top++] = {n.right, tr};
+      }
+    } else if (hl) {
+      stack[top++] = {n.left, tl};
+    } else if (hr) {
+      stack[top++] = {n.right, tr};
     }
   }
   if (hit) t_hit = best;

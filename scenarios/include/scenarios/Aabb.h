@@ -25,9 +25,10 @@ struct Aabb {
     return x >= lo.x() && x <= hi.x() && y >= lo.y() && y <= hi.y();
   }
 
-  /// Slab test: true when the ray o + t d meets the box for some t in [0, t_max];
-  /// inv_d holds 1/d per axis (infinite where d is 0).
-  bool hitByRay(const Eigen::Vector3d& o, const Eigen::Vector3d& inv_d, double t_max) const {
+  /// Slab test: true when the ray o + t d meets the box for some t in [0, t_max], with t_entry
+  /// the first such t; inv_d holds 1/d per axis (infinite where d is 0).
+  bool rayEntry(const Eigen::Vector3d& o, const Eigen::Vector3d& inv_d, double t_max,
+                double& t_entry) const {
     double t0 = 0.0, t1 = t_max;
     for (int a = 0; a < 3; ++a) {
       double ta = (lo[a] - o[a]) * inv_d[a];
@@ -38,7 +39,12 @@ struct Aabb {
       if (tb == tb) t1 = std::min(t1, tb);
       if (t0 > t1) return false;
     }
+    t_entry = t0;
     return true;
+  }
+  bool hitByRay(const Eigen::Vector3d& o, const Eigen::Vector3d& inv_d, double t_max) const {
+    double t;
+    return rayEntry(o, inv_d, t_max, t);
   }
 };
 
