@@ -13,7 +13,7 @@ octotrav_add_test(dds_server_test PREFIX dds
   SOURCES DdsServerTest.cpp support/ServerProcess.cpp
   LIBS octotrav::octotrav_client octotrav::octotrav_core
   ENV ${_dds_env}
-  TIMEOUT 120)
+  TIMEOUT 600)
 target_include_directories(dds_server_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(dds_server_test PRIVATE
   OCTOTRAV_SERVER_PATH="$<TARGET_FILE:octotrav-server>"

@@ -223,7 +223,8 @@ TEST(DdsServer, BadInputsAreRefusedCountedAndLeaveTheMapAlone) {
   c.publishFlippers({0.1, kNaN, 0.0, 0.0}, 11.0);
   // A good pose after them: once it is counted, every sample before it has been handled.
   c.publishPose(sensorAboveOrigin(), 12.0);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(kCallTimeoutS);
   auto stats = c.stats();
   while (stats.poses < 1 && std::chrono::steady_clock::now() < deadline) stats = c.stats();
   EXPECT_EQ(stats.poses, 1u);
@@ -312,7 +313,8 @@ TEST(DdsServer, KilledDuringAutosaveTheRestartedServerLoadsThePreviousMap) {
     surface_saved = s.client->stats().surface_voxels;
     ASSERT_GT(surface_saved, 0u);
     // Wait until an autosave holds the floor, then keep the server saving and kill it.
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    const auto deadline =
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(kCallTimeoutS);
     bool saved = false;
     while (!saved && std::chrono::steady_clock::now() < deadline) {
       auto tree = TravOcTree::readFile(map);
@@ -441,7 +443,8 @@ TEST(DdsServer, TactileFramesMarkTheVoxelsUnderThePadTouched) {
   // A frame of the wrong size for its module is refused and changes nothing.
   c.publishTactile("02:0c:7a:00:00:01", 4, 4, std::vector<float>(16, 70.0f), 20.5);
   c.publishPose(base, 21.0);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(kCallTimeoutS);
   auto after = c.stats();
   while (after.poses < 2 && std::chrono::steady_clock::now() < deadline) after = c.stats();
   EXPECT_EQ(after.refused["bad_frame_size"], 1u);
@@ -470,7 +473,8 @@ TEST(DdsServer, StatusTopicIsTransientLocal) {
   s.insertFloor();
   // A client that joins after the scan still gets the last status.
   auto late = s.newClient();
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(kCallTimeoutS);
   std::optional<client::Stats> st = late->latestStatus(kCallTimeoutS);
   while (st && st->revision < 1 && std::chrono::steady_clock::now() < deadline) {
     st = late->latestStatus(1.0);

@@ -15,7 +15,9 @@
 
 namespace octotrav::test {
 
-constexpr double kCallTimeoutS = 10.0;
+// Generous: a sanitizer build folds a scan in many times slower than a release build, and a
+// condition met early ends every wait at once.
+constexpr double kCallTimeoutS = 60.0;
 
 /// A started server and a client that has matched it.
 struct LiveServer {
