@@ -150,6 +150,9 @@ bool TraversabilityMap::writeEstimate(const octomap::OcTreeKey& key, const Voxel
   if (v) {
     v->t_q = node->scoreQuantized();
     v->sigma2 = node->sigma2();
+    // Non-surface voxels read only their own column (the voxel above): reach 0.
+    const double r_vox = e.surface ? e.support_radius_m / tree_->getResolution() : 0.0;
+    v->reach = static_cast<uint16_t>(std::min(65534.0, std::ceil(r_vox - 1e-6)));
   }
   const bool same_sigma =
       (std::isnan(old_s) && std::isnan(node->sigma2())) || old_s == node->sigma2();
@@ -176,7 +179,14 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
   }
   const int cell = 1 << VoxelIndex::kCellBits;
   const int reach = static_cast<int>(std::ceil(estimator_.readRadiusVoxels() / cell)) + 1;
-  std::unordered_map<uint32_t, Range> dirty_cells;
+  // Per dirty cell: the kz range and a lower bound of the horizontal distance [voxel edges]
+  // from any of its columns to any changed column. A voxel whose last estimate read only
+  // within `reach` of itself cannot be changed by anything farther (its growth decisions were
+  // taken on that data alone), so only voxels with reach >= that bound are recomputed.
+  struct Dirty {
+    int lo, hi, dist;
+  };
+  std::unordered_map<uint32_t, Dirty> dirty_cells;
   for (const auto& kv : changed_cells) {
     const int cx = static_cast<int>(kv.first >> 16), cy = static_cast<int>(kv.first & 0xFFFF);
     const Range r{kv.second.lo - estimator_.upKeys(), kv.second.hi + estimator_.bandKeys()};
@@ -184,22 +194,28 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
       for (int dx = -reach; dx <= reach; ++dx) {
         const int x = cx + dx, y = cy + dy;
         if (x < 0 || y < 0 || x > 0xFFFF || y > 0xFFFF) continue;
+        const int gx = std::max(0, std::abs(dx) - 1) * cell,
+                  gy = std::max(0, std::abs(dy) - 1) * cell;
+        const int dist = static_cast<int>(std::floor(std::sqrt(double(gx) * gx + double(gy) * gy)));
         const uint32_t key = (static_cast<uint32_t>(x) << 16) | static_cast<uint32_t>(y);
         auto it = dirty_cells.find(key);
         if (it == dirty_cells.end()) {
-          dirty_cells.emplace(key, r);
+          dirty_cells.emplace(key, Dirty{r.lo, r.hi, dist});
         } else {
           it->second.lo = std::min(it->second.lo, r.lo);
           it->second.hi = std::max(it->second.hi, r.hi);
+          it->second.dist = std::min(it->second.dist, dist);
         }
       }
     }
   }
   std::vector<octomap::OcTreeKey> todo;
   for (const auto& kv : dirty_cells) {
+    const int dist = kv.second.dist;
     index_.forEachInCell(static_cast<int>(kv.first >> 16), static_cast<int>(kv.first & 0xFFFF),
-                         kv.second.lo, kv.second.hi,
-                         [&](const IndexedVoxel& v) { todo.push_back(v.key()); });
+                         kv.second.lo, kv.second.hi, [&](const IndexedVoxel& v) {
+                           if (static_cast<int>(v.reach) + 1 >= dist) todo.push_back(v.key());
+                         });
   }
   std::vector<VoxelEstimate> results(todo.size());
   for (std::size_t i = 0; i < todo.size(); ++i) {

@@ -17,12 +17,14 @@ namespace octotrav {
 /// One occupied leaf voxel as the estimator sees it.
 struct IndexedVoxel {
   uint16_t kx = 0, ky = 0, kz = 0;
-  uint16_t n = 0;         ///< LiDAR endpoints in the voxel
-  float z = 0.f;          ///< height used for geometry [m]: endpoint mean, else the centre
-  uint8_t flags = 0;      ///< VoxelFlag bits of the node (kFlagSurface kept current here)
-  uint8_t touches = 0;    ///< tactile touch count
-  uint16_t t_q = 0xFFFF;  ///< quantised score, as in the node
-  float sigma2 = 0.f;     ///< variance, as in the node (NaN when not a surface voxel)
+  uint16_t n = 0;           ///< LiDAR endpoints in the voxel
+  float z = 0.f;            ///< height used for geometry [m]: endpoint mean, else the centre
+  uint8_t flags = 0;        ///< VoxelFlag bits of the node (kFlagSurface kept current here)
+  uint8_t touches = 0;      ///< tactile touch count
+  uint16_t t_q = 0xFFFF;    ///< quantised score, as in the node
+  uint16_t reach = 0xFFFF;  ///< support radius of the last estimate [voxel edges, rounded up]:
+                            ///< changes farther away cannot change it (0xFFFF: not estimated)
+  float sigma2 = 0.f;       ///< variance, as in the node (NaN when not a surface voxel)
 
   bool surface() const { return flags & 0x02; }
 
