@@ -341,8 +341,40 @@ Result<ScanInsertStats> TraversabilityMap::insertScanWorld(const octomap::Pointc
   }
   st.points_used = cloud.size();
 
+  // Rays as OctoMap's computeUpdate casts them (to the endpoint, or to max range without an
+  // endpoint), with one difference: a ray that crosses a voxel holding measured surface points
+  // above their mean height passed over that surface, which is no evidence against it. Without
+  // this, rays grazing the ground on their way to farther points wear away the ground voxels
+  // they pass through (the surface lies inside the voxel, the ray above it).
   octomap::KeySet free_cells, occupied_cells;
-  tree_->computeUpdate(cloud, origin, free_cells, occupied_cells, max_range);
+  octomap::KeyRay ray;
+  const double half_res = 0.5 * tree_->getResolution();
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const octomap::point3d& p = cloud[i];
+    octomap::point3d end = p;
+    const bool hit = (p - origin).norm() <= max_range;
+    if (hit) {
+      octomap::OcTreeKey key;
+      if (tree_->coordToKeyChecked(p, key)) occupied_cells.insert(key);
+    } else {
+      end = origin + (p - origin).normalized() * static_cast<float>(max_range);
+    }
+    if (!tree_->computeRayKeys(origin, end, ray)) continue;
+    const octomap::point3d dir = end - origin;
+    const double len2 = dir.dot(dir);
+    for (const octomap::OcTreeKey& key : ray) {
+      const IndexedVoxel* v = index_.find(key);
+      if (v && v->n > 0 && len2 > 0) {
+        const octomap::point3d c = tree_->keyToCoord(key);
+        const double t = std::clamp((c - origin).dot(dir) / len2, 0.0, 1.0);
+        const double z_ray = origin.z() + t * dir.z();
+        // Measured surface below the ray (within the voxel): the ray passed over it.
+        if (z_ray >= v->z - 0.5 * half_res) continue;
+      }
+      free_cells.insert(key);
+    }
+  }
+  for (const auto& key : occupied_cells) free_cells.erase(key);
 
   std::vector<octomap::OcTreeKey> changed;
   for (const auto& key : free_cells) {
