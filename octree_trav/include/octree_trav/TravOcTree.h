@@ -26,6 +26,11 @@ class TravOcTree : public octomap::OccupancyOcTreeBase<TravOcTreeNode> {
   /// @param resolution leaf edge [m], positive and finite (throws std::invalid_argument if not)
   explicit TravOcTree(double resolution);
 
+  /// OctoMap's copy constructor would copy children as plain OcTreeNodes (slicing our node):
+  /// copy through writeData/readData instead.
+  TravOcTree(const TravOcTree&) = delete;
+  TravOcTree& operator=(const TravOcTree&) = delete;
+
   TravOcTree* create() const override { return new TravOcTree(resolution); }
   std::string getTreeType() const override { return kTreeType; }
 
