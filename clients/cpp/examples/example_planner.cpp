@@ -1,7 +1,7 @@
 // A planner's view of OctoTrav: it loads no map itself, it asks the running octotrav-server
 // what a candidate path costs and prints the answer.
 //
-//   octotrav_example_planner [--domain N] [X,Y,Z X,Y,Z ...]
+//   octotrav_example_planner [--domain N] [--timeout SECONDS] [X,Y,Z X,Y,Z ...]
 //
 // With no points, the path is a 2 m straight line along x from the origin.
 #include <cstdio>
@@ -20,6 +20,10 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     if (a == "--domain" && i + 1 < argc) {
       options.domain = static_cast<uint32_t>(std::strtoul(argv[++i], nullptr, 10));
+      continue;
+    }
+    if (a == "--timeout" && i + 1 < argc) {
+      options.timeout_s = std::strtod(argv[++i], nullptr);  // also the wait for the server
       continue;
     }
     Point p;
