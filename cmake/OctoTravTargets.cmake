@@ -8,6 +8,11 @@ endif()
 
 function(octotrav_set_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  if(OCTOTRAV_SANITIZE)
+    # GCC 12 reports false maybe-uninitialized warnings inside libstdc++ (<regex>, std::function)
+    # when ASan instrumentation changes inlining; the Release build keeps the warning.
+    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+  endif()
 endfunction()
 
 # octotrav_library(name [SHARED|STATIC] SOURCES ... )
