@@ -20,7 +20,6 @@ struct Neighbour {
   float dx, dy, dz;  // [m] relative to the voxel
   float d;           // horizontal distance [m]
   float w_count;     // min(n, n_sat) / n_sat
-  float face;        // height of the vertical face under it [m] (footprint neighbours only)
 };
 }  // namespace
 
@@ -67,46 +66,31 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
     covered.fill(false);
     blocked = false;
     const double r_vox = r_m / res_;
-    index.forEachInDisc(
-        v.kx, v.ky, r_vox, static_cast<int>(v.kz) - band_k_, static_cast<int>(v.kz) + up_k_,
-        [&](const IndexedVoxel& u) {
-          const double dxv = static_cast<double>(u.kx) - v.kx;
-          const double dyv = static_cast<double>(u.ky) - v.ky;
-          const double d2v = dxv * dxv + dyv * dyv;
-          const double dz = static_cast<double>(u.z) - zs;
-          if (d2v > 0.0 && dz >= -band && dz <= clearance) {
-            double a = std::atan2(dyv, dxv);
-            if (a < 0) a += 2 * kPi;
-            covered[std::min(7, static_cast<int>(a / (kPi / 4)))] = true;
-          }
-          if (d2v <= r_foot2 && dz > h_crit && dz <= clearance) blocked = true;
-          if (u.surface() && std::abs(dz) <= band) {
-            const int n_eff = (u.flags & kFlagFilled) ? n_sat : std::min<int>(u.n, n_sat);
-            if (n_eff <= 0) return;
-            Neighbour nb;
-            nb.dx = static_cast<float>(dxv * res_);
-            nb.dy = static_cast<float>(dyv * res_);
-            nb.dz = static_cast<float>(dz);
-            nb.d = static_cast<float>(std::sqrt(d2v) * res_);
-            nb.w_count = static_cast<float>(n_eff) / static_cast<float>(n_sat);
-            nb.face = 0.f;
-            if (d2v <= r_foot2) {
-              // A contiguous run of occupied voxels under a surface voxel is a
-              // vertical face (a riser, a kerb): a step of its height where it
-              // stands. Probed only within the read range, for exactness.
-              const int kz_min = static_cast<int>(v.kz) - band_k_;
-              float lowest = u.z;
-              for (int kz = static_cast<int>(u.kz) - 1; kz >= kz_min; --kz) {
-                const IndexedVoxel* b =
-                    index.find(octomap::OcTreeKey(u.kx, u.ky, static_cast<uint16_t>(kz)));
-                if (!b) break;
-                lowest = b->z;
-              }
-              nb.face = u.z - lowest;
-            }
-            nbrs.push_back(nb);
-          }
-        });
+    index.forEachInDisc(v.kx, v.ky, r_vox, static_cast<int>(v.kz) - band_k_,
+                        static_cast<int>(v.kz) + up_k_, [&](const IndexedVoxel& u) {
+                          const double dxv = static_cast<double>(u.kx) - v.kx;
+                          const double dyv = static_cast<double>(u.ky) - v.ky;
+                          const double d2v = dxv * dxv + dyv * dyv;
+                          const double dz = static_cast<double>(u.z) - zs;
+                          if (d2v > 0.0 && dz >= -band && dz <= clearance) {
+                            double a = std::atan2(dyv, dxv);
+                            if (a < 0) a += 2 * kPi;
+                            covered[std::min(7, static_cast<int>(a / (kPi / 4)))] = true;
+                          }
+                          if (d2v <= r_foot2 && dz > h_crit && dz <= clearance) blocked = true;
+                          if (u.surface() && std::abs(dz) <= band) {
+                            const int n_eff =
+                                (u.flags & kFlagFilled) ? n_sat : std::min<int>(u.n, n_sat);
+                            if (n_eff <= 0) return;
+                            Neighbour nb;
+                            nb.dx = static_cast<float>(dxv * res_);
+                            nb.dy = static_cast<float>(dyv * res_);
+                            nb.dz = static_cast<float>(dz);
+                            nb.d = static_cast<float>(std::sqrt(d2v) * res_);
+                            nb.w_count = static_cast<float>(n_eff) / static_cast<float>(n_sat);
+                            nbrs.push_back(nb);
+                          }
+                        });
   };
 
   // Support: the footprint first, grown (x2) up to the largest radius only while it cannot fit
@@ -161,7 +145,6 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
     for (const Neighbour& nb : nbrs) {
       if (static_cast<double>(nb.d) * nb.d > r_foot2 * res_ * res_) continue;
       h = std::max(h, std::abs(static_cast<double>(nb.dz)) - nb.d * tan_s);
-      h = std::max(h, static_cast<double>(nb.face));
     }
     const double s = fit.slope();
     const double rough = fit.roughness();

@@ -239,27 +239,3 @@ TEST(TraversabilityEstimator, LoneRingWithNothingAroundStaysUnknown) {
 
 }  // namespace
 }  // namespace octotrav
-
-namespace octotrav {
-namespace {
-
-TEST(TraversabilityEstimator, StairRisersSeenFromBelowAreSteps) {
-  TraversabilityMap map(test::testParams());
-  // Risers 0.17 m high every 0.33 m, 3 m wide; the treads were never seen (view from below).
-  std::vector<octomap::point3d> pts;
-  for (int i = 0; i < 8; ++i)
-    for (double z = i * 0.17 + 0.005; z <= (i + 1) * 0.17; z += 0.02)
-      for (double y = -1.5; y <= 1.5; y += 0.02)
-        pts.emplace_back(static_cast<float>(1.0 + i * 0.33), static_cast<float>(y),
-                         static_cast<float>(z));
-  test::addEndpoints(map, pts);
-  const VoxelAnswer nosing = map.query(1.0 + 3 * 0.33, 0.0, 4 * 0.17);
-  ASSERT_TRUE(nosing.found);
-  const VoxelEstimate e = map.explain(nosing.key);
-  EXPECT_GT(e.step_m, 0.12);  // the riser under it, less the top voxel's half
-  EXPECT_NE(nosing.state, TravState::kTraversable);
-  EXPECT_GE(nosing.t, map.params().t_threshold);
-}
-
-}  // namespace
-}  // namespace octotrav
