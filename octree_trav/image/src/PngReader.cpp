@@ -20,8 +20,10 @@ struct PngFile {
   }
 };
 
-// Everything libpng may jump out of is in this function, which owns no destructors.
-bool decode(PngFile& p, std::vector<uint8_t>& bytes, uint32_t& w, uint32_t& h) {
+// Everything libpng may jump out of is in this function, which owns no destructors: the
+// buffers live in the caller, so a longjmp from a corrupt file leaks nothing.
+bool decode(PngFile& p, std::vector<uint8_t>& bytes, std::vector<png_bytep>& rows, uint32_t& w,
+            uint32_t& h) {
   if (setjmp(png_jmpbuf(p.png))) return false;
   png_init_io(p.png, p.f);
   png_read_info(p.png, p.info);
@@ -36,7 +38,7 @@ bool decode(PngFile& p, std::vector<uint8_t>& bytes, uint32_t& w, uint32_t& h) {
   png_read_update_info(p.png, p.info);
   if (png_get_rowbytes(p.png, p.info) != static_cast<png_size_t>(w) * 4) return false;
   bytes.resize(static_cast<std::size_t>(w) * h * 4);
-  std::vector<png_bytep> rows(h);
+  rows.assign(h, nullptr);
   for (uint32_t y = 0; y < h; ++y) rows[y] = bytes.data() + static_cast<std::size_t>(y) * w * 4;
   png_read_image(p.png, rows.data());
   png_read_end(p.png, nullptr);
@@ -59,8 +61,9 @@ Result<RgbaImage> readPng(const std::string& path) {
   if (!p.info) return Status::io("readPng: libpng could not allocate its structures");
   png_set_sig_bytes(p.png, 8);
   std::vector<uint8_t> bytes;
+  std::vector<png_bytep> rows;
   uint32_t w = 0, h = 0;
-  if (!decode(p, bytes, w, h)) return Status::badFile("readPng: '" + path + "' is corrupt");
+  if (!decode(p, bytes, rows, w, h)) return Status::badFile("readPng: '" + path + "' is corrupt");
   RgbaImage img(w, h);
   img.mutableBytes() = std::move(bytes);
   return img;
