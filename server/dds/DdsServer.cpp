@@ -14,6 +14,7 @@
 #include "octotrav_wire/DdsError.h"
 #include "octotrav_wire/Names.h"
 #include "octotrav_wire/QosProfiles.h"
+#include "octotrav_wire/Services.h"
 #include "server/dds/Conversions.h"
 #include "server/dds/ServiceEndpoint.h"
 
@@ -154,33 +155,15 @@ struct DdsServer::Impl {
         DdsEntity(ddsCheck(dds_create_writer(p, status_topic.get(), latched.get(), nullptr),
                            "dds_create_writer", Names::kStatus));
 
-    query_points = std::make_unique<decltype(query_points)::element_type>(
-        p, "query_points", &octotrav_msgs_srv_dds__QueryPoints_Request__desc,
-        &octotrav_msgs_srv_dds__QueryPoints_Response__desc);
-    query_box = std::make_unique<decltype(query_box)::element_type>(
-        p, "query_box", &octotrav_msgs_srv_dds__QueryBox_Request__desc,
-        &octotrav_msgs_srv_dds__QueryBox_Response__desc);
-    query_column = std::make_unique<decltype(query_column)::element_type>(
-        p, "query_column", &octotrav_msgs_srv_dds__QueryColumn_Request__desc,
-        &octotrav_msgs_srv_dds__QueryColumn_Response__desc);
-    path_cost = std::make_unique<decltype(path_cost)::element_type>(
-        p, "path_cost", &octotrav_msgs_srv_dds__PathCost_Request__desc,
-        &octotrav_msgs_srv_dds__PathCost_Response__desc);
-    grid2d = std::make_unique<decltype(grid2d)::element_type>(
-        p, "grid2d", &octotrav_msgs_srv_dds__Grid2D_Request__desc,
-        &octotrav_msgs_srv_dds__Grid2D_Response__desc);
-    save = std::make_unique<decltype(save)::element_type>(
-        p, "save", &octotrav_msgs_srv_dds__Save_Request__desc,
-        &octotrav_msgs_srv_dds__Save_Response__desc);
-    load = std::make_unique<decltype(load)::element_type>(
-        p, "load", &octotrav_msgs_srv_dds__Load_Request__desc,
-        &octotrav_msgs_srv_dds__Load_Response__desc);
-    stats = std::make_unique<decltype(stats)::element_type>(
-        p, "stats", &octotrav_msgs_srv_dds__Stats_Request__desc,
-        &octotrav_msgs_srv_dds__Stats_Response__desc);
-    clear = std::make_unique<decltype(clear)::element_type>(
-        p, "clear", &octotrav_msgs_srv_dds__Clear_Request__desc,
-        &octotrav_msgs_srv_dds__Clear_Response__desc);
+    query_points = makeService<decltype(query_points)::element_type>(p, Services::kQueryPoints);
+    query_box = makeService<decltype(query_box)::element_type>(p, Services::kQueryBox);
+    query_column = makeService<decltype(query_column)::element_type>(p, Services::kQueryColumn);
+    path_cost = makeService<decltype(path_cost)::element_type>(p, Services::kPathCost);
+    grid2d = makeService<decltype(grid2d)::element_type>(p, Services::kGrid2D);
+    save = makeService<decltype(save)::element_type>(p, Services::kSave);
+    load = makeService<decltype(load)::element_type>(p, Services::kLoad);
+    stats = makeService<decltype(stats)::element_type>(p, Services::kStats);
+    clear = makeService<decltype(clear)::element_type>(p, Services::kClear);
 
     input_waitset = DdsEntity(ddsCheck(dds_create_waitset(p), "dds_create_waitset"));
     request_waitset = DdsEntity(ddsCheck(dds_create_waitset(p), "dds_create_waitset"));

@@ -12,6 +12,7 @@
 #include "octotrav_wire/DdsError.h"
 #include "octotrav_wire/Names.h"
 #include "octotrav_wire/QosProfiles.h"
+#include "octotrav_wire/Services.h"
 
 namespace octotrav::client {
 namespace {
@@ -237,33 +238,17 @@ struct Client::Impl {
         dds_create_participant(o.domain ? *o.domain : DDS_DOMAIN_DEFAULT, nullptr, nullptr),
         "dds_create_participant"));
     const dds_entity_t p = participant.get();
-    query_points = std::make_unique<decltype(query_points)::element_type>(
-        p, "query_points", &octotrav_msgs_srv_dds__QueryPoints_Request__desc,
-        &octotrav_msgs_srv_dds__QueryPoints_Response__desc);
-    query_box = std::make_unique<decltype(query_box)::element_type>(
-        p, "query_box", &octotrav_msgs_srv_dds__QueryBox_Request__desc,
-        &octotrav_msgs_srv_dds__QueryBox_Response__desc);
-    query_column = std::make_unique<decltype(query_column)::element_type>(
-        p, "query_column", &octotrav_msgs_srv_dds__QueryColumn_Request__desc,
-        &octotrav_msgs_srv_dds__QueryColumn_Response__desc);
-    path_cost = std::make_unique<decltype(path_cost)::element_type>(
-        p, "path_cost", &octotrav_msgs_srv_dds__PathCost_Request__desc,
-        &octotrav_msgs_srv_dds__PathCost_Response__desc);
-    grid2d = std::make_unique<decltype(grid2d)::element_type>(
-        p, "grid2d", &octotrav_msgs_srv_dds__Grid2D_Request__desc,
-        &octotrav_msgs_srv_dds__Grid2D_Response__desc);
-    save = std::make_unique<decltype(save)::element_type>(
-        p, "save", &octotrav_msgs_srv_dds__Save_Request__desc,
-        &octotrav_msgs_srv_dds__Save_Response__desc);
-    load = std::make_unique<decltype(load)::element_type>(
-        p, "load", &octotrav_msgs_srv_dds__Load_Request__desc,
-        &octotrav_msgs_srv_dds__Load_Response__desc);
-    stats = std::make_unique<decltype(stats)::element_type>(
-        p, "stats", &octotrav_msgs_srv_dds__Stats_Request__desc,
-        &octotrav_msgs_srv_dds__Stats_Response__desc);
-    clear = std::make_unique<decltype(clear)::element_type>(
-        p, "clear", &octotrav_msgs_srv_dds__Clear_Request__desc,
-        &octotrav_msgs_srv_dds__Clear_Response__desc);
+    query_points =
+        dds::makeService<decltype(query_points)::element_type>(p, dds::Services::kQueryPoints);
+    query_box = dds::makeService<decltype(query_box)::element_type>(p, dds::Services::kQueryBox);
+    query_column =
+        dds::makeService<decltype(query_column)::element_type>(p, dds::Services::kQueryColumn);
+    path_cost = dds::makeService<decltype(path_cost)::element_type>(p, dds::Services::kPathCost);
+    grid2d = dds::makeService<decltype(grid2d)::element_type>(p, dds::Services::kGrid2D);
+    save = dds::makeService<decltype(save)::element_type>(p, dds::Services::kSave);
+    load = dds::makeService<decltype(load)::element_type>(p, dds::Services::kLoad);
+    stats = dds::makeService<decltype(stats)::element_type>(p, dds::Services::kStats);
+    clear = dds::makeService<decltype(clear)::element_type>(p, dds::Services::kClear);
     scan.open(p, &octotrav_msgs_msg_dds__Scan__desc, dds::Names::kScan);
     pose.open(p, &geometry_msgs_msg_dds__PoseStamped__desc, dds::Names::kPose);
     flippers.open(p, &octotrav_msgs_msg_dds__FlipperState__desc, dds::Names::kFlippers);
