@@ -3,6 +3,9 @@
 octotrav_library(octotrav_core SHARED SOURCES
   src/TravOcTreeNode.cpp
   src/TravOcTree.cpp
+  src/TravOcTreeBatchUpdate.cpp
+  src/FreeSpaceCaster.cpp
+  src/ChangedColumns.cpp
   src/RobotParams.cpp
   src/VoxelIndex.cpp
   src/PlaneFit.cpp

@@ -14,20 +14,13 @@ bool PlaneFit::wellConditioned(double ratio) const {
   return eigenvalues[2] > 0.0 && eigenvalues[1] >= ratio * eigenvalues[2];
 }
 
-void PlaneFitAccumulator::add(const Eigen::Vector3d& p, double w) {
-  if (!(w > 0.0)) return;
-  if (count_ == 0) origin_ = p;
-  const Eigen::Vector3d q = p - origin_;
-  s1_ += w * q;
-  s2_ += w * q * q.transpose();
-  w_ += w;
-  ++count_;
-}
-
 bool PlaneFitAccumulator::solve(PlaneFit& out) const {
   if (count_ < 3 || !(w_ > 0.0)) return false;
   const Eigen::Vector3d mean = s1_ / w_;
-  Eigen::Matrix3d cov = s2_ / w_ - mean * mean.transpose();
+  Eigen::Matrix3d s2 = s2_;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < i; ++j) s2(i, j) = s2(j, i);
+  Eigen::Matrix3d cov = s2 / w_ - mean * mean.transpose();
   cov = 0.5 * (cov + cov.transpose());
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
   if (es.info() != Eigen::Success) return false;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "octree_trav/PlaneFit.h"
+#include "octree_trav/Sector.h"
 #include "octree_trav/SparseKernel.h"
 
 namespace octotrav {
@@ -20,6 +21,7 @@ struct Neighbour {
   float dx, dy, dz;  // [m] relative to the voxel
   float d;           // horizontal distance [m]
   float w_count;     // min(n, n_sat) / n_sat
+  int d2;            // squared horizontal distance [voxel edges^2]
 };
 }  // namespace
 
@@ -32,6 +34,18 @@ TraversabilityEstimator::TraversabilityEstimator(const RobotParams& params, doub
   rmax_vox_ = std::max(p_.support_radius_max_m, p_.footprint_radius_m) / res_;
   band_k_ = static_cast<int>(std::ceil(p_.neighbour_band_m / res_)) + 1;
   up_k_ = std::max(static_cast<int>(std::ceil(p_.clearance_height_m / res_)) + 1, band_k_ + 1);
+  // The radii estimate() grows through: the footprint, doubled up to the largest support.
+  const double r_max = rmax_vox_ * res_;
+  for (double r = std::min(p_.footprint_radius_m, r_max);; r = std::min(2.0 * r, r_max)) {
+    const double r_vox = r / res_;
+    std::vector<double> table(static_cast<std::size_t>(r_vox * r_vox + 1e-9) + 1);
+    for (std::size_t d2 = 0; d2 < table.size(); ++d2) {
+      const float d = static_cast<float>(std::sqrt(static_cast<double>(d2)) * res_);
+      table[d2] = sparseKernel(d, r + 0.5 * res_);
+    }
+    kernel_tables_.push_back(std::move(table));
+    if (r >= r_max - 1e-9) break;
+  }
 }
 
 TravState TraversabilityEstimator::state(float t, float sigma2) const {
@@ -66,31 +80,30 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
     covered.fill(false);
     blocked = false;
     const double r_vox = r_m / res_;
-    index.forEachInDisc(v.kx, v.ky, r_vox, static_cast<int>(v.kz) - band_k_,
-                        static_cast<int>(v.kz) + up_k_, [&](const IndexedVoxel& u) {
-                          const double dxv = static_cast<double>(u.kx) - v.kx;
-                          const double dyv = static_cast<double>(u.ky) - v.ky;
-                          const double d2v = dxv * dxv + dyv * dyv;
-                          const double dz = static_cast<double>(u.z) - zs;
-                          if (d2v > 0.0 && dz >= -band && dz <= clearance) {
-                            double a = std::atan2(dyv, dxv);
-                            if (a < 0) a += 2 * kPi;
-                            covered[std::min(7, static_cast<int>(a / (kPi / 4)))] = true;
-                          }
-                          if (d2v <= r_foot2 && dz > h_crit && dz <= clearance) blocked = true;
-                          if (u.surface() && std::abs(dz) <= band) {
-                            const int n_eff =
-                                (u.flags & kFlagFilled) ? n_sat : std::min<int>(u.n, n_sat);
-                            if (n_eff <= 0) return;
-                            Neighbour nb;
-                            nb.dx = static_cast<float>(dxv * res_);
-                            nb.dy = static_cast<float>(dyv * res_);
-                            nb.dz = static_cast<float>(dz);
-                            nb.d = static_cast<float>(std::sqrt(d2v) * res_);
-                            nb.w_count = static_cast<float>(n_eff) / static_cast<float>(n_sat);
-                            nbrs.push_back(nb);
-                          }
-                        });
+    index.forEachInDisc(
+        v.kx, v.ky, r_vox, static_cast<int>(v.kz) - band_k_, static_cast<int>(v.kz) + up_k_,
+        [&](const IndexedVoxel& u) {
+          const double dxv = static_cast<double>(u.kx) - v.kx;
+          const double dyv = static_cast<double>(u.ky) - v.ky;
+          const double d2v = dxv * dxv + dyv * dyv;
+          const double dz = static_cast<double>(u.z) - zs;
+          if (d2v > 0.0 && dz >= -band && dz <= clearance) {
+            covered[sectorOf(static_cast<int>(u.kx) - v.kx, static_cast<int>(u.ky) - v.ky)] = true;
+          }
+          if (d2v <= r_foot2 && dz > h_crit && dz <= clearance) blocked = true;
+          if (u.surface() && std::abs(dz) <= band) {
+            const int n_eff = (u.flags & kFlagFilled) ? n_sat : std::min<int>(u.n, n_sat);
+            if (n_eff <= 0) return;
+            Neighbour nb;
+            nb.dx = static_cast<float>(dxv * res_);
+            nb.dy = static_cast<float>(dyv * res_);
+            nb.dz = static_cast<float>(dz);
+            nb.d = static_cast<float>(std::sqrt(d2v) * res_);
+            nb.w_count = static_cast<float>(n_eff) / static_cast<float>(n_sat);
+            nb.d2 = static_cast<int>(d2v);
+            nbrs.push_back(nb);
+          }
+        });
   };
 
   // Support: the footprint first, grown (x2) up to the largest radius only while it cannot fit
@@ -106,7 +119,16 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
   // A pseudo-observation stands for the area of one voxel, so that the variance of a fully seen
   // floor does not depend on the resolution: measurement_variance is per 0.1 m x 0.1 m.
   const double area_scale = res_ * res_ / 0.01;
-  for (bool first = true;; first = false) {
+  // The kernel at the support radii the growth visits, tabulated by squared column distance
+  // (the same values sparseKernel gives, without a sin and a cos per neighbour).
+  const auto kernelAt = [this](std::size_t lvl, double radius, const Neighbour& nb) {
+    if (lvl < kernel_tables_.size() && std::size_t(nb.d2) < kernel_tables_[lvl].size()) {
+      return kernel_tables_[lvl][std::size_t(nb.d2)];
+    }
+    return sparseKernel(nb.d, radius + 0.5 * res_);
+  };
+  std::size_t level = 0;
+  for (bool first = true;; first = false, ++level) {
     gather(r);
     if (first) blocked_foot = blocked;
     PlaneFitAccumulator acc;
@@ -114,7 +136,7 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
     for (const Neighbour& nb : nbrs) {
       // Bayesian generalized kernel inference: each supporting voxel is a pseudo-observation
       // of weight k(d) * min(n, n_sat) / n_sat; the same weights fit the plane.
-      const double w = sparseKernel(nb.d, r + 0.5 * res_) * nb.w_count;
+      const double w = kernelAt(level, r, nb) * nb.w_count;
       acc.add(Eigen::Vector3d(nb.dx, nb.dy, nb.dz), w);
       W += w * area_scale;
     }

@@ -8,6 +8,10 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "octree_trav/ChangedColumns.h"
+#include "octree_trav/FreeSpaceCaster.h"
+#include "octree_trav/MortonKey.h"
+
 namespace octotrav {
 
 namespace {
@@ -19,6 +23,15 @@ double secondsSince(Clock::time_point t0) {
 
 uint64_t packKey(const octomap::OcTreeKey& k) {
   return (static_cast<uint64_t>(k[0]) << 32) | (static_cast<uint64_t>(k[1]) << 16) | k[2];
+}
+
+// What the estimator reads of a voxel (TraversabilityEstimator::estimate): its height, its
+// endpoint count up to saturation (and whether it has any, for the pass-over rule), its
+// flags and touches. Equal inputs give equal estimates, here and around it.
+bool sameEstimatorInput(const IndexedVoxel& a, const IndexedVoxel& b, int n_sat) {
+  const auto eff = [n_sat](uint16_t n) { return std::min<int>(n, n_sat); };
+  return a.z == b.z && eff(a.n) == eff(b.n) && (a.n > 0) == (b.n > 0) &&
+         (a.flags & ~kFlagSurface) == (b.flags & ~kFlagSurface) && a.touches == b.touches;
 }
 
 void configureTree(TravOcTree& tree, const RobotParams& p) {
@@ -44,12 +57,16 @@ RobotParams withResolution(RobotParams p, double res) {
 }  // namespace
 
 TraversabilityMap::TraversabilityMap(const RobotParams& params)
-    : params_(params), tree_(makeTree(params)), estimator_(params, params.resolution_m) {}
+    : params_(params),
+      tree_(makeTree(params)),
+      estimator_(params, params.resolution_m),
+      caster_(std::make_unique<FreeSpaceCaster>(tree_->getResolution())) {}
 
 TraversabilityMap::TraversabilityMap(const RobotParams& params, std::unique_ptr<TravOcTree> tree)
     : params_(withResolution(params, tree->getResolution())),
       tree_(std::move(tree)),
-      estimator_(params_, params_.resolution_m) {
+      estimator_(params_, params_.resolution_m),
+      caster_(std::make_unique<FreeSpaceCaster>(tree_->getResolution())) {
   configureTree(*tree_, params_);
   rebuildIndex();
 }
@@ -85,8 +102,12 @@ IndexedVoxel TraversabilityMap::indexedFrom(const octomap::OcTreeKey& key,
   v.n = node.pointCount();
   const double c = tree_->keyToCoord(key[2]);
   const double half = 0.5 * tree_->getResolution();
-  v.z = node.hasHeight() ? static_cast<float>(std::clamp<double>(node.zMean(), c - half, c + half))
-                         : static_cast<float>(c);
+  // Heights enter the geometry quantised (res / 16, far below the range noise), so that a new
+  // sample that barely moves a well-measured voxel's mean changes nothing downstream and
+  // recomputes nothing; a full recomputation reads the same quantised value.
+  const double zm = node.hasHeight() ? std::clamp<double>(node.zMean(), c - half, c + half) : c;
+  const double q = tree_->getResolution() / 16.0;
+  v.z = static_cast<float>(c - half + q * std::round((zm - (c - half)) / q));
   v.flags = static_cast<uint8_t>(node.flags() & ~kFlagSurface);
   v.touches = node.touchCount();
   v.t_q = node.scoreQuantized();
@@ -209,12 +230,18 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
       }
     }
   }
+  // Then, per voxel, whether a changed column lies within its own reach (square test).
+  const ChangedColumns columns(changed);
   std::vector<octomap::OcTreeKey> todo;
   for (const auto& kv : dirty_cells) {
     const int dist = kv.second.dist;
     index_.forEachInCell(static_cast<int>(kv.first >> 16), static_cast<int>(kv.first & 0xFFFF),
                          kv.second.lo, kv.second.hi, [&](const IndexedVoxel& v) {
-                           if (static_cast<int>(v.reach) + 1 >= dist) todo.push_back(v.key());
+                           const int r = static_cast<int>(v.reach) + 1;
+                           if (r < dist) return;
+                           if (v.reach == 0xFFFF || columns.anyWithin(v.kx, v.ky, r)) {
+                             todo.push_back(v.key());
+                           }
                          });
   }
   std::vector<VoxelEstimate> results(todo.size());
@@ -229,6 +256,7 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
 
 std::size_t TraversabilityMap::refreshKeys(const std::vector<octomap::OcTreeKey>& keys) {
   std::unordered_set<uint64_t> seen;
+  last_unchanged_ = 0;
   std::vector<octomap::OcTreeKey> changed;
   changed.reserve(keys.size());
   for (const auto& k : keys) {
@@ -236,7 +264,16 @@ std::size_t TraversabilityMap::refreshKeys(const std::vector<octomap::OcTreeKey>
     changed.push_back(k);
     const TravOcTreeNode* node = tree_->search(k);
     if (node && tree_->isNodeOccupied(node)) {
-      index_.upsert(indexedFrom(k, *node));
+      const IndexedVoxel fresh = indexedFrom(k, *node);
+      IndexedVoxel* old = index_.findMutable(k);
+      if (old && sameEstimatorInput(*old, fresh, std::max(1, params_.saturation_points))) {
+        // Re-measured but unchanged as the estimator sees it: nothing depends on the change.
+        old->n = fresh.n;
+        changed.pop_back();
+        ++last_unchanged_;
+        continue;
+      }
+      index_.upsert(fresh);
     } else if (index_.erase(k) && node) {
       // A voxel that stopped being occupied: it no longer answers anything.
       TravOcTreeNode* m = tree_->search(k);
@@ -341,6 +378,28 @@ Result<ScanInsertStats> TraversabilityMap::insertScanWorld(const octomap::Pointc
   }
   st.points_used = cloud.size();
 
+  std::vector<octomap::OcTreeKey> changed;
+  if (mode_ == InsertionMode::kExact) {
+    insertRaysExact(cloud, origin, changed);
+  } else {
+    insertRaysFast(cloud, origin, changed);
+  }
+  st.seconds_insert = secondsSince(t0);
+
+  const auto t1 = Clock::now();
+  last_changed_.clear();
+  st.voxels_changed = changed.size();
+  st.voxels_recomputed = refreshKeys(changed);
+  st.voxels_unchanged = last_unchanged_;
+  st.seconds_traversability = secondsSince(t1);
+  ++revision_;
+  return st;
+}
+
+void TraversabilityMap::insertRaysExact(const octomap::Pointcloud& cloud,
+                                        const octomap::point3d& origin,
+                                        std::vector<octomap::OcTreeKey>& changed) {
+  const double max_range = params_.max_range_m;
   // Rays as OctoMap's computeUpdate casts them (to the endpoint, or to max range without an
   // endpoint), with one difference: a ray that crosses a voxel holding measured surface points
   // above their mean height passed over that surface, which is no evidence against it. Without
@@ -376,7 +435,6 @@ Result<ScanInsertStats> TraversabilityMap::insertScanWorld(const octomap::Pointc
   }
   for (const auto& key : occupied_cells) free_cells.erase(key);
 
-  std::vector<octomap::OcTreeKey> changed;
   for (const auto& key : free_cells) {
     // The index holds exactly the occupied leaves: cheaper than a second tree descent.
     const bool was_occ = index_.contains(key);
@@ -393,15 +451,88 @@ Result<ScanInsertStats> TraversabilityMap::insertScanWorld(const octomap::Pointc
     TravOcTreeNode* node = tree_->search(p);
     if (node) node->addHeightSample(p.z());
   }
-  st.seconds_insert = secondsSince(t0);
+}
 
-  const auto t1 = Clock::now();
-  last_changed_.clear();
-  st.voxels_changed = changed.size();
-  st.voxels_recomputed = refreshKeys(changed);
-  st.seconds_traversability = secondsSince(t1);
-  ++revision_;
-  return st;
+void TraversabilityMap::insertRaysFast(const octomap::Pointcloud& cloud,
+                                       const octomap::point3d& origin,
+                                       std::vector<octomap::OcTreeKey>& changed) {
+  const double max_range = params_.max_range_m;
+  // Endpoints by voxel (Morton order, then cloud order): each occupied voxel is hit once and
+  // keeps every height sample, and one ray per voxel stands for the rays that end in it.
+  std::vector<std::pair<uint64_t, uint32_t>> hits, far_ends;
+  std::vector<octomap::point3d> truncated;
+  hits.reserve(cloud.size());
+  octomap::OcTreeKey key, lo, hi;
+  tree_->coordToKeyChecked(origin, key);
+  lo = hi = key;
+  const auto grow = [&](const octomap::OcTreeKey& k) {
+    for (int i = 0; i < 3; ++i) {
+      lo[i] = std::min(lo[i], k[i]);
+      hi[i] = std::max(hi[i], k[i]);
+    }
+  };
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const octomap::point3d& p = cloud[i];
+    if ((p - origin).norm() <= max_range) {
+      if (!tree_->coordToKeyChecked(p, key)) continue;
+      hits.emplace_back(mortonOf(key), static_cast<uint32_t>(i));
+    } else {
+      const octomap::point3d end =
+          origin + (p - origin).normalized() * static_cast<float>(max_range);
+      if (!tree_->coordToKeyChecked(end, key)) continue;
+      far_ends.emplace_back(mortonOf(key), static_cast<uint32_t>(truncated.size()));
+      truncated.push_back(end);
+    }
+    grow(key);
+  }
+  std::sort(hits.begin(), hits.end());
+  std::sort(far_ends.begin(), far_ends.end());
+
+  FreeSpaceCaster& caster = *caster_;
+  caster.begin(lo, hi);
+  const auto surface_z = [this](const octomap::OcTreeKey& k) {
+    const IndexedVoxel* v = index_.find(k);
+    return v && v->n > 0 ? v->z : std::numeric_limits<float>::quiet_NaN();
+  };
+  std::vector<KeyUpdate> hit_updates;
+  std::vector<float> heights;
+  heights.reserve(hits.size());
+  for (std::size_t i = 0; i < hits.size();) {
+    std::size_t j = i;
+    KeyUpdate u;
+    u.morton = hits[i].first;
+    u.hit = true;
+    u.sample_begin = static_cast<uint32_t>(heights.size());
+    for (; j < hits.size() && hits[j].first == hits[i].first; ++j) {
+      heights.push_back(cloud[hits[j].second].z());
+    }
+    u.sample_count = static_cast<uint32_t>(j - i);
+    const octomap::point3d& p = cloud[hits[i].second];
+    tree_->coordToKeyChecked(p, u.key);
+    caster.cast(origin, p, surface_z);
+    hit_updates.push_back(u);
+    i = j;
+  }
+  for (std::size_t i = 0; i < far_ends.size(); ++i) {
+    if (i > 0 && far_ends[i].first == far_ends[i - 1].first) continue;
+    caster.cast(origin, truncated[far_ends[i].second], surface_z);
+  }
+  std::vector<KeyUpdate> misses;
+  caster.collect(misses);
+
+  // One sorted batch: a voxel hit in this scan is not freed by it (occupied wins).
+  std::vector<KeyUpdate> batch;
+  batch.reserve(hit_updates.size() + misses.size());
+  std::size_t h = 0;
+  for (const KeyUpdate& m : misses) {
+    while (h < hit_updates.size() && hit_updates[h].morton < m.morton) {
+      batch.push_back(hit_updates[h++]);
+    }
+    if (h < hit_updates.size() && hit_updates[h].morton == m.morton) continue;
+    batch.push_back(m);
+  }
+  while (h < hit_updates.size()) batch.push_back(hit_updates[h++]);
+  tree_->applyKeyUpdates(batch, heights, changed);
 }
 
 Result<TouchStats> TraversabilityMap::applyTouches(const std::vector<TouchObservation>& contacts) {

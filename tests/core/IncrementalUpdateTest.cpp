@@ -83,10 +83,13 @@ void expectEqualToFullRecompute(const TraversabilityMap& inc) {
   EXPECT_GT(compared, surface);
 }
 
-TEST(IncrementalUpdate, LongRandomSequenceEqualsFullRecomputation) {
+class IncrementalUpdateModes : public ::testing::TestWithParam<InsertionMode> {};
+
+TEST_P(IncrementalUpdateModes, LongRandomSequenceEqualsFullRecomputation) {
   RobotParams p = testParams(0.1);
   p.max_range_m = 12.0;
   TraversabilityMap map(p);
+  map.setInsertionMode(GetParam());
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> u(-4.0, 4.0);
   std::vector<Box> boxes = {{1, 1.6, -0.5, 0.5, 0, 0.3},
@@ -107,6 +110,26 @@ TEST(IncrementalUpdate, LongRandomSequenceEqualsFullRecomputation) {
   expectEqualToFullRecompute(map);
 }
 
+INSTANTIATE_TEST_SUITE_P(IncrementalUpdate, IncrementalUpdateModes,
+                         ::testing::Values(InsertionMode::kFast, InsertionMode::kExact),
+                         [](const ::testing::TestParamInfo<InsertionMode>& i) {
+                           return std::string(i.param == InsertionMode::kFast ? "Fast" : "Exact");
+                         });
+
+TEST(IncrementalUpdate, RemeasuringWithoutChangeRecomputesNothing) {
+  RobotParams p = testParams(0.1);
+  TraversabilityMap map(p);
+  const auto floor = sampleSurface(-2, 2, -2, 2, 0.05, [](double, double) { return 0.012; });
+  addEndpoints(map, floor);
+  addEndpoints(map, floor);  // n reaches saturation (2)
+  // The same heights again: counts grow past saturation, the means stay: nothing to recompute.
+  EXPECT_EQ(addEndpoints(map, floor), 0u);
+  // One voxel measured 8 cm higher moves its mean by 2 cm: it and its neighbourhood are
+  // recomputed.
+  const octomap::point3d up(0.02f, 0.02f, 0.09f);
+  EXPECT_GT(addEndpoints(map, {up, up, up, up}), 10u);
+}
+
 TEST(IncrementalUpdate, RecomputedCountDependsOnTheChangeNotOnTheMapSize) {
   RobotParams p = testParams(0.1);
   std::size_t counts[2] = {0, 0};
@@ -118,16 +141,7 @@ TEST(IncrementalUpdate, RecomputedCountDependsOnTheChangeNotOnTheMapSize) {
     const std::size_t surface = map.counts().surface_voxels;
     EXPECT_GT(surface, 4 * half * half * 99);
     // A 30 x 30 cm patch of rubble on the floor.
-    std::vector<octomap::OcTreeKey> keys;
-    auto before = map.revision();
-    addEndpoints(map, test::boxSurface(0.0, 0.3, 0.0, 0.3, 0.1, 0.2, 0.1));
-    (void)before;
-    // addEndpoints returns nothing: measure with refreshKeys on the same patch again.
-    std::vector<octomap::OcTreeKey> patch;
-    for (const auto& q : test::boxSurface(0.0, 0.3, 0.0, 0.3, 0.1, 0.2, 0.1)) {
-      patch.push_back(map.tree().coordToKey(q));
-    }
-    counts[i] = map.refreshKeys(patch);
+    counts[i] = addEndpoints(map, test::boxSurface(0.0, 0.3, 0.0, 0.3, 0.1, 0.2, 0.1));
     // Around a 0.3 m patch, within the read radius and one index cell: a few thousand voxels.
     EXPECT_LT(counts[i], 8000u) << "of " << surface;
     EXPECT_GT(counts[i], 16u);

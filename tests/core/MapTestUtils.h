@@ -20,7 +20,8 @@ inline RobotParams testParams(double res = 0.05) {
 
 /// Puts LiDAR-like endpoints straight into the map (no ray casting) and refreshes what depends
 /// on them: geometry tests control exactly which voxels are occupied.
-inline void addEndpoints(TraversabilityMap& map, const std::vector<octomap::point3d>& pts) {
+/// Adds endpoints straight into the tree and refreshes; returns the voxels recomputed.
+inline std::size_t addEndpoints(TraversabilityMap& map, const std::vector<octomap::point3d>& pts) {
   TravOcTree& tree = map.mutableTree();
   std::vector<octomap::OcTreeKey> keys;
   for (const auto& p : pts) {
@@ -31,7 +32,7 @@ inline void addEndpoints(TraversabilityMap& map, const std::vector<octomap::poin
     n->addHeightSample(p.z());
     keys.push_back(k);
   }
-  map.refreshKeys(keys);
+  return map.refreshKeys(keys);
 }
 
 /// Samples z = f(x, y) on a grid of `step` over [x0, x1] x [y0, y1].

@@ -24,7 +24,17 @@ struct PlaneFit {
 /// Accumulates weighted points, then solves.
 class PlaneFitAccumulator {
  public:
-  void add(const Eigen::Vector3d& p, double w);
+  void add(const Eigen::Vector3d& p, double w) {
+    if (!(w > 0.0)) return;
+    if (count_ == 0) origin_ = p;
+    const Eigen::Vector3d q = p - origin_;
+    s1_ += w * q;
+    // Upper triangle only (the inner loop of every estimate); solve() mirrors it.
+    for (int i = 0; i < 3; ++i)
+      for (int j = i; j < 3; ++j) s2_(i, j) += w * q[i] * q[j];
+    w_ += w;
+    ++count_;
+  }
   int count() const { return count_; }
   double weight() const { return w_; }
   /// Solves; returns false with fewer than 3 points or no weight.

@@ -6,7 +6,9 @@
 #include <iosfwd>
 #include <memory>
 #include <string>
+#include <vector>
 
+#include "octree_trav/KeyUpdate.h"
 #include "octree_trav/Status.h"
 #include "octree_trav/TravOcTreeNode.h"
 
@@ -35,6 +37,14 @@ class TravOcTree : public octomap::OccupancyOcTreeBase<TravOcTreeNode> {
   std::string getTreeType() const override { return kTreeType; }
 
   bool isNodeCollapsible(const TravOcTreeNode* node) const override;
+
+  /// Applies a scan's leaf updates in one descent: `updates` sorted by Morton code, each key
+  /// once; a hit adds prob_hit and its endpoint heights (`heights`), a miss prob_miss. The
+  /// leaves end as OctoMap's updateNode would leave them one key at a time (same clamping,
+  /// same pruning), but each inner node on the way is visited, pruned and refreshed once.
+  /// Appends to `changed` the hits and the misses that turned an occupied voxel free.
+  void applyKeyUpdates(const std::vector<KeyUpdate>& updates, const std::vector<float>& heights,
+                       std::vector<octomap::OcTreeKey>& changed);
 
   /// Reads the node data after the header, refusing what OctoMap's reader silently accepts:
   /// a stream that ends early, a node deeper than the tree, more nodes than expectedNodes()
@@ -66,6 +76,9 @@ class TravOcTree : public octomap::OccupancyOcTreeBase<TravOcTreeNode> {
 
  private:
   bool readNodeRecurs(TravOcTreeNode* node, std::istream& s, unsigned depth);
+  struct BatchContext;
+  void applyKeyUpdatesRecurs(TravOcTreeNode* node, bool just_created, unsigned depth,
+                             const KeyUpdate* begin, const KeyUpdate* end, BatchContext& ctx);
   std::string read_error_;
   std::size_t expected_nodes_ = 0;
   std::size_t nodes_read_ = 0;

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <vector>
+
 #include <cmath>
 #include <limits>
 
@@ -66,10 +68,11 @@ class TraversabilityEstimator {
  private:
   RobotParams p_;
   double res_;
-  double radius_vox_;  // footprint radius in voxel edges
-  double rmax_vox_;    // largest support radius in voxel edges
-  int band_k_;         // keys below a voxel that can hold neighbours
-  int up_k_;           // keys above a voxel that are read (band, clearance, surface bits)
+  double radius_vox_;                               // footprint radius in voxel edges
+  double rmax_vox_;                                 // largest support radius in voxel edges
+  std::vector<std::vector<double>> kernel_tables_;  // per growth level, by squared distance
+  int band_k_;                                      // keys below a voxel that can hold neighbours
+  int up_k_;  // keys above a voxel that are read (band, clearance, surface bits)
 };
 
 }  // namespace octotrav

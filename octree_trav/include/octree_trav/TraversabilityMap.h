@@ -8,7 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "octree_trav/FreeSpaceCaster.h"
 #include "octree_trav/Grid2D.h"
+#include "octree_trav/InsertionMode.h"
 #include "octree_trav/RobotParams.h"
 #include "octree_trav/Status.h"
 #include "octree_trav/TravOcTree.h"
@@ -27,6 +29,7 @@ struct ScanInsertStats {
   std::size_t refused_out_of_range = 0;  ///< outside the octree's addressable range
   std::size_t beyond_max_range = 0;      ///< farther than max_range: free ray only, no endpoint
   std::size_t voxels_changed = 0;        ///< occupied voxels created, removed or re-measured
+  std::size_t voxels_unchanged = 0;      ///< of those, re-measured but the same to the estimator
   std::size_t voxels_recomputed = 0;     ///< voxels whose traversability was recomputed
   double seconds_insert = 0.0;           ///< ray casting and tree update
   double seconds_traversability = 0.0;   ///< the incremental traversability update
@@ -85,6 +88,10 @@ class TraversabilityMap {
   Result<ScanInsertStats> insertScanWorld(const octomap::Pointcloud& points_world,
                                           const octomap::point3d& origin);
 
+  /// Fast (the default) or exact per-ray insertion (InsertionMode.h).
+  void setInsertionMode(InsertionMode mode) { mode_ = mode; }
+  InsertionMode insertionMode() const { return mode_; }
+
   /// Folds tactile contacts in (DESIGN.md section 3): touched flags and counts, blind-spot fill,
   /// then the neighbourhood recomputed.
   Result<TouchStats> applyTouches(const std::vector<TouchObservation>& contacts);
@@ -128,6 +135,10 @@ class TraversabilityMap {
 
  private:
   void rebuildIndex();
+  void insertRaysExact(const octomap::Pointcloud& cloud, const octomap::point3d& origin,
+                       std::vector<octomap::OcTreeKey>& changed);
+  void insertRaysFast(const octomap::Pointcloud& cloud, const octomap::point3d& origin,
+                      std::vector<octomap::OcTreeKey>& changed);
   IndexedVoxel indexedFrom(const octomap::OcTreeKey& key, const TravOcTreeNode& node) const;
   void updateSurfaceBit(const octomap::OcTreeKey& key);
   std::size_t recomputeDirty(const std::vector<octomap::OcTreeKey>& changed);
@@ -140,6 +151,9 @@ class TraversabilityMap {
   VoxelIndex index_;
   uint64_t revision_ = 0;
   std::vector<octomap::OcTreeKey> last_changed_;
+  std::size_t last_unchanged_ = 0;  // voxels the last refreshKeys found unchanged
+  InsertionMode mode_ = InsertionMode::kFast;
+  std::unique_ptr<FreeSpaceCaster> caster_;  // per-scan scratch of the fast insertion
 };
 
 }  // namespace octotrav

@@ -1,0 +1,268 @@
+// octotrav_bench_ingest: one engine ingesting one scan sequence, as a process of its own, so
+// that benchmarks/run can compare whole processes side by side on the same scans. Prints one
+// JSON object on stdout.
+#include <octomap/OcTree.h>
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ScanFile.h"
+#include "SimulatedScans.h"
+#include "octree_trav/TraversabilityMap.h"
+#include "octree_trav/robot/RobotConfig.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+const char* kUsage =
+    "usage: octotrav_bench_ingest --engine ours|exact|octomap [--resolution M] [--max-range M]\n"
+    "                             (--scans FILE | --scene NAME [--max-scans N] [--speed V])\n"
+    "                             [--full-recompute] [--io DIR] [--per-scan CSV]\n"
+    "  ours     TraversabilityMap::insertScan (fast insertion + incremental update)\n"
+    "  exact    the same with exact per-ray casting\n"
+    "  octomap  plain octomap::OcTree::insertPointCloud, as octomap_server does per scan\n";
+
+int usage(const std::string& why) {
+  std::cerr << "octotrav_bench_ingest: " << why << "\n" << kUsage;
+  return 2;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const std::size_t i =
+      std::min(v.size() - 1, static_cast<std::size_t>(std::ceil(p * v.size())) - 1);
+  return v[i];
+}
+// Median of the k-th tenth (0-based) of the per-scan times.
+double tenthMedian(const std::vector<double>& v, int k) {
+  const std::size_t n = v.size(), a = n * k / 10, b = n * (k + 1) / 10;
+  if (b <= a) return std::nan("");
+  return median(std::vector<double>(v.begin() + long(a), v.begin() + long(b)));
+}
+std::size_t peakRssBytes() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<std::size_t>(u.ru_maxrss) * 1024;
+}
+std::string num(double v) {
+  if (!std::isfinite(v)) return "null";
+  char b[64];
+  std::snprintf(b, sizeof(b), "%.6g", v);
+  return b;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string engine, scans_file, scene, io_dir, per_scan_csv;
+  double resolution = 0, max_range = 0, speed = 0;
+  int max_scans = 0;
+  bool full_recompute = false;
+  std::vector<std::string> args(argv + 1, argv + argc);
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&](std::string& out) {
+      if (i + 1 >= args.size()) return false;
+      out = args[++i];
+      return true;
+    };
+    std::string v;
+    try {
+      if (a == "--help" || a == "-h") {
+        std::cout << kUsage;
+        return 0;
+      } else if (a == "--engine" && value(engine)) {
+      } else if (a == "--scans" && value(scans_file)) {
+      } else if (a == "--scene" && value(scene)) {
+      } else if (a == "--io" && value(io_dir)) {
+      } else if (a == "--per-scan" && value(per_scan_csv)) {
+      } else if (a == "--resolution" && value(v)) {
+        resolution = std::stod(v);
+      } else if (a == "--max-range" && value(v)) {
+        max_range = std::stod(v);
+      } else if (a == "--speed" && value(v)) {
+        speed = std::stod(v);
+      } else if (a == "--max-scans" && value(v)) {
+        max_scans = std::stoi(v);
+      } else if (a == "--full-recompute") {
+        full_recompute = true;
+      } else {
+        return usage("bad or incomplete option '" + a + "'");
+      }
+    } catch (const std::exception&) {
+      return usage("'" + v + "' is not a number (" + a + ")");
+    }
+  }
+  if (engine != "ours" && engine != "exact" && engine != "octomap")
+    return usage("--engine must be ours, exact or octomap");
+  if (scans_file.empty() == scene.empty()) return usage("give one of --scans and --scene");
+
+  auto robot = octotrav::robot::loadRobotConfig(octotrav::robot::defaultRobotConfigPath());
+  if (!robot) {
+    std::cerr << "octotrav_bench_ingest: " << robot.status().message() << "\n";
+    return 2;
+  }
+  octotrav::RobotParams params = *robot;
+
+  // The input: a recorded file (read before the clock starts) or scans simulated one at a time
+  // (simulation time is left out of every figure).
+  std::vector<octotrav::bench::RecordedScan> recorded;
+  std::unique_ptr<octotrav::bench::SimulatedScans> sim;
+  if (!scans_file.empty()) {
+    auto r = octotrav::bench::readScanFile(scans_file);
+    if (!r) {
+      std::cerr << "octotrav_bench_ingest: " << r.status().message() << "\n";
+      return 2;
+    }
+    recorded = std::move(r.value());
+  } else {
+    auto s = octotrav::bench::SimulatedScans::open(scene, params, {max_scans, speed});
+    if (!s) {
+      std::cerr << "octotrav_bench_ingest: " << s.status().message() << "\n";
+      return 2;
+    }
+    sim = std::move(s.value());
+    if (sim->sceneResolution() > 0) params.resolution_m = sim->sceneResolution();
+    if (sim->sceneMaxRange() > 0) params.max_range_m = sim->sceneMaxRange();
+  }
+  if (resolution > 0) params.resolution_m = resolution;
+  if (max_range > 0) params.max_range_m = max_range;
+  if (auto st = params.validate(); !st) return usage(st.message());
+
+  std::unique_ptr<octotrav::TraversabilityMap> map;
+  std::unique_ptr<octomap::OcTree> octree;
+  if (engine == "octomap") {
+    octree = std::make_unique<octomap::OcTree>(params.resolution_m);
+    octree->setProbHit(params.prob_hit);
+    octree->setProbMiss(params.prob_miss);
+    octree->setClampingThresMin(params.clamp_min);
+    octree->setClampingThresMax(params.clamp_max);
+  } else {
+    map = std::make_unique<octotrav::TraversabilityMap>(params);
+    map->setInsertionMode(engine == "exact" ? octotrav::InsertionMode::kExact
+                                            : octotrav::InsertionMode::kFast);
+  }
+
+  std::vector<double> scan_s, trav_s;
+  double changed_sum = 0, recomputed_sum = 0;
+  std::size_t points = 0;
+  std::size_t index = 0;
+  octotrav::bench::RecordedScan scan;
+  const auto t_all = Clock::now();
+  for (;;) {
+    const octotrav::bench::RecordedScan* s = nullptr;
+    if (sim) {
+      if (!sim->next(scan)) break;
+      s = &scan;
+    } else {
+      if (index >= recorded.size()) break;
+      s = &recorded[index++];
+    }
+    points += s->points_sensor.size();
+    const auto t0 = Clock::now();
+    if (octree) {
+      octree->insertPointCloud(s->points_sensor, octomap::point3d(0, 0, 0), s->T_W_S,
+                               params.max_range_m);
+      scan_s.push_back(since(t0));
+    } else {
+      auto r = map->insertScan(s->points_sensor, s->T_W_S);
+      scan_s.push_back(since(t0));
+      if (!r) {
+        std::cerr << "octotrav_bench_ingest: scan " << scan_s.size() << ": " << r.status().message()
+                  << "\n";
+        return 2;
+      }
+      trav_s.push_back(r->seconds_traversability);
+      changed_sum += double(r->voxels_changed - r->voxels_unchanged);
+      recomputed_sum += double(r->voxels_recomputed);
+    }
+  }
+  const double wall_ingest = since(t_all);
+  double total = 0, trav = 0;
+  for (double v : scan_s) total += v;
+  for (double v : trav_s) trav += v;
+
+  std::string out = "{\"engine\":\"" + engine + "\",\"resolution\":" + num(params.resolution_m) +
+                    ",\"max_range\":" + num(params.max_range_m) +
+                    ",\"scans\":" + std::to_string(scan_s.size()) +
+                    ",\"points\":" + std::to_string(points) + ",\"seconds\":" + num(total) +
+                    ",\"wall_ingest_s\":" + num(wall_ingest) +
+                    ",\"points_per_s\":" + num(total > 0 ? points / total : 0) +
+                    ",\"scan_ms_p50\":" + num(1e3 * median(scan_s)) +
+                    ",\"scan_ms_p95\":" + num(1e3 * percentile(scan_s, 0.95)) +
+                    ",\"tenth2_median_ms\":" + num(1e3 * tenthMedian(scan_s, 1)) +
+                    ",\"tenth10_median_ms\":" + num(1e3 * tenthMedian(scan_s, 9));
+  if (map) {
+    out += ",\"trav_share\":" + num(total > 0 ? trav / total : 0) +
+           ",\"trav_ms_p50\":" + num(1e3 * median(trav_s)) +
+           ",\"changed_per_scan\":" + num(changed_sum / double(scan_s.size())) +
+           ",\"recomputed_per_scan\":" + num(recomputed_sum / double(scan_s.size()));
+    const auto c = map->counts();
+    out += ",\"memory_bytes\":" + std::to_string(c.memory_bytes) +
+           ",\"leaf_nodes\":" + std::to_string(c.leaf_nodes) +
+           ",\"surface_voxels\":" + std::to_string(c.surface_voxels);
+    if (full_recompute) {
+      const auto t0 = Clock::now();
+      const std::size_t n = map->recomputeAll();
+      out += ",\"full_recompute_s\":" + num(since(t0)) +
+             ",\"full_recompute_voxels\":" + std::to_string(n);
+    }
+    if (!io_dir.empty()) {
+      const std::string path = io_dir + "/octotrav_bench_" + engine + ".ot";
+      const auto t0 = Clock::now();
+      auto st = map->save(path);
+      const double w = since(t0);
+      if (!st) {
+        std::cerr << "octotrav_bench_ingest: " << st.message() << "\n";
+        return 2;
+      }
+      std::ifstream sz(path, std::ios::binary | std::ios::ate);
+      const double bytes = static_cast<double>(sz.tellg());
+      const auto t1 = Clock::now();
+      auto back = octotrav::TravOcTree::readFile(path);
+      const double r = since(t1);
+      const auto t2 = Clock::now();
+      auto loaded = octotrav::TraversabilityMap::load(path, params);
+      const double l = since(t2);
+      if (!back || !loaded) {
+        std::cerr << "octotrav_bench_ingest: reading the map back failed\n";
+        return 2;
+      }
+      std::remove(path.c_str());
+      out += ",\"file_bytes\":" + num(bytes) + ",\"write_mb_s\":" + num(bytes / 1e6 / w) +
+             ",\"read_mb_s\":" + num(bytes / 1e6 / r) + ",\"load_s\":" + num(l);
+    }
+  } else {
+    out += ",\"memory_bytes\":" + std::to_string(octree->memoryUsage()) +
+           ",\"leaf_nodes\":" + std::to_string(octree->getNumLeafNodes());
+  }
+  out += ",\"peak_rss_bytes\":" + std::to_string(peakRssBytes()) + "}";
+  std::cout << out << std::endl;
+
+  if (!per_scan_csv.empty()) {
+    std::ofstream f(per_scan_csv);
+    f << "scan,seconds,seconds_traversability\n";
+    for (std::size_t i = 0; i < scan_s.size(); ++i)
+      f << i << "," << scan_s[i] << "," << (i < trav_s.size() ? trav_s[i] : 0.0) << "\n";
+  }
+  return 0;
+}

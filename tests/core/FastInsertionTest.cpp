@@ -1,0 +1,180 @@
+#include <gtest/gtest.h>
+#include <octomap/octomap.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <set>
+#include <tuple>
+#include <vector>
+
+#include "MapTestUtils.h"
+#include "octree_trav/FreeSpaceCaster.h"
+#include "octree_trav/MortonKey.h"
+#include "octree_trav/TravOcTree.h"
+#include "octree_trav/TraversabilityMap.h"
+
+namespace octotrav {
+namespace {
+
+using KeyTuple = std::tuple<int, int, int>;
+
+KeyTuple tupleOf(const octomap::OcTreeKey& k) { return {k[0], k[1], k[2]}; }
+
+TEST(MortonKey, OrdersKeysAsTheTreeVisitsTheirChildren) {
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<int> u(0, 65535);
+  for (int i = 0; i < 1000; ++i) {
+    const octomap::OcTreeKey k(static_cast<uint16_t>(u(rng)), static_cast<uint16_t>(u(rng)),
+                               static_cast<uint16_t>(u(rng)));
+    const uint64_t code = mortonOf(k);
+    for (unsigned depth = 0; depth < 16; ++depth) {
+      ASSERT_EQ(mortonChildAt(code, depth), octomap::computeChildIdx(k, 15 - depth));
+    }
+  }
+}
+
+TEST(FreeSpaceCaster, VisitsTheVoxelsOctomapsRayCastingVisits) {
+  TravOcTree tree(0.05);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-12.0, 12.0);
+  FreeSpaceCaster caster(0.05);
+  const auto none = [](const octomap::OcTreeKey&) {
+    return std::numeric_limits<float>::quiet_NaN();
+  };
+  std::size_t rays = 0, same = 0;
+  for (int i = 0; i < 200; ++i) {
+    const octomap::point3d o(float(u(rng) / 4), float(u(rng) / 4), float(u(rng) / 8));
+    const octomap::point3d e(float(u(rng)), float(u(rng)), float(u(rng) / 4));
+    octomap::KeyRay ray;
+    ASSERT_TRUE(tree.computeRayKeys(o, e, ray));
+    std::set<KeyTuple> expected;
+    for (const auto& k : ray) expected.insert(tupleOf(k));
+    caster.begin(octomap::OcTreeKey(0, 0, 0), octomap::OcTreeKey(65535, 65535, 65535));
+    caster.cast(o, e, none);
+    std::vector<KeyUpdate> got;
+    caster.collect(got);
+    std::set<KeyTuple> got_set;
+    for (const auto& g : got) got_set.insert(tupleOf(g.key));
+    // Morton order out of the caster.
+    for (std::size_t j = 1; j < got.size(); ++j) ASSERT_LT(got[j - 1].morton, got[j].morton);
+    ++rays;
+    if (got_set == expected) ++same;
+    // Rays may differ by a voxel where they pass exactly through an edge (float rounding);
+    // never by more than a few voxels.
+    std::vector<KeyTuple> diff;
+    std::set_symmetric_difference(expected.begin(), expected.end(), got_set.begin(), got_set.end(),
+                                  std::back_inserter(diff));
+    EXPECT_LE(diff.size(), 2u) << "ray " << i << " of " << expected.size() << " voxels";
+  }
+  EXPECT_GE(same, rays * 95 / 100);
+}
+
+TEST(FreeSpaceCaster, APassOverSurfaceIsFreedOnlyByARayBelowIt) {
+  TravOcTree tree(0.1);
+  FreeSpaceCaster caster(0.1);
+  const octomap::OcTreeKey surface_key = tree.coordToKey(2.05, 0.05, 0.05);
+  // A measured surface at z = 0.08 in the voxel [0, 0.1] at x = 2.0..2.1.
+  const auto surface = [&](const octomap::OcTreeKey& k) {
+    return k == surface_key ? 0.08f : std::numeric_limits<float>::quiet_NaN();
+  };
+  const auto freed = [&](const octomap::point3d& o, const octomap::point3d& e) {
+    caster.begin(octomap::OcTreeKey(0, 0, 0), octomap::OcTreeKey(65535, 65535, 65535));
+    caster.cast(o, e, surface);
+    std::vector<KeyUpdate> got;
+    caster.collect(got);
+    return std::any_of(got.begin(), got.end(),
+                       [&](const KeyUpdate& g) { return g.key == surface_key; });
+  };
+  // Level rays through the voxel: above the surface it is passed over, below it is cleared.
+  EXPECT_FALSE(freed(octomap::point3d(0.05f, 0.05f, 0.09f), octomap::point3d(4.05f, 0.05f, 0.09f)));
+  EXPECT_TRUE(freed(octomap::point3d(0.05f, 0.05f, 0.02f), octomap::point3d(4.05f, 0.05f, 0.02f)));
+}
+
+// Random hits and misses, batched and one key at a time: the same leaves.
+TEST(TravOcTreeBatch, EqualsUpdatingOneKeyAtATime) {
+  TravOcTree batch_tree(0.1), seq_tree(0.1);
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> u(-40, 40);
+  std::bernoulli_distribution hit(0.3);
+  std::set<KeyTuple> all;
+  for (int round = 0; round < 30; ++round) {
+    std::vector<KeyUpdate> ups;
+    std::vector<float> heights;
+    std::set<uint64_t> seen;
+    for (int i = 0; i < 3000; ++i) {
+      const octomap::OcTreeKey k(static_cast<uint16_t>(32768 + u(rng)),
+                                 static_cast<uint16_t>(32768 + u(rng)),
+                                 static_cast<uint16_t>(32768 + u(rng) / 8));
+      KeyUpdate up;
+      up.key = k;
+      up.morton = mortonOf(k);
+      if (!seen.insert(up.morton).second) continue;
+      up.hit = hit(rng);
+      if (up.hit) {
+        up.sample_begin = static_cast<uint32_t>(heights.size());
+        up.sample_count = 1;
+        heights.push_back(static_cast<float>(seq_tree.keyToCoord(k[2])));
+      }
+      ups.push_back(up);
+      all.insert(tupleOf(k));
+    }
+    std::sort(ups.begin(), ups.end(),
+              [](const KeyUpdate& a, const KeyUpdate& b) { return a.morton < b.morton; });
+    std::vector<octomap::OcTreeKey> changed;
+    batch_tree.applyKeyUpdates(ups, heights, changed);
+    for (const KeyUpdate& up : ups) {
+      seq_tree.updateNode(up.key, up.hit);
+      if (up.hit) seq_tree.search(up.key)->addHeightSample(heights[up.sample_begin]);
+    }
+    const auto hits = static_cast<std::size_t>(
+        std::count_if(ups.begin(), ups.end(), [](const KeyUpdate& x) { return x.hit; }));
+    EXPECT_GE(changed.size(), hits);
+  }
+  for (const auto& [x, y, z] : all) {
+    const octomap::OcTreeKey k(static_cast<uint16_t>(x), static_cast<uint16_t>(y),
+                               static_cast<uint16_t>(z));
+    const TravOcTreeNode* a = batch_tree.search(k);
+    const TravOcTreeNode* b = seq_tree.search(k);
+    ASSERT_NE(a, nullptr);
+    ASSERT_NE(b, nullptr);
+    ASSERT_FLOAT_EQ(a->getLogOdds(), b->getLogOdds());
+    ASSERT_EQ(a->pointCount(), b->pointCount());
+  }
+  EXPECT_FLOAT_EQ(batch_tree.getRoot()->getLogOdds(), seq_tree.getRoot()->getLogOdds());
+}
+
+// One scan both ways: the same occupied voxels, nearly the same free space.
+TEST(FastInsertion, MatchesExactInsertionOnAScan) {
+  RobotParams p = test::testParams(0.05);
+  p.max_range_m = 10.0;
+  TraversabilityMap fast(p), exact(p);
+  exact.setInsertionMode(InsertionMode::kExact);
+  octomap::Pointcloud pc;
+  const octomap::point3d o(0.1f, 0.2f, 0.5f);
+  for (int ring = 0; ring < 16; ++ring) {
+    const double el = (-15.0 + 2.0 * ring) * M_PI / 180.0;
+    for (int az = 0; az < 1800; ++az) {
+      const double a = az * 0.2 * M_PI / 180.0;
+      const double dx = std::cos(el) * std::cos(a), dy = std::cos(el) * std::sin(a),
+                   dz = std::sin(el);
+      const double t = dz < -1e-6 ? std::min(-o.z() / dz, 15.0) : 15.0;  // floor, else far
+      pc.push_back(o + octomap::point3d(float(dx * t), float(dy * t), float(dz * t)));
+    }
+  }
+  ASSERT_TRUE(fast.insertScanWorld(pc, o).isOk());
+  ASSERT_TRUE(exact.insertScanWorld(pc, o).isOk());
+  const MapCounts a = fast.counts(), b = exact.counts();
+  EXPECT_EQ(a.occupied_voxels, b.occupied_voxels);
+  EXPECT_EQ(a.surface_voxels, b.surface_voxels);
+  EXPECT_EQ(a.traversable, b.traversable);
+  std::size_t free_a = 0, free_b = 0;
+  for (auto it = fast.tree().begin_leafs(); it != fast.tree().end_leafs(); ++it)
+    if (!fast.tree().isNodeOccupied(*it)) free_a += TravOcTree::leafVolume(it.getDepth());
+  for (auto it = exact.tree().begin_leafs(); it != exact.tree().end_leafs(); ++it)
+    if (!exact.tree().isNodeOccupied(*it)) free_b += TravOcTree::leafVolume(it.getDepth());
+  EXPECT_NEAR(double(free_a), double(free_b), 0.05 * double(free_b));
+}
+
+}  // namespace
+}  // namespace octotrav
