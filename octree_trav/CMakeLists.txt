@@ -15,7 +15,8 @@ octotrav_library(octotrav_core SHARED SOURCES
 target_include_directories(octotrav_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(octotrav_core PUBLIC octotrav_dep::octomap Eigen3::Eigen)
+find_package(Threads REQUIRED)
+target_link_libraries(octotrav_core PUBLIC octotrav_dep::octomap Eigen3::Eigen Threads::Threads)
 # Keep the library even where the linker drops unused shared libraries.
 target_link_options(octotrav_core INTERFACE "LINKER:--no-as-needed")
 install(TARGETS octotrav_core LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -30,7 +30,9 @@ double since(Clock::time_point t0) {
 const char* kUsage =
     "usage: octotrav_bench_ingest --engine ours|exact|octomap [--resolution M] [--max-range M]\n"
     "                             (--scans FILE | --scene NAME [--max-scans N] [--speed V])\n"
-    "                             [--full-recompute] [--io DIR] [--per-scan CSV]\n"
+    "                             [--robot CONFIG] [--threads N] [--full-recompute]\n"
+    "                             [--io DIR]\n"
+    "                             [--per-scan CSV]\n"
     "  ours     TraversabilityMap::insertScan (fast insertion + incremental update)\n"
     "  exact    the same with exact per-ray casting\n"
     "  octomap  plain octomap::OcTree::insertPointCloud, as octomap_server does per scan\n";
@@ -73,9 +75,9 @@ std::string num(double v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string engine, scans_file, scene, io_dir, per_scan_csv;
+  std::string engine, scans_file, scene, io_dir, per_scan_csv, robot_file;
   double resolution = 0, max_range = 0, speed = 0;
-  int max_scans = 0;
+  int max_scans = 0, threads = 2;
   bool full_recompute = false;
   std::vector<std::string> args(argv + 1, argv + argc);
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -94,6 +96,7 @@ int main(int argc, char** argv) {
       } else if (a == "--scans" && value(scans_file)) {
       } else if (a == "--scene" && value(scene)) {
       } else if (a == "--io" && value(io_dir)) {
+      } else if (a == "--robot" && value(robot_file)) {
       } else if (a == "--per-scan" && value(per_scan_csv)) {
       } else if (a == "--resolution" && value(v)) {
         resolution = std::stod(v);
@@ -101,6 +104,8 @@ int main(int argc, char** argv) {
         max_range = std::stod(v);
       } else if (a == "--speed" && value(v)) {
         speed = std::stod(v);
+      } else if (a == "--threads" && value(v)) {
+        threads = std::stoi(v);
       } else if (a == "--max-scans" && value(v)) {
         max_scans = std::stoi(v);
       } else if (a == "--full-recompute") {
@@ -116,7 +121,8 @@ int main(int argc, char** argv) {
     return usage("--engine must be ours, exact or octomap");
   if (scans_file.empty() == scene.empty()) return usage("give one of --scans and --scene");
 
-  auto robot = octotrav::robot::loadRobotConfig(octotrav::robot::defaultRobotConfigPath());
+  if (robot_file.empty()) robot_file = octotrav::robot::defaultRobotConfigPath();
+  auto robot = octotrav::robot::loadRobotConfig(robot_file);
   if (!robot) {
     std::cerr << "octotrav_bench_ingest: " << robot.status().message() << "\n";
     return 2;
@@ -160,6 +166,7 @@ int main(int argc, char** argv) {
     map = std::make_unique<octotrav::TraversabilityMap>(params);
     map->setInsertionMode(engine == "exact" ? octotrav::InsertionMode::kExact
                                             : octotrav::InsertionMode::kFast);
+    map->setThreads(static_cast<unsigned>(std::max(1, threads)));
   }
 
   std::vector<double> scan_s, trav_s;

@@ -1,6 +1,7 @@
 #include "octree_trav/TravOcTreeNode.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace octotrav {
 
@@ -8,7 +9,7 @@ bool TravOcTreeNode::operator==(const TravOcTreeNode& rhs) const {
   const bool sigma_equal =
       (std::isnan(sigma2_) && std::isnan(rhs.sigma2_)) || sigma2_ == rhs.sigma2_;
   return value == rhs.value && z_mean_ == rhs.z_mean_ && n_points_ == rhs.n_points_ &&
-         z_std_q_ == rhs.z_std_q_ && t_q_ == rhs.t_q_ && sigma_equal && flags_ == rhs.flags_ &&
+         z_run_q_ == rhs.z_run_q_ && t_q_ == rhs.t_q_ && sigma_equal && flags_ == rhs.flags_ &&
          touch_count_ == rhs.touch_count_ && last_touch_s_ == rhs.last_touch_s_;
 }
 
@@ -16,7 +17,7 @@ std::istream& TravOcTreeNode::readData(std::istream& s) {
   s.read(reinterpret_cast<char*>(&value), sizeof(value));
   s.read(reinterpret_cast<char*>(&z_mean_), sizeof(z_mean_));
   s.read(reinterpret_cast<char*>(&n_points_), sizeof(n_points_));
-  s.read(reinterpret_cast<char*>(&z_std_q_), sizeof(z_std_q_));
+  s.read(reinterpret_cast<char*>(&z_run_q_), sizeof(z_run_q_));
   s.read(reinterpret_cast<char*>(&t_q_), sizeof(t_q_));
   s.read(reinterpret_cast<char*>(&sigma2_), sizeof(sigma2_));
   s.read(reinterpret_cast<char*>(&flags_), sizeof(flags_));
@@ -29,7 +30,7 @@ std::ostream& TravOcTreeNode::writeData(std::ostream& s) const {
   s.write(reinterpret_cast<const char*>(&value), sizeof(value));
   s.write(reinterpret_cast<const char*>(&z_mean_), sizeof(z_mean_));
   s.write(reinterpret_cast<const char*>(&n_points_), sizeof(n_points_));
-  s.write(reinterpret_cast<const char*>(&z_std_q_), sizeof(z_std_q_));
+  s.write(reinterpret_cast<const char*>(&z_run_q_), sizeof(z_run_q_));
   s.write(reinterpret_cast<const char*>(&t_q_), sizeof(t_q_));
   s.write(reinterpret_cast<const char*>(&sigma2_), sizeof(sigma2_));
   s.write(reinterpret_cast<const char*>(&flags_), sizeof(flags_));
@@ -39,25 +40,25 @@ std::ostream& TravOcTreeNode::writeData(std::ostream& s) const {
 }
 
 void TravOcTreeNode::addHeightSample(float z) {
-  // Welford's update; once the count saturates new samples still move the mean with 1/65535.
-  const double n_old = n_points_;
-  const double n_new = std::min(65535.0, n_old + 1.0);
-  const double mean_old = n_points_ > 0 ? z_mean_ : z;
-  const double mean_new = mean_old + (z - mean_old) / n_new;
-  const double std_old = zStd();
-  const double m2 = std_old * std_old * n_old + (z - mean_old) * (z - mean_new);
-  const double var = n_new > 0 ? std::max(0.0, m2 / n_new) : 0.0;
-  z_mean_ = static_cast<float>(mean_new);
+  // Running mean; once the count saturates new samples still move it with 1/65535.
+  const double n_new = std::min(65535.0, static_cast<double>(n_points_) + 1.0);
+  const double run_old = n_points_ > 0 ? static_cast<double>(zRunningMean()) : z;
+  const double run_new = run_old + (z - run_old) / n_new;
   n_points_ = static_cast<uint16_t>(n_new);
-  const double q = std::sqrt(var) / kZStdUnit;
-  z_std_q_ = static_cast<uint16_t>(std::min(65535.0, std::round(q)));
+  const double offset = run_new - static_cast<double>(z_mean_);
+  if (n_points_ <= kZFollowPoints || std::abs(offset) > kZCommitTolerance ||
+      std::abs(offset) / kZRunUnit > 32767.0) {
+    z_mean_ = static_cast<float>(run_new);
+    z_run_q_ = 0;
+  } else {
+    z_run_q_ = static_cast<int16_t>(std::lround(offset / kZRunUnit));
+  }
 }
 
-void TravOcTreeNode::setHeightStats(float z_mean, uint16_t n, float z_std) {
+void TravOcTreeNode::setHeightStats(float z_mean, uint16_t n) {
   z_mean_ = z_mean;
   n_points_ = n;
-  const double q = std::max(0.0, static_cast<double>(z_std)) / kZStdUnit;
-  z_std_q_ = static_cast<uint16_t>(std::min(65535.0, std::round(q)));
+  z_run_q_ = 0;
 }
 
 void TravOcTreeNode::setScore(float t) {

@@ -11,6 +11,7 @@
 #include "octree_trav/ChangedColumns.h"
 #include "octree_trav/FreeSpaceCaster.h"
 #include "octree_trav/MortonKey.h"
+#include "octree_trav/ParallelFor.h"
 
 namespace octotrav {
 
@@ -245,9 +246,9 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
                          });
   }
   std::vector<VoxelEstimate> results(todo.size());
-  for (std::size_t i = 0; i < todo.size(); ++i) {
+  parallelFor(todo.size(), threads_, [&](std::size_t i) {
     results[i] = estimator_.estimate(index_, *index_.find(todo[i]));
-  }
+  });
   for (std::size_t i = 0; i < todo.size(); ++i) {
     if (writeEstimate(todo[i], results[i])) last_changed_.push_back(todo[i]);
   }
@@ -297,9 +298,9 @@ std::size_t TraversabilityMap::recomputeAll() {
   all.reserve(index_.size());
   index_.forEach([&](const IndexedVoxel& v) { all.push_back(v.key()); });
   std::vector<VoxelEstimate> results(all.size());
-  for (std::size_t i = 0; i < all.size(); ++i) {
+  parallelFor(all.size(), threads_, [&](std::size_t i) {
     results[i] = estimator_.estimate(index_, *index_.find(all[i]));
-  }
+  });
   for (std::size_t i = 0; i < all.size(); ++i) {
     if (writeEstimate(all[i], results[i])) last_changed_.push_back(all[i]);
   }
@@ -583,7 +584,7 @@ Result<TouchStats> TraversabilityMap::applyTouches(const std::vector<TouchObserv
       ++st.refused;
       continue;
     }
-    node->setHeightStats(static_cast<float>(c.z), 0, 0.f);
+    node->setHeightStats(static_cast<float>(c.z), 0);
     node->setFlags(static_cast<uint8_t>(node->flags() | kFlagFilled));
     node->addTouch(c.stamp_s);
     ++st.filled;

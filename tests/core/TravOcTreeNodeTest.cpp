@@ -2,10 +2,30 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <sstream>
 
 namespace octotrav {
 namespace {
+
+TEST(TravOcTreeNodeHeight, FollowsTheMeanEarlyThenOnlyBeyondTheTolerance) {
+  TravOcTreeNode a;
+  for (float z : {0.50f, 0.52f, 0.54f}) a.addHeightSample(z);
+  EXPECT_FLOAT_EQ(a.zMean(), 0.52f);  // the first samples are followed exactly
+  // A sample that moves the mean by 2.5 mm: the running mean moves, the used height stays.
+  a.addHeightSample(0.53f);
+  EXPECT_NEAR(a.zRunningMean(), 0.5225f, 1e-4);
+  EXPECT_FLOAT_EQ(a.zMean(), 0.52f);
+  // Samples that carry the mean 4 mm or more away: the used height follows, and never lags
+  // the running mean by more than the tolerance.
+  for (int i = 0; i < 4; ++i) {
+    a.addHeightSample(0.55f);
+    EXPECT_LE(std::abs(a.zMean() - a.zRunningMean()), TravOcTreeNode::kZCommitTolerance + 1e-4f);
+  }
+  EXPECT_NEAR(a.zRunningMean(), (0.50f + 0.52f + 0.54f + 0.53f + 4 * 0.55f) / 8, 1e-4);
+  EXPECT_GT(a.zMean(), 0.53f);
+}
 
 TEST(TravOcTreeNode, IsSmallAndSerialisesEveryField) {
   EXPECT_LE(sizeof(TravOcTreeNode), 32u);
@@ -25,7 +45,7 @@ TEST(TravOcTreeNode, IsSmallAndSerialisesEveryField) {
   EXPECT_TRUE(a == b);
   EXPECT_FLOAT_EQ(b.zMean(), 0.52f);
   EXPECT_EQ(b.pointCount(), 2);
-  EXPECT_NEAR(b.zStd(), 0.01f, 2e-4);
+  EXPECT_FLOAT_EQ(b.zRunningMean(), 0.52f);
   EXPECT_NEAR(b.score(), 0.3f, 1e-4);
   EXPECT_EQ(b.touchCount(), 1);
   EXPECT_TRUE(b.isTouched());

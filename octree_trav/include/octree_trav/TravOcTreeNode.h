@@ -19,17 +19,23 @@ enum VoxelFlag : uint8_t {
   kFlagInferred = 0x08,  ///< answers only: predicted for a column with no voxel (between rings)
 };
 
-/// An OctoMap occupancy node that also carries sub-voxel height statistics of the LiDAR endpoints,
+/// An OctoMap occupancy node that also carries the sub-voxel height of the LiDAR endpoints,
 /// the traversability score t in [0, 1] (quantised to 1/65534), its variance sigma2, and flags
 /// with a touch count and the last touch time. 20 bytes beyond OcTreeNode's, 32 in all.
 ///
 /// Field meaning is documented in octree_trav/README.md; the .ot layout of one node is
-/// log-odds(f32) z_mean(f32) n(u16) z_std(u16) t(u16) sigma2(f32) flags(u8) touches(u8)
+/// log-odds(f32) z(f32) n(u16) z_run(i16) t(u16) sigma2(f32) flags(u8) touches(u8)
 /// last_touch(u32), host byte order like OctoMap's own float.
 class TravOcTreeNode : public octomap::OcTreeNode {
  public:
   static constexpr uint16_t kNoScore = 0xFFFF;
-  static constexpr float kZStdUnit = 1e-4f;  ///< z_std quantum [m]
+  static constexpr float kZRunUnit = 1e-4f;  ///< quantum of the running mean's offset [m]
+  /// The height the geometry uses follows the running mean of the endpoints while the voxel
+  /// has few of them, then only when the mean has moved more than this [m]: a well-measured
+  /// voxel re-measured by every scan stays the same to the estimator (no recomputation), and
+  /// what it uses is never farther than this from the mean.
+  static constexpr float kZCommitTolerance = 0.004f;
+  static constexpr uint16_t kZFollowPoints = 3;
 
   TravOcTreeNode() = default;
 
@@ -38,7 +44,7 @@ class TravOcTreeNode : public octomap::OcTreeNode {
     octomap::OcTreeNode::copyData(from);
     z_mean_ = from.z_mean_;
     n_points_ = from.n_points_;
-    z_std_q_ = from.z_std_q_;
+    z_run_q_ = from.z_run_q_;
     t_q_ = from.t_q_;
     sigma2_ = from.sigma2_;
     flags_ = from.flags_;
@@ -57,19 +63,20 @@ class TravOcTreeNode : public octomap::OcTreeNode {
   // --- height statistics --------------------------------------------------------------------
   /// Number of LiDAR endpoints that fell in this voxel (saturates at 65535).
   uint16_t pointCount() const { return n_points_; }
-  /// Mean endpoint height [m, map frame]; meaningful when pointCount() > 0 or the voxel is filled.
+  /// The endpoint height the geometry uses [m, map frame] (see kZCommitTolerance); meaningful
+  /// when pointCount() > 0 or the voxel is filled.
   float zMean() const { return z_mean_; }
-  /// Standard deviation of endpoint heights [m].
-  float zStd() const { return static_cast<float>(z_std_q_) * kZStdUnit; }
+  /// The running mean of every endpoint height [m] (to kZRunUnit).
+  float zRunningMean() const { return z_mean_ + static_cast<float>(z_run_q_) * kZRunUnit; }
   bool hasHeight() const { return n_points_ > 0 || (flags_ & kFlagFilled); }
-  /// Welford update of mean and spread with one endpoint height z [m].
+  /// Adds one endpoint height z [m] to the running mean (and maybe to the height used).
   void addHeightSample(float z);
   /// Sets the height statistics directly (tactile fill, tests).
-  void setHeightStats(float z_mean, uint16_t n, float z_std);
+  void setHeightStats(float z_mean, uint16_t n);
   void clearHeightStats() {
     z_mean_ = 0.f;
     n_points_ = 0;
-    z_std_q_ = 0;
+    z_run_q_ = 0;
   }
 
   // --- traversability -----------------------------------------------------------------------
@@ -116,7 +123,7 @@ class TravOcTreeNode : public octomap::OcTreeNode {
   float sigma2_ = std::numeric_limits<float>::quiet_NaN();
   uint32_t last_touch_s_ = 0;
   uint16_t n_points_ = 0;
-  uint16_t z_std_q_ = 0;
+  int16_t z_run_q_ = 0;  // running mean - z_mean_, in kZRunUnit
   uint16_t t_q_ = kNoScore;
   uint8_t flags_ = 0;
   uint8_t touch_count_ = 0;

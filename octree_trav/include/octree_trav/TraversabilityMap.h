@@ -3,6 +3,7 @@
 #include <octomap/Pointcloud.h>
 #include <octomap/math/Pose6D.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -91,6 +92,10 @@ class TraversabilityMap {
   /// Fast (the default) or exact per-ray insertion (InsertionMode.h).
   void setInsertionMode(InsertionMode mode) { mode_ = mode; }
   InsertionMode insertionMode() const { return mode_; }
+  /// Threads of the traversability update (estimates are independent: the result does not
+  /// depend on the count). Default 2.
+  void setThreads(unsigned threads) { threads_ = std::max(1u, threads); }
+  unsigned threads() const { return threads_; }
 
   /// Folds tactile contacts in (DESIGN.md section 3): touched flags and counts, blind-spot fill,
   /// then the neighbourhood recomputed.
@@ -153,6 +158,7 @@ class TraversabilityMap {
   std::vector<octomap::OcTreeKey> last_changed_;
   std::size_t last_unchanged_ = 0;  // voxels the last refreshKeys found unchanged
   InsertionMode mode_ = InsertionMode::kFast;
+  unsigned threads_ = 2;
   std::unique_ptr<FreeSpaceCaster> caster_;  // per-scan scratch of the fast insertion
 };
 

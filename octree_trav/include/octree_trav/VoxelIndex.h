@@ -8,6 +8,7 @@
 #include <octomap/OcTreeKey.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <unordered_map>
 #include <vector>
@@ -95,7 +96,8 @@ template <typename F>
 void VoxelIndex::forEachInDisc(int kx, int ky, double r_vox, int kz_lo, int kz_hi, F&& f) const {
   if (kz_hi < kz_lo) return;
   const int r = static_cast<int>(r_vox);
-  const double r2 = r_vox * r_vox + 1e-9;
+  // Squared distances between columns are integers: d2 <= r_vox^2 iff d2 <= floor(r_vox^2).
+  const int r2i = static_cast<int>(std::floor(r_vox * r_vox + 1e-9));
   const int x0 = std::max(0, kx - r), x1 = std::min(65535, kx + r);
   const int y0 = std::max(0, ky - r), y1 = std::min(65535, ky + r);
   IndexedVoxel probe;
@@ -107,10 +109,20 @@ void VoxelIndex::forEachInDisc(int kx, int ky, double r_vox, int kz_lo, int kz_h
       const std::vector<IndexedVoxel>* c = cell(cx, cy);
       if (!c) continue;
       auto it = std::lower_bound(c->begin(), c->end(), probe, less);
-      for (; it != c->end() && it->kz <= kz_hi; ++it) {
-        const double dx = static_cast<double>(it->kx) - kx;
-        const double dy = static_cast<double>(it->ky) - ky;
-        if (dx * dx + dy * dy <= r2) f(*it);
+      const auto end = c->end();
+      while (it != end && it->kz <= kz_hi) {
+        // Rows of this level past the disc: jump to the next level (entries are sorted by
+        // kz, ky, kx). Integer distances: exact, and no conversions in the scan.
+        if (it->ky > y1) {
+          IndexedVoxel next;
+          next.kz = static_cast<uint16_t>(it->kz + 1);
+          if (next.kz == 0) break;
+          it = std::lower_bound(it, end, next, less);
+          continue;
+        }
+        const int dx = static_cast<int>(it->kx) - kx, dy = static_cast<int>(it->ky) - ky;
+        if (dy >= -r && dx * dx + dy * dy <= r2i) f(*it);
+        ++it;
       }
     }
   }

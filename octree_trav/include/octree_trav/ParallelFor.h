@@ -1,0 +1,34 @@
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <thread>
+#include <vector>
+
+namespace octotrav {
+
+/// Runs f(i) for i in [0, n) on up to `threads` threads, each taking one contiguous share: no
+/// lock and no shared write in the loop (f writes only its own slot). Small batches run on the
+/// calling thread, where a thread start would cost more than it saves.
+template <typename F>
+void parallelFor(std::size_t n, unsigned threads, F&& f, std::size_t min_per_thread = 512) {
+  const std::size_t t = std::max<std::size_t>(
+      1, std::min<std::size_t>(threads, n / std::max<std::size_t>(1, min_per_thread)));
+  if (t <= 1) {
+    for (std::size_t i = 0; i < n; ++i) f(i);
+    return;
+  }
+  std::vector<std::thread> pool;
+  pool.reserve(t - 1);
+  const std::size_t share = (n + t - 1) / t;
+  for (std::size_t k = 1; k < t; ++k) {
+    pool.emplace_back([&, k] {
+      const std::size_t a = k * share, b = std::min(n, a + share);
+      for (std::size_t i = a; i < b; ++i) f(i);
+    });
+  }
+  for (std::size_t i = 0; i < std::min(n, share); ++i) f(i);
+  for (auto& th : pool) th.join();
+}
+
+}  // namespace octotrav
