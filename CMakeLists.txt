@@ -51,11 +51,12 @@ foreach(part octree_trav tactile_layer scenarios idl server clients/cpp clients/
   add_subdirectory(${part})
 endforeach()
 
-if(OCTOTRAV_BUILD_TESTS)
-  add_subdirectory(tests)
-endif()
+# Benchmarks before the tests: tests/benchmarks runs each benchmark program once.
 if(OCTOTRAV_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/CMakeLists.txt)
   add_subdirectory(benchmarks)
+endif()
+if(OCTOTRAV_BUILD_TESTS)
+  add_subdirectory(tests)
 endif()
 
 install(DIRECTORY config/ DESTINATION ${CMAKE_INSTALL_DATADIR}/octotrav/config)

@@ -22,3 +22,17 @@ if(TARGET octotrav_scenarios)
   octotrav_set_warnings(octotrav_bench_ingest)
   target_link_libraries(octotrav_bench_ingest PRIVATE octotrav_bench_support)
 endif()
+
+if(TARGET octotrav_robot)
+  add_executable(octotrav_bench_kernels src/kernels_main.cpp)
+  octotrav_set_warnings(octotrav_bench_kernels)
+  target_link_libraries(octotrav_bench_kernels PRIVATE octotrav::octotrav_core
+                        octotrav::octotrav_robot benchmark::benchmark)
+endif()
+
+if(TARGET octotrav_scenarios)
+  add_executable(octotrav_bench_scenarios src/scenarios_main.cpp)
+  octotrav_set_warnings(octotrav_bench_scenarios)
+  target_link_libraries(octotrav_bench_scenarios PRIVATE octotrav::octotrav_scenarios
+                        octotrav::octotrav_robot)
+endif()

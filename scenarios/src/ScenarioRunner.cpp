@@ -84,6 +84,7 @@ Result<ScenarioResult> runScenario(const Scene& scene, const RobotParams& robot,
   r.kind = scene.kind;
   r.resolution_m = params.resolution_m;
   r.map = std::make_unique<TraversabilityMap>(params);
+  r.map->setInsertionMode(options.insertion);
 
   const RobotPoser poser(*scene.solids, scene.path, sensorMount(scene, params));
   Vlp16Config sensor_cfg = scene.sensor;

@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 
+#include "octree_trav/InsertionMode.h"
 #include "octree_trav/RobotParams.h"
 #include "octree_trav/Status.h"
 #include "octree_trav/TraversabilityMap.h"
@@ -18,6 +19,8 @@ namespace octotrav::scenarios {
 struct RunOptions {
   int max_scans = 0;      ///< stop after this many scans (0: the whole path)
   bool progress = false;  ///< a progress line on stderr
+  /// How scans are cast into the map; the exact per-ray path is the fast path's reference.
+  InsertionMode insertion = InsertionMode::kFast;
 };
 
 /// Everything one run produced: the map, the truth, the scores and the verdict.

@@ -1,0 +1,159 @@
+"""Runs OctoTrav's benchmarks side by side with plain OctoMap and prints one table.
+
+Each engine ingests the same recorded scans in a process of its own (whole process against
+whole process); every ratio comes from figures measured in this run, on this machine.
+Called by benchmarks/run after the Release build.
+"""
+import argparse
+import json
+import os
+import platform
+import subprocess
+import sys
+import tempfile
+import time
+
+
+def run_json(cmd):
+    t0 = time.monotonic()
+    out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
+    wall = time.monotonic() - t0
+    line = [l for l in out.splitlines() if l.startswith("{")][-1]
+    d = json.loads(line)
+    d["process_s"] = wall
+    return d
+
+
+def cpu_name():
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown"
+
+
+class Table:
+    def __init__(self):
+        self.rows = []
+
+    def add(self, figure, ours, base, ratio, target, met):
+        self.rows.append((figure, ours, base, ratio, target, met))
+
+    def show(self):
+        head = ("figure", "ours", "baseline", "ratio", "target", "met")
+        widths = [max(len(str(r[i])) for r in self.rows + [head]) for i in range(6)]
+        fmt = " | ".join("{:<%d}" % w for w in widths)
+        print("| " + fmt.format(*head) + " |")
+        print("|" + "|".join("-" * (w + 2) for w in widths) + "|")
+        for r in self.rows:
+            print("| " + fmt.format(*[str(x) for x in r]) + " |")
+
+
+def yes(b):
+    return "yes" if b else "**no**"
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--bin", required=True)
+    ap.add_argument("--quick", action="store_true")
+    a = ap.parse_args()
+    b = lambda name: os.path.join(a.bin, name)
+    table = Table()
+    with tempfile.TemporaryDirectory(prefix="octotrav-bench-") as tmp:
+        scans = os.path.join(tmp, "two_storey.scans")
+        make = [b("octotrav_bench_make_scans"), "two_storey", "--out", scans]
+        if a.quick:
+            make += ["--max-scans", "60"]
+        print(subprocess.run(make, check=True, capture_output=True, text=True).stdout.strip(),
+              file=sys.stderr)
+
+        # 1-2. Ingestion and the traversability update, at 0.05 m and 0.1 m, 30 m range.
+        for res in ("0.05", "0.1"):
+            r = {}
+            for engine in ("octomap", "ours", "exact"):
+                cmd = [b("octotrav_bench_ingest"), "--engine", engine, "--resolution", res,
+                       "--max-range", "30", "--scans", scans]
+                if engine == "ours":
+                    cmd += ["--full-recompute", "--io", tmp]
+                print("running", " ".join(os.path.basename(c) for c in cmd), file=sys.stderr)
+                r[engine] = run_json(cmd)
+            o, m, e = r["ours"], r["octomap"], r["exact"]
+            ratio = o["points_per_s"] / m["points_per_s"]
+            table.add(f"ingestion {res} m, points/s ({o['scans']} scans, {o['points']} points)",
+                      f"{o['points_per_s']:.0f}", f"{m['points_per_s']:.0f}", f"{ratio:.2f}x",
+                      ">= 4x", yes(ratio >= 4))
+            pr = m["process_s"] / o["process_s"]
+            table.add(f"ingestion {res} m, whole process [s]", f"{o['process_s']:.1f}",
+                      f"{m['process_s']:.1f}", f"{pr:.2f}x", ">= 4x", yes(pr >= 4))
+            table.add(f"per-scan time {res} m, p95 [ms]", f"{o['scan_ms_p95']:.0f}",
+                      f"{m['scan_ms_p95']:.0f}", f"{m['scan_ms_p95'] / o['scan_ms_p95']:.2f}x",
+                      "<= 100 ms" if res == "0.05" else "-",
+                      yes(o["scan_ms_p95"] <= 100) if res == "0.05" else "-")
+            table.add(f"exact per-ray insertion {res} m, points/s", f"{e['points_per_s']:.0f}",
+                      f"{m['points_per_s']:.0f}", f"{e['points_per_s'] / m['points_per_s']:.2f}x",
+                      "(reference)", "-")
+            table.add(f"traversability update {res} m, share of a scan", f"{100 * o['trav_share']:.0f}%",
+                      "-", "-", "<= 20%", yes(o["trav_share"] <= 0.2))
+            full_ms = 1e3 * o["full_recompute_s"]
+            table.add(f"traversability update {res} m, per scan vs full recomputation [ms]",
+                      f"{o['trav_ms_p50']:.1f}", f"{full_ms:.0f}",
+                      f"{full_ms / max(o['trav_ms_p50'], 1e-9):.1f}x", "-", "-")
+            mr = o["memory_bytes"] / m["memory_bytes"]
+            table.add(f"tree memory {res} m [MB] (peak RSS {o['peak_rss_bytes'] / 1e6:.0f} vs "
+                      f"{m['peak_rss_bytes'] / 1e6:.0f} MB)", f"{o['memory_bytes'] / 1e6:.1f}",
+                      f"{m['memory_bytes'] / 1e6:.1f}", f"{mr:.2f}x", "<= 1.6x", yes(mr <= 1.6))
+            table.add(f".ot write / read {res} m [MB/s] ({o['file_bytes'] / 1e6:.1f} MB)",
+                      f"{o['write_mb_s']:.0f} / {o['read_mb_s']:.0f}", "-", "-", ">= 100",
+                      yes(min(o["write_mb_s"], o["read_mb_s"]) >= 100))
+
+        # 3. Flat cost over a long run of the large site.
+        flat = [b("octotrav_bench_ingest"), "--engine", "ours", "--scene", "large_site",
+                "--speed", "0.5"]
+        if a.quick:
+            flat += ["--max-scans", "400"]
+        print("running the long large-site run", file=sys.stderr)
+        f = run_json(flat)
+        fr = f["tenth10_median_ms"] / f["tenth2_median_ms"]
+        table.add(f"flat cost, large site ({f['scans']} scans, {f['resolution']} m): median scan "
+                  "of the last tenth / second tenth [ms]", f"{f['tenth10_median_ms']:.0f}",
+                  f"{f['tenth2_median_ms']:.0f}", f"{fr:.2f}", "<= 1.20", yes(fr <= 1.2))
+
+        # 5-6. Files and in-process queries on a 50 x 50 m site at 0.05 m.
+        kcmd = [b("octotrav_bench_kernels"), "--site-m", "20" if a.quick else "50",
+                "--benchmark_format=json", "--benchmark_min_time=0.2"]
+        k = json.loads(subprocess.run(kcmd, check=True, capture_output=True, text=True).stdout)
+        bm = {x["name"]: x for x in k["benchmarks"]}
+        site = "20 x 20" if a.quick else "50 x 50"
+        q = bm["BM_PointQueries10k/real_time"]
+        table.add("10,000 point queries in process [ms]", f"{q['real_time']:.2f}", "-", "-",
+                  "< 2 ms", yes(q["real_time"] < 2))
+        w, rd, ld = bm["BM_OtWrite/real_time"], bm["BM_OtRead/real_time"], bm["BM_MapLoad/real_time"]
+        table.add(f".ot write / read, {site} m site at 0.05 m [MB/s] ({w['bytes'] / 1e6:.0f} MB)",
+                  f"{w['MB_per_s']:.0f} / {rd['MB_per_s']:.0f}", "-", "-", ">= 100",
+                  yes(min(w["MB_per_s"], rd["MB_per_s"]) >= 100))
+        table.add(f"load of the {site} m map at 0.05 m [s]", f"{ld['real_time'] / 1e3:.2f}", "-", "-",
+                  "< 2 s", yes(ld["real_time"] < 2000))
+
+        # Scenario scores, fast insertion against exact per-ray casting.
+        sc = b("octotrav_bench_scenarios")
+        if os.path.exists(sc):
+            print("running the scenario suite with both insertions", file=sys.stderr)
+            s = run_json([sc])
+            table.add("scenario suite, largest |F1 fast - F1 exact| [pp] (" + s["worst_f1_scene"] + ")",
+                      f"{s['max_df1_pp']:.2f}", "-", "-", "<= 0.5", yes(s["max_df1_pp"] <= 0.5))
+            table.add("scenario suite, largest |unsafe fast - unsafe exact| [pp]",
+                      f"{s['max_dunsafe_pp']:.2f}", "-", "-", "<= 0.5", yes(s["max_dunsafe_pp"] <= 0.5))
+
+    print(f"OctoTrav benchmarks, {time.strftime('%Y-%m-%d')}, commit "
+          f"{subprocess.run(['git', 'rev-parse', '--short', 'HEAD'], capture_output=True, text=True, cwd=os.path.dirname(__file__)).stdout.strip()}, "
+          f"{cpu_name()}, {os.cpu_count()} cores" + (" (--quick)" if a.quick else ""))
+    print()
+    table.show()
+
+
+if __name__ == "__main__":
+    main()

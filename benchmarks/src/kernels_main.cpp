@@ -1,0 +1,175 @@
+// octotrav_bench_kernels: Google Benchmark kernels of the core on a synthetic site: point
+// queries, .ot write and read, load (read + index), a full recomputation. The site is a
+// SITE x SITE m rolling floor (default 50 m) at RES (default 0.05 m), built straight into the
+// tree (no ray casting), scored once. Options before Google Benchmark's own:
+//   --site-m M  --resolution M
+#include <benchmark/benchmark.h>
+#include <unistd.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "octree_trav/TraversabilityMap.h"
+#include "octree_trav/robot/RobotConfig.h"
+
+namespace {
+
+double g_site_m = 50.0;
+double g_res = 0.05;
+
+octotrav::RobotParams params() {
+  auto robot = octotrav::robot::loadRobotConfig(octotrav::robot::defaultRobotConfigPath());
+  octotrav::RobotParams p = robot ? *robot : octotrav::RobotParams{};
+  p.resolution_m = g_res;
+  return p;
+}
+
+double floorHeight(double x, double y) { return 0.3 * std::sin(x / 7.0) * std::cos(y / 9.0); }
+
+// The site, built once per process.
+octotrav::TraversabilityMap& site() {
+  static std::unique_ptr<octotrav::TraversabilityMap> map = [] {
+    auto m = std::make_unique<octotrav::TraversabilityMap>(params());
+    octotrav::TravOcTree& tree = m->mutableTree();
+    std::vector<octomap::OcTreeKey> keys;
+    const double h = 0.5 * g_site_m;
+    for (double y = -h; y < h; y += g_res) {
+      for (double x = -h; x < h; x += g_res) {
+        const double z = floorHeight(x, y);
+        octomap::OcTreeKey k;
+        if (!tree.coordToKeyChecked(x, y, z, k)) continue;
+        tree.updateNode(k, true);
+        tree.updateNode(k, true);
+        octotrav::TravOcTreeNode* n = tree.search(k);
+        n->addHeightSample(static_cast<float>(z));
+        n->addHeightSample(static_cast<float>(z));
+        keys.push_back(k);
+        // Free space above the floor, as a scan leaves it.
+        for (int up = 1; up <= 4; ++up) {
+          tree.updateNode(octomap::OcTreeKey(k[0], k[1], static_cast<uint16_t>(k[2] + up)), false);
+        }
+      }
+    }
+    m->refreshKeys(keys);
+    return m;
+  }();
+  return *map;
+}
+
+std::string tempMapPath() {
+  const char* dir = std::getenv("TMPDIR");
+  return std::string(dir ? dir : "/tmp") + "/octotrav_bench_kernels_" + std::to_string(getpid()) +
+         ".ot";
+}
+
+void BM_PointQueries10k(benchmark::State& state) {
+  auto& map = site();
+  std::mt19937 rng(1);
+  const double h = 0.5 * g_site_m;
+  std::uniform_real_distribution<double> u(-h, h);
+  std::vector<std::array<double, 3>> pts(10000);
+  for (auto& p : pts) {
+    p[0] = u(rng);
+    p[1] = u(rng);
+    p[2] = floorHeight(p[0], p[1]);
+  }
+  std::size_t traversable = 0;
+  for (auto _ : state) {
+    for (const auto& p : pts) {
+      traversable += map.query(p[0], p[1], p[2]).state == octotrav::TravState::kTraversable;
+    }
+  }
+  benchmark::DoNotOptimize(traversable);
+  state.counters["queries_per_s"] =
+      benchmark::Counter(10000.0 * double(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_PointQueries10k)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_OtWrite(benchmark::State& state) {
+  auto& map = site();
+  const std::string path = tempMapPath();
+  double bytes = 0;
+  for (auto _ : state) {
+    auto st = map.save(path);
+    if (!st) state.SkipWithError(st.message().c_str());
+    std::ifstream f(path, std::ios::binary | std::ios::ate);
+    bytes = double(f.tellg());
+  }
+  std::remove(path.c_str());
+  state.counters["bytes"] = bytes;
+  state.counters["MB_per_s"] =
+      benchmark::Counter(bytes * double(state.iterations()) / 1e6, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_OtWrite)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_OtRead(benchmark::State& state) {
+  auto& map = site();
+  const std::string path = tempMapPath();
+  if (auto st = map.save(path); !st) state.SkipWithError(st.message().c_str());
+  std::ifstream f(path, std::ios::binary | std::ios::ate);
+  const double bytes = double(f.tellg());
+  for (auto _ : state) {
+    auto tree = octotrav::TravOcTree::readFile(path);
+    if (!tree) state.SkipWithError(tree.status().message().c_str());
+    benchmark::DoNotOptimize(tree);
+  }
+  std::remove(path.c_str());
+  state.counters["MB_per_s"] =
+      benchmark::Counter(bytes * double(state.iterations()) / 1e6, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_OtRead)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// What the server does on --map: read, then rebuild the index (scores are kept as stored).
+void BM_MapLoad(benchmark::State& state) {
+  auto& map = site();
+  const std::string path = tempMapPath();
+  if (auto st = map.save(path); !st) state.SkipWithError(st.message().c_str());
+  for (auto _ : state) {
+    auto loaded = octotrav::TraversabilityMap::load(path, params());
+    if (!loaded) state.SkipWithError(loaded.status().message().c_str());
+    benchmark::DoNotOptimize(loaded);
+  }
+  std::remove(path.c_str());
+  state.counters["surface_voxels"] = double(map.counts().surface_voxels);
+}
+BENCHMARK(BM_MapLoad)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_FullRecompute(benchmark::State& state) {
+  auto& map = site();
+  std::size_t n = 0;
+  for (auto _ : state) n = map.recomputeAll();
+  state.counters["voxels"] = double(n);
+}
+BENCHMARK(BM_FullRecompute)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<char*> rest = {argv[0]};
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if ((a == "--site-m" || a == "--resolution") && i + 1 < argc) {
+      const double v = std::atof(argv[++i]);
+      if (!(v > 0)) {
+        std::fprintf(stderr, "octotrav_bench_kernels: %s needs a positive number\n", a.c_str());
+        return 2;
+      }
+      (a == "--site-m" ? g_site_m : g_res) = v;
+    } else {
+      rest.push_back(argv[i]);
+    }
+  }
+  int n = static_cast<int>(rest.size());
+  benchmark::Initialize(&n, rest.data());
+  if (benchmark::ReportUnrecognizedArguments(n, rest.data())) return 2;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

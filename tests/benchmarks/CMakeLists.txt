@@ -1,0 +1,37 @@
+# Each benchmark program once on tiny input (ctest label "benchmarks"), so that none can rot:
+# three scans of the flat floor recorded, ingested by every engine, the kernels on a 3 m site,
+# the scenario comparison on one scene.
+if(TARGET octotrav_bench_make_scans AND TARGET octotrav_bench_ingest)
+  set(_scans ${CMAKE_CURRENT_BINARY_DIR}/flat_floor_3.scans)
+  add_test(NAME benchmarks.make_scans
+           COMMAND octotrav_bench_make_scans flat_floor --max-scans 3 --out ${_scans})
+  set_tests_properties(benchmarks.make_scans PROPERTIES LABELS benchmarks
+                       FIXTURES_SETUP bench_scans PASS_REGULAR_EXPRESSION "^3 scans")
+  foreach(engine ours exact octomap)
+    add_test(NAME benchmarks.ingest_${engine}
+             COMMAND octotrav_bench_ingest --engine ${engine} --resolution 0.1 --scans ${_scans}
+                     --full-recompute --io ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(benchmarks.ingest_${engine} PROPERTIES LABELS benchmarks
+                         FIXTURES_REQUIRED bench_scans
+                         PASS_REGULAR_EXPRESSION "\"scans\":3,")
+  endforeach()
+  add_test(NAME benchmarks.ingest_simulated
+           COMMAND octotrav_bench_ingest --engine ours --scene flat_floor --max-scans 2)
+  set_tests_properties(benchmarks.ingest_simulated PROPERTIES LABELS benchmarks
+                       PASS_REGULAR_EXPRESSION "\"scans\":2,")
+  add_test(NAME benchmarks.ingest_refuses_bad_input
+           COMMAND octotrav_bench_ingest --engine ours --scans ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
+  set_tests_properties(benchmarks.ingest_refuses_bad_input PROPERTIES LABELS benchmarks
+                       PASS_REGULAR_EXPRESSION "is not a scan file")
+endif()
+if(TARGET octotrav_bench_kernels)
+  add_test(NAME benchmarks.kernels
+           COMMAND octotrav_bench_kernels --site-m 3 --benchmark_min_time=0.001)
+  set_tests_properties(benchmarks.kernels PROPERTIES LABELS benchmarks
+                       PASS_REGULAR_EXPRESSION "BM_MapLoad")
+endif()
+if(TARGET octotrav_bench_scenarios)
+  add_test(NAME benchmarks.scenarios COMMAND octotrav_bench_scenarios step_05)
+  set_tests_properties(benchmarks.scenarios PROPERTIES LABELS benchmarks
+                       PASS_REGULAR_EXPRESSION "\"scenes\":1,")
+endif()
