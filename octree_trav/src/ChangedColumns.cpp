@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <climits>
+#include <cmath>
 
 namespace octotrav {
 
@@ -42,17 +43,31 @@ ChangedColumns::ChangedColumns(const std::vector<octomap::OcTreeKey>& changed) {
   }
 }
 
-bool ChangedColumns::anyWithin(int kx, int ky, int r) const {
-  if (sat_.empty()) return false;
-  // Bins overlapping the square, clipped to the box.
-  const int xa = std::max(0, ((kx - r) >> shift_) - x0_),
-            xb = std::min(w_ - 1, ((kx + r) >> shift_) - x0_);
-  const int ya = std::max(0, ((ky - r) >> shift_) - y0_),
-            yb = std::min(h_ - 1, ((ky + r) >> shift_) - y0_);
+bool ChangedColumns::anyInBins(int xa, int xb, int ya, int yb) const {
+  xa = std::max(0, xa - x0_);
+  xb = std::min(w_ - 1, xb - x0_);
+  ya = std::max(0, ya - y0_);
+  yb = std::min(h_ - 1, yb - y0_);
   if (xa > xb || ya > yb) return false;
   const std::size_t stride = std::size_t(w_) + 1;
   const auto at = [&](int x, int y) { return sat_[std::size_t(y) * stride + std::size_t(x)]; };
   return at(xb + 1, yb + 1) - at(xa, yb + 1) - at(xb + 1, ya) + at(xa, ya) > 0;
+}
+
+bool ChangedColumns::anyWithin(int kx, int ky, int r) const {
+  if (sat_.empty()) return false;
+  return anyInBins((kx - r) >> shift_, (kx + r) >> shift_, (ky - r) >> shift_, (ky + r) >> shift_);
+}
+
+bool ChangedColumns::anyWithinDisc(int kx, int ky, int r) const {
+  if (sat_.empty()) return false;
+  if (shift_ > 0 || r <= 0) return anyWithin(kx, ky, r);
+  if (!anyWithin(kx, ky, r)) return false;
+  for (int dy = -r; dy <= r; ++dy) {
+    const int w = static_cast<int>(std::sqrt(static_cast<double>(r * r - dy * dy)) + 1e-9);
+    if (anyInBins(kx - w, kx + w, ky + dy, ky + dy)) return true;
+  }
+  return false;
 }
 
 }  // namespace octotrav

@@ -231,16 +231,18 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
       }
     }
   }
-  // Then, per voxel, whether a changed column lies within its own reach (square test).
+  // Then, per voxel, whether a changed column lies within its own reach.
   const ChangedColumns columns(changed);
   std::vector<octomap::OcTreeKey> todo;
   for (const auto& kv : dirty_cells) {
     const int dist = kv.second.dist;
     index_.forEachInCell(static_cast<int>(kv.first >> 16), static_cast<int>(kv.first & 0xFFFF),
                          kv.second.lo, kv.second.hi, [&](const IndexedVoxel& v) {
-                           const int r = static_cast<int>(v.reach) + 1;
-                           if (r < dist) return;
-                           if (v.reach == 0xFFFF || columns.anyWithin(v.kx, v.ky, r)) {
+                           // The estimate read columns within v.reach of v (a disc): only a
+                           // change inside that disc can change it.
+                           const int r = static_cast<int>(v.reach);
+                           if (r + 1 < dist) return;
+                           if (v.reach == 0xFFFF || columns.anyWithinDisc(v.kx, v.ky, r)) {
                              todo.push_back(v.key());
                            }
                          });

@@ -19,10 +19,14 @@ class ChangedColumns {
 
   /// Whether a changed column lies in the square |kx' - kx| <= r, |ky' - ky| <= r.
   bool anyWithin(int kx, int ky, int r) const;
+  /// Whether a changed column lies in the disc (kx' - kx)^2 + (ky' - ky)^2 <= r^2 (row by row;
+  /// binned boxes answer for the square).
+  bool anyWithinDisc(int kx, int ky, int r) const;
 
  private:
   int x0_ = 0, y0_ = 0, w_ = 0, h_ = 0;
   unsigned shift_ = 0;
+  bool anyInBins(int xa, int xb, int ya, int yb) const;
   std::vector<uint32_t> sat_;  // (w_ + 1) x (h_ + 1), row-major, first row and column 0
 };
 
