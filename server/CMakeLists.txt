@@ -9,6 +9,13 @@ if(TARGET octotrav::octotrav_tactile)
   target_compile_definitions(octotrav_map_service PRIVATE OCTOTRAV_HAVE_TACTILE)
 endif()
 
+# ROS 2's standard messages without DDS: PointCloud2 decoding, the transform buffer, the
+# clouds waiting for it, OccupancyGrid and marker content. Pure, so that tests need no DDS.
+octotrav_library(octotrav_ros2_io STATIC SOURCES
+  ros2/PointCloudDecoder.cpp ros2/TransformBuffer.cpp ros2/PendingClouds.cpp
+  ros2/GridMessage.cpp ros2/SurfaceMarkers.cpp)
+target_link_libraries(octotrav_ros2_io PUBLIC octotrav::octotrav_map_service)
+
 if(NOT OCTOTRAV_BUILD_DDS)
   return()
 endif()

@@ -12,3 +12,9 @@ octotrav_add_test(ros2_cdr_golden_test PREFIX ros2
   LIBS octotrav::idl
   ENV ${_ros2_env})
 target_include_directories(ros2_cdr_golden_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The pure parts, no DDS.
+octotrav_add_test(ros2_io_test PREFIX ros2
+  SOURCES PointCloudDecoderTest.cpp TransformBufferTest.cpp PendingCloudsTest.cpp
+          GridAndMarkersTest.cpp
+  LIBS octotrav::octotrav_ros2_io)
