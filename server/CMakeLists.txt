@@ -21,8 +21,10 @@ if(NOT OCTOTRAV_BUILD_DDS)
 endif()
 
 # The only code that includes dds/dds.h or a generated IDL header.
-octotrav_library(octotrav_dds_adapter STATIC SOURCES dds/Conversions.cpp dds/DdsServer.cpp)
-target_link_libraries(octotrav_dds_adapter PUBLIC octotrav::octotrav_map_service octotrav::idl)
+octotrav_library(octotrav_dds_adapter STATIC SOURCES dds/Conversions.cpp dds/DdsServer.cpp
+  dds/Ros2Bridge.cpp dds/Ros2Messages.cpp)
+target_link_libraries(octotrav_dds_adapter PUBLIC octotrav::octotrav_map_service octotrav::idl
+  octotrav::octotrav_ros2_io)
 
 add_executable(octotrav-server main.cpp ServerOptions.cpp)
 octotrav_set_warnings(octotrav-server)

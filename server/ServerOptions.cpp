@@ -2,18 +2,52 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <set>
+
+#include "server/ros2/RosNames.h"
 
 namespace octotrav::server {
 
 const char* ServerOptions::usage() {
   return "usage: octotrav-server [--robot CONFIG] [--map MAP.ot] [--save-to MAP.ot]\n"
-         "                       [--autosave SECONDS] [--domain N]\n"
+         "                       [--autosave SECONDS] [--domain N] [--cloud-topic NAME]\n"
+         "                       [--map-frame NAME] [--floors NAME:HEIGHT[,...]] [...]\n"
          "  --robot CONFIG      robot YAML (default: the shipped tracked_rescue.yaml)\n"
          "  --map MAP.ot        TravOcTree map loaded at start\n"
          "  --save-to MAP.ot    where save requests, autosave and shutdown write (default: --map)\n"
          "  --autosave SECONDS  save every SECONDS (0: only on SIGINT/SIGTERM)\n"
-         "  --domain N          DDS domain id, wins over the Cyclone DDS configuration\n";
+         "  --domain N          DDS domain id, wins over the Cyclone DDS configuration\n"
+         "ROS 2 robots (standard messages, see docs/ros2.md):\n"
+         "  --cloud-topic NAME  sensor_msgs/PointCloud2 input, ROS name without rt/ (e.g.\n"
+         "                      velodyne_points); sensor pose from rt/tf and rt/tf_static\n"
+         "  --map-frame NAME    frame of the map, of the grids and markers (default map)\n"
+         "  --pose-topic NAME   geometry_msgs/PoseStamped input: the pose of --pose-frame in\n"
+         "                      the map frame, used as a transform besides rt/tf\n"
+         "  --pose-frame NAME   the frame whose pose --pose-topic gives (default base_link)\n"
+         "  --tf-wait SECONDS   how long a cloud waits for its transform before it is refused\n"
+         "                      and counted (default 0.5)\n"
+         "  --floors NAME:HEIGHT[,...]  nav_msgs/OccupancyGrid of each floor on\n"
+         "                      rt/octotrav/grid/NAME (transient-local), HEIGHT in metres\n"
+         "  --grid-rate HZ      grids a second at most, only when the map changed (default 1,\n"
+         "                      0: none)\n"
+         "  --marker-rate HZ    visualization_msgs/MarkerArray on rt/octotrav/markers, a second\n"
+         "                      at most, only when the map changed (default 1, 0: none)\n";
 }
+
+namespace {
+
+/// A number in [lo, hi] or a message naming the option.
+Status parseNumber(const std::string& opt, const std::string& v, double lo, double hi,
+                   const char* what, double& out) {
+  char* end = nullptr;
+  out = std::strtod(v.c_str(), &end);
+  if (v.empty() || *end != '\0' || !std::isfinite(out) || out < lo || out > hi) {
+    return Status::invalid("octotrav-server: " + opt + " '" + v + "' is not " + what);
+  }
+  return Status::ok();
+}
+
+}  // namespace
 
 Result<ServerOptions> ServerOptions::parse(const std::vector<std::string>& args) {
   ServerOptions o;
@@ -23,8 +57,11 @@ Result<ServerOptions> ServerOptions::parse(const std::vector<std::string>& args)
       o.help = true;
       continue;
     }
-    if (a != "--robot" && a != "--map" && a != "--save-to" && a != "--autosave" &&
-        a != "--domain") {
+    static const std::set<std::string> kWithValue = {
+        "--robot",       "--map",       "--save-to",    "--autosave",   "--domain",
+        "--cloud-topic", "--map-frame", "--pose-topic", "--pose-frame", "--tf-wait",
+        "--floors",      "--grid-rate", "--marker-rate"};
+    if (kWithValue.count(a) == 0) {
       return Status::invalid("octotrav-server: unknown option '" + a + "'");
     }
     if (i + 1 >= args.size()) return Status::invalid("octotrav-server: " + a + " needs a value");
@@ -42,6 +79,30 @@ Result<ServerOptions> ServerOptions::parse(const std::vector<std::string>& args)
         return Status::invalid("octotrav-server: --autosave '" + v +
                                "' is not a number of seconds >= 0");
       }
+    } else if (a == "--cloud-topic" || a == "--pose-topic") {
+      const std::string problem = ros2::rosTopicProblem(v);
+      if (!problem.empty()) {
+        return Status::invalid("octotrav-server: " + a + " '" + v + "' " + problem);
+      }
+      (a == "--cloud-topic" ? o.ros2.cloud_topic : o.ros2.pose_topic) = v;
+    } else if (a == "--map-frame" || a == "--pose-frame") {
+      const std::string problem = ros2::frameProblem(v);
+      if (!problem.empty()) {
+        return Status::invalid("octotrav-server: " + a + " '" + v + "' " + problem);
+      }
+      (a == "--map-frame" ? o.map_frame : o.ros2.pose_frame) = v;
+    } else if (a == "--floors") {
+      auto floors = ros2::parseFloors(v);
+      if (!floors) return Status::invalid("octotrav-server: " + floors.status().message());
+      o.ros2.floors = floors.value();
+    } else if (a == "--tf-wait") {
+      if (Status s = parseNumber(a, v, 0, 60, "a number of seconds in [0, 60]", o.ros2.tf_wait_s);
+          !s.isOk()) {
+        return s;
+      }
+    } else if (a == "--grid-rate" || a == "--marker-rate") {
+      double& rate = a == "--grid-rate" ? o.ros2.grid_rate_hz : o.ros2.marker_rate_hz;
+      if (Status s = parseNumber(a, v, 0, 100, "a rate in [0, 100] Hz", rate); !s.isOk()) return s;
     } else {
       char* end = nullptr;
       const long d = std::strtol(v.c_str(), &end, 10);
@@ -53,6 +114,10 @@ Result<ServerOptions> ServerOptions::parse(const std::vector<std::string>& args)
     }
   }
   if (o.save_to.empty()) o.save_to = o.map;
+  if (o.ros2.pose_frame == o.map_frame && !o.ros2.pose_topic.empty()) {
+    return Status::invalid("octotrav-server: --pose-frame '" + o.ros2.pose_frame +
+                           "' is the map frame itself");
+  }
   return o;
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "octree_trav/Status.h"
+#include "server/ros2/Ros2Options.h"
 
 namespace octotrav::server {
 
@@ -16,6 +17,8 @@ struct ServerOptions {
   std::string save_to;             ///< --save-to MAP.ot (default: the --map file)
   double autosave_s = 0;           ///< --autosave SECONDS, 0: off
   std::optional<uint32_t> domain;  ///< --domain N (wins over the Cyclone configuration)
+  std::string map_frame = "map";   ///< --map-frame: frame of the map in outgoing samples and TF
+  ros2::Ros2Options ros2;          ///< --cloud-topic, --floors, ... (ROS 2 robots)
   bool help = false;
 
   /// Parses argv; a bad option or value gives a message naming it.

@@ -75,6 +75,8 @@ int main(int argc, char** argv) {
     }
     dds::DdsServer::Options dds_options;
     dds_options.domain = opts->domain;
+    dds_options.map_frame = opts->map_frame;
+    dds_options.ros2 = opts->ros2;
     dds::DdsServer dds_server(service, dds_options);
     dds_server.start();
     std::fprintf(stderr, "octotrav-server: ready (revision %llu)\n",

@@ -2,6 +2,8 @@
 
 #include <dds/dds.h>
 
+#include <algorithm>
+#include <chrono>
 #include <deque>
 #include <exception>
 #include <map>
@@ -16,6 +18,7 @@
 #include "octotrav_wire/QosProfiles.h"
 #include "octotrav_wire/Services.h"
 #include "server/dds/Conversions.h"
+#include "server/dds/Ros2Bridge.h"
 #include "server/dds/ServiceEndpoint.h"
 
 namespace octotrav::dds {
@@ -93,6 +96,7 @@ struct DdsServer::Impl {
   DdsEntity participant;
   DdsEntity stop_guard;
   InputReader scan, pose, flippers, tactile;
+  std::unique_ptr<Ros2Bridge> ros2;
   DdsEntity updates_topic, updates_writer, status_topic, status_writer;
   std::unique_ptr<ServiceEndpoint<octotrav_msgs_srv_dds__QueryPoints_Request_,
                                   octotrav_msgs_srv_dds__QueryPoints_Response_>>
@@ -124,7 +128,7 @@ struct DdsServer::Impl {
   DdsEntity input_waitset, request_waitset;
   ReplyCache save_cache, load_cache, clear_cache;
   std::atomic<bool> stopping{false};
-  std::thread input_thread, request_thread;
+  std::thread input_thread, request_thread, output_thread;
 
   Impl(server::MapService& s, Options o) : service(s), options(std::move(o)) {
     participant = DdsEntity(
@@ -165,10 +169,15 @@ struct DdsServer::Impl {
     stats = makeService<decltype(stats)::element_type>(p, Services::kStats);
     clear = makeService<decltype(clear)::element_type>(p, Services::kClear);
 
+    ros2 = std::make_unique<Ros2Bridge>(p, service, options.map_frame, options.ros2);
+
     input_waitset = DdsEntity(ddsCheck(dds_create_waitset(p), "dds_create_waitset"));
     request_waitset = DdsEntity(ddsCheck(dds_create_waitset(p), "dds_create_waitset"));
     for (dds_entity_t c : {scan.ready.get(), pose.ready.get(), flippers.ready.get(),
                            tactile.ready.get(), stop_guard.get()}) {
+      ddsCheck(dds_waitset_attach(input_waitset.get(), c, c), "dds_waitset_attach");
+    }
+    for (dds_entity_t c : ros2->conditions()) {
       ddsCheck(dds_waitset_attach(input_waitset.get(), c, c), "dds_waitset_attach");
     }
     for (dds_entity_t c :
@@ -181,6 +190,7 @@ struct DdsServer::Impl {
 
   ~Impl() {
     // Endpoints go before the participant that owns them.
+    ros2.reset();
     query_points.reset();
     query_box.reset();
     query_column.reset();
@@ -213,8 +223,10 @@ struct DdsServer::Impl {
   // --- inputs --------------------------------------------------------------------------------
   void inputLoop() {
     while (!stopping.load()) {
-      dds_attach_t triggered[8];
-      const dds_return_t n = dds_waitset_wait(input_waitset.get(), triggered, 8, DDS_SECS(1));
+      dds_attach_t triggered[16];
+      // Clouds waiting for their transform are looked at again soon, not after a second.
+      const dds_duration_t timeout = ros2->waiting() ? DDS_MSECS(10) : DDS_SECS(1);
+      const dds_return_t n = dds_waitset_wait(input_waitset.get(), triggered, 16, timeout);
       if (n < 0 || stopping.load()) continue;
       bool changed = false;
       try {
@@ -232,10 +244,24 @@ struct DdsServer::Impl {
           if (r) publishUpdate(r.value());
           changed = true;
         });
+        changed |= ros2->pollInputs([&](const MapChange& c) { publishUpdate(c); });
         if (changed || n > 0) publishStatus();
       } catch (const std::exception& e) {
         service.countRefusal("internal_error", std::string("input: ") + e.what());
       }
+    }
+  }
+
+  /// Grids and markers, each at its rate and only for a new map revision.
+  void outputLoop() {
+    const double step = std::min(0.02, ros2->period_s());
+    while (!stopping.load()) {
+      try {
+        ros2->publishDue();
+      } catch (const std::exception& e) {
+        service.countRefusal("internal_error", std::string("output: ") + e.what());
+      }
+      std::this_thread::sleep_for(std::chrono::duration<double>(step));
     }
   }
 
@@ -414,6 +440,10 @@ void DdsServer::start() {
   publishStatus();
   impl_->input_thread = std::thread([this] { impl_->inputLoop(); });
   impl_->request_thread = std::thread([this] { impl_->requestLoop(); });
+  const auto& r = impl_->options.ros2;
+  if ((!r.floors.empty() && r.grid_rate_hz > 0) || r.marker_rate_hz > 0) {
+    impl_->output_thread = std::thread([this] { impl_->outputLoop(); });
+  }
 }
 
 void DdsServer::stop() {
@@ -422,6 +452,7 @@ void DdsServer::stop() {
   dds_set_guardcondition(impl_->stop_guard.get(), true);
   if (impl_->input_thread.joinable()) impl_->input_thread.join();
   if (impl_->request_thread.joinable()) impl_->request_thread.join();
+  if (impl_->output_thread.joinable()) impl_->output_thread.join();
 }
 
 void DdsServer::publishStatus() { impl_->publishStatus(); }

@@ -1,23 +1,11 @@
 #pragma once
 
 #include <cstdint>
-#include <string>
 #include <vector>
 
 #include "octree_trav/Grid2D.h"
-#include "octree_trav/Status.h"
 
 namespace octotrav::ros2 {
-
-/// A floor of --floors: its name (rt/octotrav/grid/<name>) and height of interest [m].
-struct Floor {
-  std::string name;
-  double height = 0;
-};
-
-/// Parses "NAME:HEIGHT[,NAME:HEIGHT...]": names of letters, digits and '_' (they end a topic
-/// name), heights finite numbers, no name twice.
-Result<std::vector<Floor>> parseFloors(const std::string& text);
 
 /// nav_msgs/OccupancyGrid's content without DDS: MapMetaData and the cells.
 struct OccupancyGridOut {
