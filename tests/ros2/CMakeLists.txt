@@ -18,3 +18,20 @@ octotrav_add_test(ros2_io_test PREFIX ros2
   SOURCES PointCloudDecoderTest.cpp TransformBufferTest.cpp PendingCloudsTest.cpp
           GridAndMarkersTest.cpp
   LIBS octotrav::octotrav_ros2_io)
+
+# The real server and a ROS 2 robot's messages over loopback, one DDS domain per test
+# (support/Ros2TestDomains.h). The server process support is the dds. tests'.
+if(TARGET octotrav-server AND TARGET octotrav_client)
+  octotrav_add_test(ros2_server_test PREFIX ros2
+    SOURCES Ros2ServerTest.cpp support/RawDds.cpp
+            ${PROJECT_SOURCE_DIR}/tests/dds/support/ServerProcess.cpp
+    LIBS octotrav::octotrav_client octotrav::idl
+    ENV ${_ros2_env}
+    TIMEOUT 600)
+  target_include_directories(ros2_server_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+    ${PROJECT_SOURCE_DIR}/tests/dds)
+  target_compile_definitions(ros2_server_test PRIVATE
+    OCTOTRAV_SERVER_PATH="$<TARGET_FILE:octotrav-server>"
+    OCTOTRAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(ros2_server_test octotrav-server)
+endif()

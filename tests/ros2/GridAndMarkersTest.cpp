@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "octree_trav/TravOcTreeNode.h"
+#include "server/ros2/Floors.h"
 #include "server/ros2/GridMessage.h"
 #include "server/ros2/SurfaceMarkers.h"
 

@@ -10,8 +10,9 @@ namespace octotrav::test {
 
 /// An encoder of XCDR1 little-endian written from the CDR rules alone, so that the bytes it
 /// gives are an independent check of Cyclone DDS's serializer: a 4-byte encapsulation header
-/// (00 01 00 0p, p the padding at the end), each primitive aligned to its size counted from the end of the header,
-/// strings as uint32 length (with the NUL) + bytes + NUL, sequences as uint32 count + elements.
+/// (00 01 00 0p, p the padding at the end), each primitive aligned to its size counted from the end
+/// of the header, strings as uint32 length (with the NUL) + bytes + NUL, sequences as uint32 count
+/// + elements.
 class CdrWriter {
  public:
   void align(std::size_t n) {

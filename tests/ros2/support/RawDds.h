@@ -30,6 +30,8 @@ class RawTopic {
   bool takeTyped(void* sample, double timeout_s = 5.0);
 
   dds_entity_t writer() const { return writer_.get(); }
+  /// The topic's sertype, known after the first serialize().
+  const ddsi_sertype* sertype() const { return type_; }
   dds_entity_t reader() const { return reader_.get(); }
 
  private:
