@@ -40,7 +40,9 @@ FIELD_RE = re.compile(r"^\s*(sequence<\s*([\w:]+)\s*>|[\w:]+)\s+(\w+)_(?:\[(\d+)
 def ros_type(idl_type: str, own_pkg: str = "octotrav_msgs") -> str:
     if idl_type in PRIMITIVES:
         return PRIMITIVES[idl_type]
-    parts = idl_type.split("::")  # pkg::msg::dds_::Name_
+    parts = idl_type.split("::")  # pkg::msg::dds_::Name_, or Name_ of the same module
+    if len(parts) == 1:
+        return idl_type.rstrip("_")
     pkg, name = parts[0], parts[-1].rstrip("_")
     return name if pkg == own_pkg else f"{pkg}/{name}"
 

@@ -34,4 +34,22 @@ if(TARGET octotrav-server AND TARGET octotrav_client)
     OCTOTRAV_SERVER_PATH="$<TARGET_FILE:octotrav-server>"
     OCTOTRAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(ros2_server_test octotrav-server)
+
+  octotrav_add_test(ros2_options_test PREFIX ros2
+    SOURCES Ros2OptionsTest.cpp ${PROJECT_SOURCE_DIR}/server/ServerOptions.cpp
+    LIBS octotrav::octotrav_map_service)
+  target_compile_definitions(ros2_options_test PRIVATE
+    OCTOTRAV_SERVER_PATH="$<TARGET_FILE:octotrav-server>")
+  add_dependencies(ros2_options_test octotrav-server)
 endif()
+
+# The ROS 2 package idl/octotrav_msgs/ against the IDL, each parsed on its own; and a check that
+# the checker catches altered copies (swapped, retyped, dropped fields, a missing dependency).
+add_test(NAME ros2.interfaces_match_idl
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_ros2_interfaces.py
+          ${PROJECT_SOURCE_DIR}/idl)
+add_test(NAME ros2.interfaces_check_catches_drift
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_ros2_interfaces.py --self-test
+          ${PROJECT_SOURCE_DIR}/idl)
+set_tests_properties(ros2.interfaces_match_idl ros2.interfaces_check_catches_drift
+  PROPERTIES LABELS ros2 TIMEOUT 60)

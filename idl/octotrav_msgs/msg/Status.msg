@@ -19,5 +19,5 @@ float64 scan_rate_hz  # scans received per second, recent average [Hz]
 float64 pose_rate_hz  # poses received per second [Hz]
 float64 flipper_rate_hz  # flipper states received per second [Hz]
 float64 tactile_rate_hz  # tactile frames received per second [Hz]
-RefusedCount_/RefusedCount[] refused  # refused inputs and requests by reason
+RefusedCount[] refused  # refused inputs and requests by reason
 string last_error  # message of the last refusal, empty when none
