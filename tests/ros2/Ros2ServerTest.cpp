@@ -255,18 +255,27 @@ TEST(Ros2Server, PoseFromAPoseStampedTopic) {
   const dds_entity_t cloud = ros.writer(kCloudDesc, "rt/points", false);
   for (dds_entity_t w : {pose, cloud}) ASSERT_TRUE(RosSide::waitMatched(w, kWaitS));
   char map[] = "map";
-  for (double stamp : {5.0, 6.0}) {
-    geometry_msgs_msg_dds__PoseStamped_ p{};
-    p.header_.stamp_ = stampOf(stamp);
-    p.header_.frame_id_ = map;
-    p.pose_.position_ = {stamp - 4.0, 1.0, 1.0};  // x 1 at 5 s, 2 at 6 s
-    p.pose_.orientation_.w_ = 1.0;
-    dds::ddsCheck(dds_write(pose, &p), "dds_write");
+  auto publishPoses = [&] {
+    for (double stamp : {5.0, 6.0}) {
+      geometry_msgs_msg_dds__PoseStamped_ p{};
+      p.header_.stamp_ = stampOf(stamp);
+      p.header_.frame_id_ = map;
+      p.pose_.position_ = {stamp - 4.0, 1.0, 1.0};  // x 1 at 5 s, 2 at 6 s
+      p.pose_.orientation_.w_ = 1.0;
+      dds::ddsCheck(dds_write(pose, &p), "dds_write");
+    }
+  };
+  // The pose topic is read best effort too: poses and cloud are sent again, as a robot would,
+  // until the cloud is in the map.
+  bool inserted = false;
+  for (int i = 0; i < 20 && !inserted; ++i) {
+    publishPoses();
+    publishCloud(cloud, {"lidar", 5.5, floorPoints(0.5, 0.025, -1.0f)});
+    inserted = RosSide::waitFor(3.0, [&] { return s.client->stats().revision >= 1; });
   }
-  ASSERT_TRUE(publishUntil(cloud, {"lidar", 5.5, floorPoints(0.5, 0.025, -1.0f)}, 3.0,
-                           [&] { return s.client->stats().revision >= 1; }));
+  ASSERT_TRUE(inserted);
   const client::Stats st = s.waitForRevision(1);
-  EXPECT_EQ(st.scans, 1u) << st.last_error;
+  EXPECT_GE(st.scans, 1u) << st.last_error;
   // The sensor was at x = 1.5 (interpolated): the floor covers x in [1, 2], not [-0.5, 0.5].
   const auto a = s.client->queryPoints({{1.9, 1.0, 0.0}, {-0.4, 0.0, 0.0}});
   EXPECT_TRUE(a[0].found);
