@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -187,13 +188,20 @@ TEST(PointCloudDecoder, Throughput) {
   Layout l;
   l.point_step = 48;
   PointCloudIn c = makeCloud(pts, l, data, 128);
-  const auto t0 = std::chrono::steady_clock::now();
-  auto r = decodePointCloud(c, n);
-  const double ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  ASSERT_TRUE(r);
-  EXPECT_EQ(r->xyz[3 * (n - 1)], pts[n - 1][0]);
-  std::printf("decoded %zu points (point_step 48, 128 rows) in %.2f ms\n", n, ms);
+  // The best of five: the machine is shared, the best run is the decoder's own cost.
+  double ms = 1e9, first_ms = 0;
+  for (int run = 0; run < 5; ++run) {
+    const auto t0 = std::chrono::steady_clock::now();
+    auto r = decodePointCloud(c, n);
+    const double run_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (run == 0) first_ms = run_ms;  // with the page faults of a fresh output buffer
+    ms = std::min(ms, run_ms);
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->xyz[3 * (n - 1)], pts[n - 1][0]);
+  }
+  std::printf("decoded %zu points (point_step 48, 128 rows): first %.2f ms, best of 5 %.2f ms\n", n,
+              first_ms, ms);
 }
 
 }  // namespace
