@@ -161,6 +161,11 @@ struct Ros2Bridge::Impl {
       service.countRefusal("bad_cloud", "PointCloud2: header.frame_id is empty");
       return;
     }
+    if (decoded->points == 0) {
+      // Nothing to insert; taking it would only make a new map revision.
+      service.countRefusal("bad_cloud", "PointCloud2 in frame '" + frame + "' has no points");
+      return;
+    }
     ros2::PendingCloud pc;
     pc.frame = frame;
     pc.stamp_s = stamp;

@@ -34,6 +34,9 @@ if(TARGET octotrav-server AND TARGET octotrav_client)
     OCTOTRAV_SERVER_PATH="$<TARGET_FILE:octotrav-server>"
     OCTOTRAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(ros2_server_test octotrav-server)
+  if(TARGET octotrav::octotrav_tactile)
+    target_compile_definitions(ros2_server_test PRIVATE OCTOTRAV_HAVE_TACTILE)
+  endif()
 
   octotrav_add_test(ros2_options_test PREFIX ros2
     SOURCES Ros2OptionsTest.cpp ${PROJECT_SOURCE_DIR}/server/ServerOptions.cpp

@@ -238,6 +238,14 @@ TEST(Ros2Server, CloudsWithoutTransformOrReadableLayoutAreRefusedAndCounted) {
   EXPECT_EQ(st.revision, 0u) << "a refused cloud never changes the map";
   EXPECT_EQ(st.scans, 0u);
 
+  // A cloud without points is refused too (it would only make a new revision).
+  ASSERT_TRUE(publishUntil(cloud, {"velodyne", 100.0, {}}, 2.0, [&] {
+    st = s.client->stats();
+    return refused(st, "bad_cloud") >= 2;
+  }));
+  EXPECT_NE(st.last_error.find("has no points"), std::string::npos) << st.last_error;
+  EXPECT_EQ(st.revision, 0u);
+
   // The server goes on: a cloud with its transform is taken.
   ASSERT_TRUE(publishUntil(cloud, {"velodyne", 100.0, pts}, 2.0,
                            [&] { return s.client->stats().revision >= 1; }));
@@ -280,6 +288,52 @@ TEST(Ros2Server, PoseFromAPoseStampedTopic) {
   const auto a = s.client->queryPoints({{1.9, 1.0, 0.0}, {-0.4, 0.0, 0.0}});
   EXPECT_TRUE(a[0].found);
   EXPECT_FALSE(a[1].found);
+}
+
+// Voxels a tactile pad touched get a blue plate in the second marker.
+TEST(Ros2Server, TouchedVoxelsAreMarked) {
+#ifndef OCTOTRAV_HAVE_TACTILE
+  GTEST_SKIP() << "the tactile layer is not built: the server refuses tactile frames";
+#endif
+  LiveServer s(kDomainRos2Touched, {"--marker-rate", "10"});
+  RosSide ros(s.domain);
+  const dds_entity_t markers = ros.reader(kMarkersDesc, "rt/octotrav/markers", true);
+  ASSERT_TRUE(RosSide::waitReaderMatched(markers, kWaitS));
+  s.insertFloor();
+  auto& c = *s.client;
+  const uint64_t rev = c.stats().revision;
+  // As dds.DdsServer.TactileFramesMarkTheVoxelsUnderThePadTouched: the chassis pad on the floor.
+  client::Pose base;
+  base.z = 0.06;
+  c.publishPose(base, 20.0);
+  c.publishFlippers({0.0, 0.0, 0.0, 0.0}, 20.0);
+  c.publishTactile("02:0c:7a:00:00:01", 15, 15, std::vector<float>(225, 140.0f), 20.0);
+  const client::Stats st = s.waitForRevision(rev + 1);
+  ASSERT_GT(st.touched, 0u);
+
+  // The marker array of the touched revision: the last one sent.
+  visualization_msgs_msg_dds__MarkerArray_ m{};
+  bool found = false;
+  ASSERT_TRUE(RosSide::waitFor(kWaitS, [&] {
+    visualization_msgs_msg_dds__MarkerArray_ x{};
+    if (!takeOne(markers, kMarkersDesc, x, 0.05)) return false;
+    if (found) dds_sample_free(&m, kMarkersDesc, DDS_FREE_CONTENTS);
+    m = x;
+    found = true;
+    return m.markers_._length == 2 && m.markers_._buffer[1].action_ == 0;
+  })) << "no marker array with touched voxels";
+  const auto& touched = m.markers_._buffer[1];
+  EXPECT_STREQ(touched.ns_, "octotrav_touched");
+  EXPECT_EQ(touched.type_, 6);
+  EXPECT_EQ(touched.points_._length, st.touched);
+  ASSERT_EQ(touched.colors_._length, touched.points_._length);
+  EXPECT_FLOAT_EQ(touched.colors_._buffer[0].b_, 1.f);
+  // On the top face of the floor's voxels (centres within a voxel of z = 0).
+  for (uint32_t i = 0; i < touched.points_._length; ++i) {
+    EXPECT_NEAR(touched.points_._buffer[i].z_, 0.0, 1.5 * st.resolution);
+    EXPECT_LT(std::abs(touched.points_._buffer[i].x_), 0.5);
+  }
+  dds_sample_free(&m, kMarkersDesc, DDS_FREE_CONTENTS);
 }
 
 // A ROS 2 client's request as bytes: the 16-byte request header (client guid, sequence number)

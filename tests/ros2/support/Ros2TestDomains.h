@@ -12,7 +12,7 @@ enum Ros2TestDomain : uint32_t {
   kDomainRos2NoTransform = 192,
   kDomainRos2PoseTopic = 193,
   kDomainRos2RawService = 194,
-  kDomainRos2BadCloud = 195,
+  kDomainRos2Touched = 195,
 };
 
 }  // namespace octotrav::test
