@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <utility>
 
@@ -230,7 +231,11 @@ struct Ros2Bridge::Impl {
   void publishMarkers() {
     const server::ServiceStats st = service.stats();
     if (marker_revision && *marker_revision == st.revision) return;
-    if (st.counts.surface_voxels == 0) return;
+    if (st.counts.surface_voxels == 0) {
+      // A map emptied (clear, load) after markers were sent: delete them in RViz.
+      if (marker_revision) publish(ros2::SurfaceMarkers{}, st.revision);
+      return;
+    }
     const double pad = 0.5 * st.resolution;
     const std::array<double, 3> lo = {st.counts.min[0] - pad, st.counts.min[1] - pad,
                                       st.counts.min[2] - pad};
@@ -248,9 +253,12 @@ struct Ros2Bridge::Impl {
       if (!page->more || voxels.size() >= options.marker_max_voxels) break;
       offset = page->next_offset;
     }
+    publish(ros2::buildSurfaceMarkers(voxels, st.resolution, options.marker_max_voxels), revision);
+  }
+
+  void publish(const ros2::SurfaceMarkers& m, uint64_t revision) {
     MarkerArraySample sample;
-    fillMarkers(ros2::buildSurfaceMarkers(voxels, st.resolution, options.marker_max_voxels),
-                map_frame, nowStamp(), sample);
+    fillMarkers(m, map_frame, nowStamp(), sample);
     ddsCheck(dds_write(markers.writer.get(), &sample.msg), "dds_write", kMarkers);
     marker_revision = revision;
   }

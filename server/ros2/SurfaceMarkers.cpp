@@ -18,11 +18,7 @@ Rgba costColor(float t, TravState state) {
 SurfaceMarkers buildSurfaceMarkers(const std::vector<VoxelAnswer>& voxels, double res,
                                    std::size_t max_voxels) {
   SurfaceMarkers m;
-  m.surface.ns = "octotrav_surface";
-  m.surface.id = 0;
   m.surface.scale = {res, res, res};
-  m.touched.ns = "octotrav_touched";
-  m.touched.id = 1;
   m.touched.scale = {res, res, 0.25 * res};
   const Rgba blue{0.1f, 0.4f, 1.f, 1.f};
   for (const VoxelAnswer& v : voxels) {

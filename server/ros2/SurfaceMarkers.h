@@ -25,9 +25,11 @@ struct CubeList {
 };
 
 /// The two markers of rt/octotrav/markers: the surface voxels coloured by cost, and the touched
-/// voxels as a thin blue plate on top of each.
+/// voxels as a thin blue plate on top of each. Empty (as made), both are deletes of their own
+/// (ns, id), which clears what RViz shows of an emptied map.
 struct SurfaceMarkers {
-  CubeList surface, touched;
+  CubeList surface{"octotrav_surface", 0, {}, {}, {}};
+  CubeList touched{"octotrav_touched", 1, {}, {}, {}};
   std::size_t total = 0;  ///< surface voxels in the map
 };
 

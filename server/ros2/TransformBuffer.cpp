@@ -1,5 +1,6 @@
 #include "server/ros2/TransformBuffer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iterator>
 #include <sstream>
@@ -106,17 +107,17 @@ Result<Rigid> TransformBuffer::lookup(const std::string& target_in, const std::s
     return Status::invalid("transform: the parents of '" + source + "' or '" + target +
                            "' form a loop");
   }
-  std::size_t is = 0, it = 0;
-  bool met = false;
-  for (is = 0; is < up_s.size() && !met; ++is) {
-    for (it = 0; it < up_t.size(); ++it) {
-      if (up_s[is] == up_t[it]) {
-        met = true;
-        break;
-      }
+  // The common ancestor: the first frame up from the source that is also up from the target.
+  std::size_t is = up_s.size(), it = 0;
+  for (std::size_t k = 0; k < up_s.size(); ++k) {
+    const auto f = std::find(up_t.begin(), up_t.end(), up_s[k]);
+    if (f != up_t.end()) {
+      is = k;
+      it = static_cast<std::size_t>(f - up_t.begin());
+      break;
     }
-    if (met) break;
   }
+  const bool met = is < up_s.size();
   if (!met) {
     if (up_s.size() == 1) return Status::notFound("no transform has frame '" + source + "'");
     return Status::notFound("frames '" + source + "' (tree of '" + up_s.back() + "') and '" +

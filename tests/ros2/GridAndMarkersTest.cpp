@@ -105,6 +105,16 @@ TEST(SurfaceMarkers, SurfaceCubesAndTouchedPlates) {
   EXPECT_NEAR(m.touched.points[0][2], 0.05 + 0.0625, 1e-12);  // on the top face
   EXPECT_DOUBLE_EQ(m.touched.scale[2], 0.025);
 
+  EXPECT_EQ(m.surface.ns, "octotrav_surface");
+  EXPECT_EQ(m.touched.ns, "octotrav_touched");
+  EXPECT_NE(m.surface.id, m.touched.id);
+  // An empty map's markers name the same (ns, id), so that their deletes remove the old ones.
+  const SurfaceMarkers none = buildSurfaceMarkers({}, 0.1, 100);
+  EXPECT_EQ(none.surface.ns, m.surface.ns);
+  EXPECT_EQ(none.touched.id, m.touched.id);
+  EXPECT_TRUE(none.surface.points.empty());
+  EXPECT_EQ(SurfaceMarkers{}.touched.ns, m.touched.ns);
+
   const SurfaceMarkers capped = buildSurfaceMarkers(vs, 0.1, 2);
   EXPECT_EQ(capped.total, 3u);
   EXPECT_EQ(capped.surface.points.size(), 2u);

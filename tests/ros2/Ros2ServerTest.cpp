@@ -334,6 +334,23 @@ TEST(Ros2Server, TouchedVoxelsAreMarked) {
     EXPECT_LT(std::abs(touched.points_._buffer[i].x_), 0.5);
   }
   dds_sample_free(&m, kMarkersDesc, DDS_FREE_CONTENTS);
+
+  // The map cleared: both markers deleted, so RViz shows nothing of the old map.
+  c.clear();
+  visualization_msgs_msg_dds__MarkerArray_ d{};
+  found = false;
+  ASSERT_TRUE(RosSide::waitFor(kWaitS, [&] {
+    visualization_msgs_msg_dds__MarkerArray_ x{};
+    if (!takeOne(markers, kMarkersDesc, x, 0.05)) return false;
+    if (found) dds_sample_free(&d, kMarkersDesc, DDS_FREE_CONTENTS);
+    d = x;
+    found = true;
+    return d.markers_._length == 2 && d.markers_._buffer[0].action_ == 2;
+  })) << "no deletes after clear";
+  EXPECT_STREQ(d.markers_._buffer[0].ns_, "octotrav_surface");
+  EXPECT_EQ(d.markers_._buffer[1].action_, 2);
+  EXPECT_STREQ(d.markers_._buffer[1].ns_, "octotrav_touched");
+  dds_sample_free(&d, kMarkersDesc, DDS_FREE_CONTENTS);
 }
 
 // A ROS 2 client's request as bytes: the 16-byte request header (client guid, sequence number)
