@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <random>
 #include <vector>
 
 namespace octotrav::ros2 {
@@ -177,6 +178,46 @@ TEST(PointCloudDecoder, UnusableLayoutsAreRefusedNamingTheProblem) {
   huge.height = 100000;
   huge.width = 100000;
   expectRefused(huge, "10000000000 points");
+}
+
+// Arbitrary layouts and sizes (a fixed seed): each is refused or read inside its data, with
+// one x, y, z per point. The data is a buffer of exactly `size` bytes, so that a read past it
+// is caught by the sanitizers.
+TEST(PointCloudDecoder, ArbitraryLayoutsAreRefusedOrReadInsideTheData) {
+  std::mt19937 rng(7);
+  auto pick = [&](uint32_t lo, uint32_t hi) {
+    return std::uniform_int_distribution<uint32_t>(lo, hi)(rng);
+  };
+  int read = 0;
+  for (int i = 0; i < 3000; ++i) {
+    PointCloudIn c;
+    c.height = pick(0, 4);
+    c.width = pick(0, 6);
+    c.point_step = pick(0, 24);
+    c.row_step = pick(0, 1) ? c.width * c.point_step + pick(0, 8) : pick(0, 160);
+    c.is_bigendian = pick(0, 1);
+    for (const char* name : {"x", "y", "z"}) {
+      if (pick(0, 20) == 0) continue;  // sometimes missing
+      // Mostly inside the point and FLOAT32 x 1, sometimes not.
+      const uint32_t offset =
+          pick(0, 3) == 0 || c.point_step < 4 ? pick(0, 24) : pick(0, c.point_step - 4);
+      const uint8_t type = static_cast<uint8_t>(pick(0, 9) == 0 ? pick(0, 9) : 7);
+      c.fields.push_back({name, offset, type, pick(0, 9) == 0 ? 0u : 1u});
+    }
+    const std::size_t size = pick(0, 1) ? std::size_t{c.row_step} * c.height : pick(0, 200);
+    std::vector<uint8_t> data(size);
+    for (auto& b : data) b = static_cast<uint8_t>(pick(0, 255));
+    c.data = data.data();
+    c.size = data.size();
+    auto r = decodePointCloud(c, 1000);
+    if (!r) {
+      EXPECT_EQ(r.status().message().rfind("PointCloud2", 0), 0u) << r.status().message();
+      continue;
+    }
+    ++read;
+    EXPECT_EQ(r->xyz.size(), 3u * c.height * c.width);
+  }
+  EXPECT_GT(read, 300) << "the cases should include readable layouts";
 }
 
 // How long decoding takes, printed for the record (not a pass/fail criterion).
