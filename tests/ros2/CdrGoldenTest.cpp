@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "support/RawDds.h"
@@ -66,6 +67,29 @@ geometry_msgs_msg_dds__Pose_ pose() {
   p.position_ = {1.5, -2.25, 0.125};
   p.orientation_ = {0.0, 0.0, std::sqrt(0.5), std::sqrt(0.5)};
   return p;
+}
+
+// The DDS type names are ROS 2's (rmw_cyclonedds matches topics by them).
+TEST(Ros2TypeNames, AreTheNamesRmwCycloneddsUses) {
+  const std::pair<const dds_topic_descriptor_t*, const char*> names[] = {
+      {&builtin_interfaces_msg_dds__Time__desc, "builtin_interfaces::msg::dds_::Time_"},
+      {&std_msgs_msg_dds__Header__desc, "std_msgs::msg::dds_::Header_"},
+      {&std_msgs_msg_dds__ColorRGBA__desc, "std_msgs::msg::dds_::ColorRGBA_"},
+      {&sensor_msgs_msg_dds__PointField__desc, "sensor_msgs::msg::dds_::PointField_"},
+      {&sensor_msgs_msg_dds__PointCloud2__desc, "sensor_msgs::msg::dds_::PointCloud2_"},
+      {&geometry_msgs_msg_dds__TransformStamped__desc,
+       "geometry_msgs::msg::dds_::TransformStamped_"},
+      {&tf2_msgs_msg_dds__TFMessage__desc, "tf2_msgs::msg::dds_::TFMessage_"},
+      {&geometry_msgs_msg_dds__PoseStamped__desc, "geometry_msgs::msg::dds_::PoseStamped_"},
+      {&nav_msgs_msg_dds__MapMetaData__desc, "nav_msgs::msg::dds_::MapMetaData_"},
+      {&nav_msgs_msg_dds__OccupancyGrid__desc, "nav_msgs::msg::dds_::OccupancyGrid_"},
+      {&visualization_msgs_msg_dds__Marker__desc, "visualization_msgs::msg::dds_::Marker_"},
+      {&visualization_msgs_msg_dds__MarkerArray__desc,
+       "visualization_msgs::msg::dds_::MarkerArray_"},
+      {&octotrav_msgs_srv_dds__QueryPoints_Request__desc,
+       "octotrav_msgs::srv::dds_::QueryPoints_Request_"},
+  };
+  for (const auto& [desc, name] : names) EXPECT_STREQ(desc->m_typename, name);
 }
 
 // The encoder itself against bytes worked out by hand, so that a shared mistake of the
