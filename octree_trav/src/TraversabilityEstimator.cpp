@@ -146,6 +146,7 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
       if (static_cast<double>(nb.d) * nb.d > r_foot2 * res_ * res_) continue;
       h = std::max(h, std::abs(static_cast<double>(nb.dz)) - nb.d * tan_s);
     }
+    h = std::max(h, risingFaceStep(index, v, fit.slope()));
     const double s = fit.slope();
     const double rough = fit.roughness();
     e.step_m = static_cast<float>(h);
@@ -177,6 +178,54 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
   e.t = static_cast<float>(t_out);
   e.sigma2 = static_cast<float>(var_out);
   return e;
+}
+
+double TraversabilityEstimator::risingFaceStep(const VoxelIndex& index, const IndexedVoxel& v,
+                                               double slope) const {
+  // A vertical face in a footprint column shows a step that happens within that column: the
+  // risers of a stair flight seen from below, whose nosings alone lie on one smooth plane.
+  // Only a face whose foot stands at the voxel's own level counts (it rises from the ground the
+  // robot stands on); a stack that reaches below it is the body of a slab or a solid seen from
+  // two sides (a deck's top and underside, a ramp's side wall), not a step for this voxel.
+  const double zs = v.z;
+  const double tol = 0.5 * res_;
+  // The rise the ground's own slope gives across one column is not a step (a ramp's voxels
+  // stack where its surface crosses a voxel boundary).
+  const double allowance = res_ * std::tan(std::min(slope, p_.slope_critical_rad));
+  const double r_foot2 = radius_vox_ * radius_vox_ + 1e-9;
+  const int kz_lo = static_cast<int>(v.kz) - band_k_;  // inside the read range
+  const double z_origin = -32768.0 * res_;             // height of key 0's floor
+  double h = 0.0;
+  index.forEachInDisc(v.kx, v.ky, radius_vox_, static_cast<int>(v.kz),
+                      static_cast<int>(v.kz) + band_k_, [&](const IndexedVoxel& u) {
+                        if (!u.surface() || (u.kx == v.kx && u.ky == v.ky)) return;
+                        const double dz = static_cast<double>(u.z) - zs;
+                        if (dz <= 0.0 || dz > p_.neighbour_band_m) return;
+                        const double dxv = static_cast<double>(u.kx) - v.kx;
+                        const double dyv = static_cast<double>(u.ky) - v.ky;
+                        if (dxv * dxv + dyv * dyv > r_foot2) return;
+                        const IndexedVoxel* low = &u;
+                        for (int kz = static_cast<int>(u.kz) - 1; kz >= kz_lo; --kz) {
+                          const IndexedVoxel* b =
+                              index.find(octomap::OcTreeKey(u.kx, u.ky, static_cast<uint16_t>(kz)));
+                          if (!b) break;
+                          low = b;
+                        }
+                        if (low == &u) return;  // one voxel: a surface, not a face
+                        // The endpoints of a face voxel spread from one of its boundaries to the
+                        // face's end, so the end lies as far beyond the mean as that boundary lies
+                        // before it.
+                        const double top_floor = z_origin + static_cast<double>(u.kz) * res_;
+                        const double low_floor = z_origin + static_cast<double>(low->kz) * res_;
+                        const double top = std::clamp(2.0 * u.z - top_floor,
+                                                      static_cast<double>(u.z), top_floor + res_);
+                        const double foot = std::clamp(2.0 * low->z - (low_floor + res_), low_floor,
+                                                       static_cast<double>(low->z));
+                        if (foot < zs - tol)
+                          return;  // reaches below the voxel: a slab's body, not a riser
+                        h = std::max(h, top - foot - allowance);
+                      });
+  return h;
 }
 
 VoxelAnswer TraversabilityEstimator::infer(const VoxelIndex& index, const octomap::OcTreeKey& ck,

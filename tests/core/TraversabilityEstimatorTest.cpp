@@ -191,6 +191,61 @@ TEST(TraversabilityEstimator, DeckThreeMetresOverAFloorIsNeverAStep) {
   EXPECT_EQ(map.column(0.5, 0.0).size(), 2u);
 }
 
+// A stair flight seen from below: the risers (vertical faces) are seen, the treads are not. The
+// nosings lie on one plane of the flight's mean slope, so only the faces show the steps.
+std::vector<octomap::point3d> risersOnly(double rise, double run, int steps) {
+  std::vector<octomap::point3d> pts;
+  for (int i = 0; i < steps; ++i)
+    for (double z = i * rise + 0.005; z <= (i + 1) * rise + 1e-9; z += 0.01)
+      for (double y = -1.5; y <= 1.5 + 1e-9; y += 0.02)
+        pts.emplace_back(static_cast<float>(1.012 + i * run), static_cast<float>(y),
+                         static_cast<float>(z));
+  return pts;
+}
+
+TEST(TraversabilityEstimator, StairRisersSeenFromBelowAreSteps) {
+  TraversabilityMap map(testParams());
+  const double rise = 0.15, run = 0.30;
+  addEndpoints(map, risersOnly(rise, run, 8));
+  // The nosing of riser 3: riser 4 rises from its level 0.3 m ahead, inside the footprint.
+  const VoxelAnswer nosing = map.query(1.012 + 3 * run, 0.0, 4 * rise);
+  ASSERT_TRUE(nosing.found);
+  const VoxelEstimate e = map.explain(nosing.key);
+  // The face's height less the rise the fitted slope gives across one column.
+  const double expected = rise - map.resolution() * std::tan(e.slope_rad);
+  EXPECT_NEAR(e.step_m, expected, 0.02);
+  EXPECT_GE(nosing.t, map.params().t_threshold);
+  EXPECT_NE(nosing.state, TravState::kTraversable);
+}
+
+TEST(TraversabilityEstimator, SlabSeenFromAboveAndBelowIsNoStep) {
+  TraversabilityMap map(testParams());
+  // A 0.2 m deck, 3 m up, whose top, underside and side faces were all seen: every deck
+  // column is a stack of voxels from the underside to the top, which is the slab, not a face
+  // rising from the deck.
+  addEndpoints(map, boxSurface(-2.0, 2.0, -2.0, 2.0, 2.8 + kZ0, 3.0 + kZ0, 0.02));
+  for (double y : {0.0, 1.8}) {  // the middle, and next to the side face
+    const VoxelAnswer deck = map.query(0.0, y, 3.0);
+    ASSERT_TRUE(deck.found);
+    const VoxelEstimate e = map.explain(deck.key);
+    EXPECT_NEAR(e.step_m, 0.0, 0.005) << "y " << y;
+    EXPECT_EQ(deck.state, TravState::kTraversable) << "y " << y;
+  }
+}
+
+TEST(TraversabilityEstimator, RampVoxelsStackedAcrossALayerAreNoStep) {
+  TraversabilityMap map(testParams());
+  // A 25 deg ramp: where its surface crosses a voxel boundary inside a column, two voxels of
+  // that column are occupied; that is the slope, not a face.
+  const double g = std::tan(25 * kDeg);
+  addEndpoints(map,
+               sampleSurface(-1.5, 1.5, -1.5, 1.5, 0.01, [&](double x, double) { return g * x; }));
+  for (double x = -0.5; x <= 0.5 + 1e-9; x += 0.05) {
+    const VoxelEstimate e = explainAt(map, x, 0.0, g * x);
+    EXPECT_LT(e.step_m, 0.01) << "x " << x;
+  }
+}
+
 // LiDAR rings: dense along a ring, far apart across rings. The support grows to span rings.
 std::vector<octomap::point3d> rings(const std::vector<double>& radii) {
   std::vector<octomap::point3d> pts;

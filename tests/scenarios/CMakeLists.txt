@@ -13,10 +13,8 @@ target_link_libraries(scenario_scene_test PRIVATE GTest::gtest octotrav::octotra
 # Scenes that miss their expectations because of a known fault of the map, not of the scene;
 # docs/scenarios.md has the numbers and the diagnosis. They are registered DISABLED, so ctest
 # lists them as not run instead of hiding them; remove a name here once the map meets it.
-# stairs: seen from below, a flight shows only its nosings, which lie on one smooth plane, so
-# the map's step term misses the risers and some treads are answered traversable (unsafe 0.7%).
-set(OCTOTRAV_SCENES_KNOWN_FAILING
-  stairs)
+# (none at present)
+set(OCTOTRAV_SCENES_KNOWN_FAILING)
 
 file(GLOB OCTOTRAV_SCENES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)
 foreach(scene_file ${OCTOTRAV_SCENES})

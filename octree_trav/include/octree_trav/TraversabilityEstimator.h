@@ -64,6 +64,10 @@ class TraversabilityEstimator {
   TravState state(float t, float sigma2) const;
 
  private:
+  /// The step shown by a vertical face in the footprint that rises from the voxel's own level,
+  /// less the rise the fitted slope gives across one column.
+  double risingFaceStep(const VoxelIndex& index, const IndexedVoxel& v, double slope) const;
+
   RobotParams p_;
   double res_;
   double radius_vox_;  // footprint radius in voxel edges
