@@ -16,12 +16,14 @@ octotrav_library(octotrav_scenarios SHARED SOURCES
   src/ScenarioRunner.cpp
   src/ScenarioReport.cpp
   src/ScenarioCommand.cpp
+  src/TactileSimulator.cpp
+  src/TactileScores.cpp
 )
 target_include_directories(octotrav_scenarios PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(octotrav_scenarios
-  PUBLIC octotrav::octotrav_core Eigen3::Eigen
+  PUBLIC octotrav::octotrav_core octotrav::octotrav_tactile Eigen3::Eigen
   PRIVATE octotrav::octotrav_robot octotrav::octotrav_image octotrav_dep::yaml)
 # Scene files are found relative to the program, this folder being the build tree's fallback.
 target_compile_definitions(octotrav_scenarios PRIVATE

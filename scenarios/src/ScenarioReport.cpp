@@ -166,6 +166,23 @@ std::string formatScoreTable(const std::vector<const ScenarioResult*>& results) 
       o << "\n";
     }
   }
+  // The simulated pads, for the scenes that have them: frames sent, contacts above the
+  // fuser's threshold, touched voxels, their share on the true ground, blind-spot fill.
+  bool any_tactile = false;
+  for (const ScenarioResult* r : results) any_tactile = any_tactile || r->tactile.enabled;
+  if (any_tactile) {
+    o << pad("tactile", 22, true) << pad("frames", 7) << pad("contacts", 9) << pad("touched", 8)
+      << pad("on_ground%", 11) << pad("column%", 8) << pad("filled", 7) << "\n";
+    for (const ScenarioResult* r : results) {
+      const TactileScores& t = r->tactile;
+      if (!t.enabled) continue;
+      o << pad(r->name, 22, true) << pad(std::to_string(t.frames), 7)
+        << pad(std::to_string(t.contacts), 9) << pad(std::to_string(t.touched_voxels), 8)
+        << pad(t.touched_voxels ? fixed(100 * t.onGroundShare(), 2) : "-", 11)
+        << pad(t.touched_voxels ? fixed(100.0 * t.on_ground_column / t.touched_voxels, 2) : "-", 8)
+        << pad(std::to_string(t.filled), 7) << "\n";
+    }
+  }
   for (const ScenarioResult* r : results) {
     for (const std::string& f : r->failures) o << r->name << ": " << f << "\n";
   }
@@ -181,7 +198,16 @@ std::string scoresJson(const Scene& scene, const ScenarioResult& r) {
     << ",\n  \"seconds\": {\"sensor\": " << fixed(r.seconds_sensor, 3)
     << ", \"insert\": " << fixed(r.seconds_insert, 3)
     << ", \"truth\": " << fixed(r.seconds_truth, 3) << ", \"score\": " << fixed(r.seconds_score, 3)
-    << "},\n  \"score_radius_m\": " << scene.score_radius_m << ",\n  \"scores\": [";
+    << "},\n  \"score_radius_m\": " << scene.score_radius_m;
+  if (r.tactile.enabled) {
+    const TactileScores& t = r.tactile;
+    o << ",\n  \"tactile\": {\"frames\": " << t.frames << ", \"contacts\": " << t.contacts
+      << ", \"touched_voxels\": " << t.touched_voxels << ", \"on_ground\": " << t.on_ground
+      << ", \"on_ground_own_column\": " << t.on_ground_column << ", \"on_ground_share\": "
+      << (t.touched_voxels ? fixed(t.onGroundShare(), 6) : std::string("null"))
+      << ", \"filled\": " << t.filled << ", \"seconds\": " << fixed(t.seconds, 3) << "}";
+  }
+  o << ",\n  \"scores\": [";
   for (std::size_t i = 0; i < r.scores.size(); ++i) {
     o << (i ? ",\n    " : "\n    ") << jsonScores(r.scores[i]);
   }

@@ -7,7 +7,11 @@
 
 #include "octree_trav/robot/RobotModel.h"
 #include "scenarios/RobotPoser.h"
+#include "scenarios/TactileSimulator.h"
 #include "scenarios/Vlp16.h"
+#include "tactile_layer/FlipperBuffer.h"
+#include "tactile_layer/PoseBuffer.h"
+#include "tactile_layer/TactileFuser.h"
 
 namespace octotrav::scenarios {
 
@@ -70,6 +74,70 @@ std::vector<std::string> checkExpectations(const Scene& scene, const std::vector
   return miss;
 }
 
+std::vector<std::string> checkTactile(const TactileScores& t) {
+  std::vector<std::string> miss;
+  if (!t.enabled) return miss;
+  if (t.touched_voxels == 0) {
+    miss.push_back("tactile: no voxel was touched");
+  } else if (t.on_ground < t.touched_voxels) {
+    miss.push_back("tactile: " + std::to_string(t.touched_voxels - t.on_ground) + " of " +
+                   std::to_string(t.touched_voxels) + " touched voxels off the true ground");
+  }
+  return miss;
+}
+
+namespace {
+
+// The simulated pads of a run: frames at the tactile rate, through the real fusion path.
+class TactilePath {
+ public:
+  static Result<std::unique_ptr<TactilePath>> create(const Scene& scene,
+                                                     const RobotParams& params) {
+    if (params.urdf_path.empty()) return Status::invalid("tactile: the robot config names no URDF");
+    auto model = robot::RobotModel::fromUrdfFile(params.urdf_path);
+    if (!model) return model.status();
+    auto T_B_F = (*model)->linkPose(scene.footprint_link, {});
+    if (!T_B_F) return T_B_F.status();
+    auto sim = TactileSimulator::create(params, *model, scene.solids);
+    if (!sim) return sim.status();
+    auto fuser = tactile::TactileFuser::create(params, *model);
+    if (!fuser) return fuser.status();
+    auto p = std::unique_ptr<TactilePath>(new TactilePath);
+    p->T_F_B_ = T_B_F->inverse();
+    p->sim_ = std::move(sim.value());
+    p->fuser_ = std::move(fuser.value());
+    for (std::size_t i = 0; i < 4; ++i) p->angles_[i] = scene.tactile.flipper_deg[i] * M_PI / 180.0;
+    return p;
+  }
+
+  // One robot frame at time t: the base pose and flipper angles are published as the robot
+  // would, then the frame goes through the fuser into the map.
+  Status step(const RobotPoser& poser, double t, TraversabilityMap& map, TactileScores& s) {
+    const Eigen::Isometry3d T_W_B = poser.footprintPose(t) * T_F_B_;
+    if (Status st = poses_.add(t, T_W_B.translation(), Eigen::Quaterniond(T_W_B.linear())); !st)
+      return st;
+    if (Status st = flippers_.add(t, angles_); !st) return st;
+    const tactile::RobotFrame frame = sim_->frame(T_W_B, angles_, t);
+    auto fs = fuser_->fuse(frame, poses_, flippers_, map);
+    if (!fs) return fs.status();
+    ++s.frames;
+    s.contacts += fs->contacts;
+    s.filled += fs->filled;
+    return Status::ok();
+  }
+
+ private:
+  TactilePath() = default;
+  Eigen::Isometry3d T_F_B_ = Eigen::Isometry3d::Identity();
+  std::unique_ptr<TactileSimulator> sim_;
+  std::unique_ptr<tactile::TactileFuser> fuser_;
+  tactile::PoseBuffer poses_;
+  tactile::FlipperBuffer flippers_;
+  tactile::FlipperAngles angles_{};
+};
+
+}  // namespace
+
 Result<ScenarioResult> runScenario(const Scene& scene, const RobotParams& robot,
                                    const RunOptions& options) {
   RobotParams params = robot;
@@ -93,6 +161,17 @@ Result<ScenarioResult> runScenario(const Scene& scene, const RobotParams& robot,
       static_cast<int>(std::floor(scene.path.duration() / period + 1e-9)) + 1;  // incl. t = 0
   const int scans = options.max_scans > 0 ? std::min(total, options.max_scans) : total;
   const auto pose_at = [&](double t) { return poser.sensorPose(t); };
+  std::unique_ptr<TactilePath> tactile;
+  if (scene.tactile.enabled) {
+    auto tp = TactilePath::create(scene, params);
+    if (!tp)
+      return Status(tp.status().code(),
+                    "runScenario: " + scene.name + ": " + tp.status().message());
+    tactile = std::move(tp.value());
+    r.tactile.enabled = true;
+  }
+  const double tactile_period = 1.0 / scene.tactile.rate_hz;
+  int tactile_frames = 0;
   double last_stamp = 0;
   for (int k = 0; k < scans; ++k) {
     const double stamp = k * period;
@@ -115,6 +194,16 @@ Result<ScenarioResult> runScenario(const Scene& scene, const RobotParams& robot,
       return Status(ins.status().code(), "runScenario: " + scene.name + ": scan " +
                                              std::to_string(k) + ": " + ins.status().message());
     }
+    // The pads' frames until the next scan, in time order with the scans.
+    for (; tactile && tactile_frames * tactile_period < stamp + period - 1e-9; ++tactile_frames) {
+      t0 = std::chrono::steady_clock::now();
+      const Status st = tactile->step(poser, tactile_frames * tactile_period, *r.map, r.tactile);
+      r.tactile.seconds += secondsSince(t0);
+      if (!st) {
+        return Status(st.code(), "runScenario: " + scene.name + ": tactile frame " +
+                                     std::to_string(tactile_frames) + ": " + st.message());
+      }
+    }
     last_stamp = stamp;
     ++r.scans;
     if (options.progress) {
@@ -136,6 +225,10 @@ Result<ScenarioResult> runScenario(const Scene& scene, const RobotParams& robot,
   r.scores = scoreMap(*r.map, *r.truth, scene);
   r.seconds_score = secondsSince(t0);
   r.failures = checkExpectations(scene, r.scores);
+  if (tactile) {
+    scoreTouchedVoxels(*r.map, *scene.solids, r.tactile);
+    for (std::string& m : checkTactile(r.tactile)) r.failures.push_back(std::move(m));
+  }
   return r;
 }
 

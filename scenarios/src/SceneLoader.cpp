@@ -300,6 +300,26 @@ Scene parse(const YAML::Node& root, const std::string& where, const std::string&
     }
   }
 
+  if (const YAML::Node tn = root["tactile"]) {
+    // `tactile: true`, or a map of the pads' settings.
+    if (tn.IsScalar()) {
+      s.tactile.enabled = r.boolean(root, "tactile", false);
+    } else if (tn.IsMap()) {
+      s.tactile.enabled = r.boolean(tn, "enabled", true);
+      s.tactile.rate_hz = r.positive(tn, "rate_hz", s.tactile.rate_hz);
+      if (const YAML::Node fn = tn["flipper_deg"]) {
+        if (fn.IsSequence()) {
+          const Eigen::VectorXd a = r.vec(tn, "flipper_deg", 4);
+          for (int i = 0; i < 4; ++i) s.tactile.flipper_deg[static_cast<std::size_t>(i)] = a[i];
+        } else {
+          s.tactile.flipper_deg.fill(r.number(fn, "tactile.flipper_deg"));
+        }
+      }
+    } else {
+      r.fail("tactile", "must be true, false or a map");
+    }
+  }
+
   const YAML::Node pn = root["path"];
   if (!pn || !pn.IsSequence() || pn.size() < 2) r.fail("path", "needs at least two way points");
   std::vector<Waypoint> wps;

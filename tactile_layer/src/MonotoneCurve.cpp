@@ -71,6 +71,25 @@ double MonotoneCurve::operator()(double x) const {
   return hermite(y_[k], y_[k + 1], d_[k], d_[k + 1], h, (x - x_[k]) / h);
 }
 
+double MonotoneCurve::inverse(double y) const {
+  if (x_.empty()) return 0.0;
+  if (y <= y_.front()) return x_.front();
+  if (y >= y_.back()) return x_.back();
+  // The curve is monotone, so bisection converges on the one crossing; a flat stretch at y
+  // gives its left end.
+  double lo = x_.front(), hi = x_.back();
+  const double tol = 1e-9 * (x_.back() - x_.front());
+  while (hi - lo > tol) {
+    const double mid = 0.5 * (lo + hi);
+    if ((*this)(mid) >= y) {
+      hi = mid;
+    } else {
+      lo = mid;
+    }
+  }
+  return hi;
+}
+
 std::vector<double> MonotoneCurve::uniformSlopes(const std::vector<double>& y) {
   std::vector<double> x(y.size());
   for (std::size_t i = 0; i < y.size(); ++i) x[i] = static_cast<double>(i);

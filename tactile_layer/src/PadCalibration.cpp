@@ -120,6 +120,46 @@ std::vector<int> PadCalibration::zonesOfCell(int r, int c, int rows, int cols) {
   return zones;
 }
 
+namespace {
+std::vector<int> zonesOf(const PadInfo& pad, int r, int c) {
+  return pad.kind == PadKind::kChassis
+             ? PadCalibration::zonesOfCell(r, c, pad.geometry.rows, pad.geometry.cols)
+             : std::vector<int>{PadCalibration::kFlipperCurve};
+}
+}  // namespace
+
+double PadCalibration::cellPressureKpa(const PadInfo& pad, int r, int c, double raw) const {
+  const std::vector<int> zones = zonesOf(pad, r, c);
+  double p = 0.0;
+  for (int z : zones) p += pressureKpa(z, raw);
+  return p / static_cast<double>(zones.size());
+}
+
+double PadCalibration::cellSaturationRaw(const PadInfo& pad, int r, int c) const {
+  double top = 0.0;
+  for (int z : zonesOf(pad, r, c)) top = std::max(top, saturationRaw(z));
+  return top;
+}
+
+double PadCalibration::rawForPressure(const PadInfo& pad, int r, int c, double pressure_kpa) const {
+  if (!(pressure_kpa > 0.0)) return 0.0;
+  const std::vector<int> zones = zonesOf(pad, r, c);
+  const double top = cellSaturationRaw(pad, r, c);
+  if (pressure_kpa >= cellPressureKpa(pad, r, c, top)) return top;
+  if (zones.size() == 1) return curves_[zones.front()].inverse(pressure_kpa);
+  // A cell on the centre line reads the mean of its zones' curves, itself monotone: bisection.
+  double lo = 0.0, hi = top;
+  while (hi - lo > 1e-9 * top) {
+    const double mid = 0.5 * (lo + hi);
+    if (cellPressureKpa(pad, r, c, mid) >= pressure_kpa) {
+      hi = mid;
+    } else {
+      lo = mid;
+    }
+  }
+  return hi;
+}
+
 PressureMatrix PadCalibration::calibrate(const ModuleFrame& frame, const PadInfo& pad) const {
   PressureMatrix m;
   m.pad = pad.name;

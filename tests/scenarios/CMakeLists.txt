@@ -3,7 +3,8 @@
 octotrav_add_test(scenario_unit_tests PREFIX scenario
   SOURCES SolidTest.cpp SolidBvhTest.cpp Vlp16Test.cpp RobotPathTest.cpp SceneLoaderTest.cpp
           GroundTruthTest.cpp ScenarioScoresTest.cpp ScenarioCommandTest.cpp
-  LIBS octotrav::octotrav_scenarios octotrav::octotrav_robot)
+          TactileSimulatorTest.cpp
+  LIBS octotrav::octotrav_scenarios octotrav::octotrav_tactile octotrav::octotrav_robot)
 
 add_executable(scenario_scene_test SceneRunTest.cpp)
 octotrav_set_warnings(scenario_scene_test)

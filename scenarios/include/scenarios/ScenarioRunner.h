@@ -12,6 +12,7 @@
 #include "scenarios/GroundTruth.h"
 #include "scenarios/ScenarioScores.h"
 #include "scenarios/Scene.h"
+#include "scenarios/TactileScores.h"
 
 namespace octotrav::scenarios {
 
@@ -29,6 +30,7 @@ struct ScenarioResult {
   std::size_t rays = 0, returns = 0;
   double seconds_sensor = 0, seconds_insert = 0, seconds_truth = 0, seconds_score = 0;
   std::vector<ScoreSet> scores;       ///< "all" first, then one per level
+  TactileScores tactile;              ///< the simulated pads (enabled when the scene has them)
   std::vector<std::string> failures;  ///< missed expectations, each in words; empty: passed
   std::unique_ptr<TraversabilityMap> map;
   std::unique_ptr<GroundTruth> truth;
@@ -47,5 +49,8 @@ Result<ScenarioResult> runScenario(const Scene& scene, const RobotParams& robot,
 
 /// The scene's expectations against its scores; returns the misses in words.
 std::vector<std::string> checkExpectations(const Scene& scene, const std::vector<ScoreSet>& s);
+/// The tactile expectations (scenes with simulated pads): something was touched, and every
+/// touched voxel lies on the true ground.
+std::vector<std::string> checkTactile(const TactileScores& t);
 
 }  // namespace octotrav::scenarios

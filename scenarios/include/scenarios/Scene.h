@@ -9,6 +9,7 @@
 #include "scenarios/Expectations.h"
 #include "scenarios/RobotPath.h"
 #include "scenarios/SolidBvh.h"
+#include "scenarios/TactileSpec.h"
 #include "scenarios/Vlp16Config.h"
 
 namespace octotrav::scenarios {
@@ -44,6 +45,7 @@ struct Scene {
   double score_radius_m = 5.0;    ///< cells within this of the path are scored
   std::vector<LevelSpec> levels;  ///< at least one
   Expectations expect;            ///< fixed for the kind, tightened by the file
+  TactileSpec tactile;            ///< simulated tactile pads (off by default)
 
   std::shared_ptr<const SolidBvh> solids;
 };

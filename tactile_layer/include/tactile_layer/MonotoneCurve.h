@@ -19,6 +19,10 @@ class MonotoneCurve {
   static Result<MonotoneCurve> fit(const std::vector<double>& x, const std::vector<double>& y);
 
   double operator()(double x) const;
+  /// The smallest x in [front(), back()] with f(x) >= y, for non-decreasing data (bisection to
+  /// 1e-9 of the knot span): front() for y at or below the first value, back() for y at or
+  /// above the last (the caller decides what a value beyond the curve means).
+  double inverse(double y) const;
   double front() const { return x_.front(); }
   double back() const { return x_.back(); }
   const std::vector<double>& knots() const { return x_; }

@@ -43,6 +43,17 @@ class PadCalibration {
   /// The zones (0..3) contact point (r, c) of a rows x cols chassis pad belongs to (1, 2 or 4).
   static std::vector<int> zonesOfCell(int r, int c, int rows, int cols);
 
+  /// Pressure [kPa] that contact point (r, c) of the pad reads at a raw value, exactly as
+  /// calibrate() computes it (the mean of its zones' curves; the flipper curve on flipper pads).
+  double cellPressureKpa(const PadInfo& pad, int r, int c, double raw) const;
+  /// The inverse, for simulated pads: the raw value at which contact point (r, c) reads
+  /// pressure_kpa. A pressure at or beyond the top of the response gives the cell's saturation
+  /// raw value (the largest of its zones' top knots), which calibrate() flags as saturated;
+  /// zero or less gives 0.
+  double rawForPressure(const PadInfo& pad, int r, int c, double pressure_kpa) const;
+  /// Raw value at and above which contact point (r, c) of the pad is saturated in every zone.
+  double cellSaturationRaw(const PadInfo& pad, int r, int c) const;
+
   /// Calibrates a validated module frame of the given pad.
   PressureMatrix calibrate(const ModuleFrame& frame, const PadInfo& pad) const;
 
