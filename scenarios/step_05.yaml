@@ -5,6 +5,9 @@ kind: traversable
 resolution_m: 0.1
 max_range_m: 15.0
 sensor: {range_noise_m: 0.03, seed: 205}
+# Simulated tactile pads at 10 Hz, flippers 20 deg tip down so that their bottom pads
+# press on the ground ahead of and behind the tracks (at 0 deg they clear it by 2.5 cm).
+tactile: {rate_hz: 10, flipper_deg: 20}
 path:
   - {x: 0.0, y: 0.0, z: 0.0, speed: 1.0}
   - {x: 6.0, y: 0.0, z: 0.05}
