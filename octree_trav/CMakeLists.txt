@@ -4,6 +4,7 @@ octotrav_library(octotrav_core SHARED SOURCES
   src/TravOcTreeNode.cpp
   src/TravOcTree.cpp
   src/TravOcTreeBatchUpdate.cpp
+  src/TravOcTreeBuffer.cpp
   src/FreeSpaceCaster.cpp
   src/ChangedColumns.cpp
   src/RobotParams.cpp

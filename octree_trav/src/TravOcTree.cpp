@@ -157,9 +157,18 @@ Result<std::unique_ptr<TravOcTree>> TravOcTree::readStream(std::istream& s,
                            "the matching OctoMap tool)");
   }
   auto tree = std::make_unique<TravOcTree>(res);
+  // The node data at once, parsed in memory (a stream call per field costs more than the disk).
+  std::string data;
+  {
+    char chunk[1 << 16];
+    while (s.read(chunk, sizeof(chunk)) || s.gcount() > 0) {
+      data.append(chunk, static_cast<std::size_t>(s.gcount()));
+    }
+  }
+  const char* rest = data.data();
   if (size > 0) {
     tree->setExpectedNodes(size);
-    tree->readData(s);
+    tree->readDataFrom(data.data(), data.data() + data.size(), rest);
     if (!tree->lastReadError().empty()) {
       return Status::badFile("TravOcTree::read: '" + name + "': " + tree->lastReadError() +
                              "; the header says " + std::to_string(size) + " nodes");
@@ -170,8 +179,7 @@ Result<std::unique_ptr<TravOcTree>> TravOcTree::readStream(std::istream& s,
                              std::to_string(size) + " (file truncated or corrupted)");
     }
   }
-  s.peek();
-  if (!s.eof()) {
+  if (rest != data.data() + data.size()) {
     return Status::badFile("TravOcTree::read: '" + name + "' has trailing bytes after its " +
                            std::to_string(size) + " nodes (file corrupted)");
   }
@@ -188,9 +196,7 @@ Result<std::unique_ptr<TravOcTree>> TravOcTree::readFile(const std::string& path
 }
 
 Status TravOcTree::writeFileAtomic(const std::string& path) const {
-  std::ostringstream buf(std::ios::binary);
-  if (!write(buf)) return Status::io("TravOcTree::write: serialising the tree failed");
-  const std::string data = buf.str();
+  const std::string data = serialize();
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) {

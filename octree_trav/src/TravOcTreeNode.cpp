@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace octotrav {
 
@@ -37,6 +38,43 @@ std::ostream& TravOcTreeNode::writeData(std::ostream& s) const {
   s.write(reinterpret_cast<const char*>(&touch_count_), sizeof(touch_count_));
   s.write(reinterpret_cast<const char*>(&last_touch_s_), sizeof(last_touch_s_));
   return s;
+}
+
+namespace {
+template <typename T>
+char* put(char* p, const T& v) {
+  std::memcpy(p, &v, sizeof(T));
+  return p + sizeof(T);
+}
+template <typename T>
+const char* get(const char* p, T& v) {
+  std::memcpy(&v, p, sizeof(T));
+  return p + sizeof(T);
+}
+}  // namespace
+
+char* TravOcTreeNode::writeTo(char* p) const {
+  p = put(p, value);
+  p = put(p, z_mean_);
+  p = put(p, n_points_);
+  p = put(p, z_run_q_);
+  p = put(p, t_q_);
+  p = put(p, sigma2_);
+  p = put(p, flags_);
+  p = put(p, touch_count_);
+  return put(p, last_touch_s_);
+}
+
+const char* TravOcTreeNode::readFrom(const char* p) {
+  p = get(p, value);
+  p = get(p, z_mean_);
+  p = get(p, n_points_);
+  p = get(p, z_run_q_);
+  p = get(p, t_q_);
+  p = get(p, sigma2_);
+  p = get(p, flags_);
+  p = get(p, touch_count_);
+  return get(p, last_touch_s_);
 }
 
 void TravOcTreeNode::addHeightSample(float z) {

@@ -50,6 +50,11 @@ class TravOcTree : public octomap::OccupancyOcTreeBase<TravOcTreeNode> {
   /// a stream that ends early, a node deeper than the tree, more nodes than expectedNodes()
   /// (when set). On failure the tree is left empty, failbit is set and lastReadError() says why.
   std::istream& readData(std::istream& s) override;
+  /// OctoMap's node stream (payload and child bits per node, depth first), serialised in
+  /// memory and written at once.
+  std::ostream& writeData(std::ostream& s) const override;
+  /// The whole .ot file (OctoMap's header, then the nodes) in memory.
+  std::string serialize() const;
   const std::string& lastReadError() const { return read_error_; }
   void setExpectedNodes(std::size_t n) { expected_nodes_ = n; }
 
@@ -76,6 +81,10 @@ class TravOcTree : public octomap::OccupancyOcTreeBase<TravOcTreeNode> {
 
  private:
   bool readNodeRecurs(TravOcTreeNode* node, std::istream& s, unsigned depth);
+  bool readNodeRecurs(TravOcTreeNode* node, const char*& p, const char* end, unsigned depth);
+  void writeNodeRecurs(const TravOcTreeNode* node, char*& p) const;
+  /// Reads the nodes from memory; bytes left over are reported through `rest`.
+  bool readDataFrom(const char* begin, const char* end, const char*& rest);
   struct BatchContext;
   void applyKeyUpdatesRecurs(TravOcTreeNode* node, bool just_created, unsigned depth,
                              const KeyUpdate* begin, const KeyUpdate* end, BatchContext& ctx);
