@@ -73,8 +73,18 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
   // footprint's height range (ground, or an obstacle that blocks it: a drop leaves its sectors
   // empty), and whether an obstacle stands inside the footprint between step and clearance.
   thread_local std::vector<Neighbour> nbrs;
+  // The footprint's columns as the first gather saw them, for the rising-face rule: which of
+  // the levels [kz - band, kz + band] are occupied, and the surface voxels above v's own.
+  thread_local FootprintColumns foot;
+  const int foot_r = static_cast<int>(radius_vox_);
+  const int foot_w = 2 * foot_r + 1;
+  const int kz_lo = static_cast<int>(v.kz) - band_k_;
+  foot.masks.assign(static_cast<std::size_t>(foot_w) * foot_w, 0u);
+  foot.tops.clear();
+  const bool foot_masks = 2 * band_k_ + 1 <= 64;
   std::array<bool, 8> covered{};
   bool blocked = false;
+  bool first_gather = true;
   auto gather = [&](double r_m) {
     nbrs.clear();
     covered.fill(false);
@@ -87,6 +97,17 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
           const double dyv = static_cast<double>(u.ky) - v.ky;
           const double d2v = dxv * dxv + dyv * dyv;
           const double dz = static_cast<double>(u.z) - zs;
+          if (first_gather && d2v <= r_foot2 && u.kz <= v.kz + band_k_) {
+            const int cx = static_cast<int>(u.kx) - v.kx + foot_r;
+            const int cy = static_cast<int>(u.ky) - v.ky + foot_r;
+            if (foot_masks) {
+              foot.masks[static_cast<std::size_t>(cy) * foot_w + cx] |= uint64_t{1}
+                                                                        << (u.kz - kz_lo);
+            }
+            if (u.kz >= v.kz && d2v > 0.0 && u.surface() && dz > 0.0 && dz <= band) {
+              foot.tops.push_back(&u);
+            }
+          }
           if (d2v > 0.0 && dz >= -band && dz <= clearance) {
             covered[sectorOf(static_cast<int>(u.kx) - v.kx, static_cast<int>(u.ky) - v.ky)] = true;
           }
@@ -130,6 +151,7 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
   std::size_t level = 0;
   for (bool first = true;; first = false, ++level) {
     gather(r);
+    first_gather = false;
     if (first) blocked_foot = blocked;
     PlaneFitAccumulator acc;
     W = 0.0;
@@ -168,7 +190,7 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
       if (static_cast<double>(nb.d) * nb.d > r_foot2 * res_ * res_) continue;
       h = std::max(h, std::abs(static_cast<double>(nb.dz)) - nb.d * tan_s);
     }
-    h = std::max(h, risingFaceStep(index, v, fit.slope()));
+    h = std::max(h, risingFaceStep(index, v, fit.slope(), foot_masks ? &foot : nullptr));
     const double s = fit.slope();
     const double rough = fit.roughness();
     e.step_m = static_cast<float>(h);
@@ -203,7 +225,7 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
 }
 
 double TraversabilityEstimator::risingFaceStep(const VoxelIndex& index, const IndexedVoxel& v,
-                                               double slope) const {
+                                               double slope, const FootprintColumns* foot) const {
   // A vertical face in a footprint column shows a step that happens within that column: the
   // risers of a stair flight seen from below, whose nosings alone lie on one smooth plane.
   // Only a face whose foot stands at the voxel's own level counts (it rises from the ground the
@@ -217,7 +239,46 @@ double TraversabilityEstimator::risingFaceStep(const VoxelIndex& index, const In
   const double r_foot2 = radius_vox_ * radius_vox_ + 1e-9;
   const int kz_lo = static_cast<int>(v.kz) - band_k_;  // inside the read range
   const double z_origin = -32768.0 * res_;             // height of key 0's floor
+  const int foot_r = static_cast<int>(radius_vox_);
+  const int foot_w = 2 * foot_r + 1;
   double h = 0.0;
+  const auto face = [&](const IndexedVoxel& u) {
+    // The lowest voxel of the stack under u, within the read range.
+    const IndexedVoxel* low = &u;
+    if (foot) {
+      const uint64_t mask =
+          foot->masks[static_cast<std::size_t>(static_cast<int>(u.ky) - v.ky + foot_r) * foot_w +
+                      (static_cast<int>(u.kx) - v.kx + foot_r)];
+      int kz = static_cast<int>(u.kz) - 1;
+      while (kz >= kz_lo && (mask >> (kz - kz_lo) & 1u)) --kz;
+      if (kz + 1 < static_cast<int>(u.kz)) {
+        low = index.find(octomap::OcTreeKey(u.kx, u.ky, static_cast<uint16_t>(kz + 1)));
+        if (!low) return;
+      }
+    } else {
+      for (int kz = static_cast<int>(u.kz) - 1; kz >= kz_lo; --kz) {
+        const IndexedVoxel* b =
+            index.find(octomap::OcTreeKey(u.kx, u.ky, static_cast<uint16_t>(kz)));
+        if (!b) break;
+        low = b;
+      }
+    }
+    if (low == &u) return;  // one voxel: a surface, not a face
+    // The endpoints of a face voxel spread from one of its boundaries to the face's end, so
+    // the end lies as far beyond the mean as that boundary lies before it.
+    const double top_floor = z_origin + static_cast<double>(u.kz) * res_;
+    const double low_floor = z_origin + static_cast<double>(low->kz) * res_;
+    const double top =
+        std::clamp(2.0 * u.z - top_floor, static_cast<double>(u.z), top_floor + res_);
+    const double foot_z =
+        std::clamp(2.0 * low->z - (low_floor + res_), low_floor, static_cast<double>(low->z));
+    if (foot_z < zs - tol) return;  // reaches below the voxel: a slab's body, not a riser
+    h = std::max(h, top - foot_z - allowance);
+  };
+  if (foot) {
+    for (const IndexedVoxel* u : foot->tops) face(*u);
+    return h;
+  }
   index.forEachInDisc(v.kx, v.ky, radius_vox_, static_cast<int>(v.kz),
                       static_cast<int>(v.kz) + band_k_, [&](const IndexedVoxel& u) {
                         if (!u.surface() || (u.kx == v.kx && u.ky == v.ky)) return;
@@ -226,26 +287,7 @@ double TraversabilityEstimator::risingFaceStep(const VoxelIndex& index, const In
                         const double dxv = static_cast<double>(u.kx) - v.kx;
                         const double dyv = static_cast<double>(u.ky) - v.ky;
                         if (dxv * dxv + dyv * dyv > r_foot2) return;
-                        const IndexedVoxel* low = &u;
-                        for (int kz = static_cast<int>(u.kz) - 1; kz >= kz_lo; --kz) {
-                          const IndexedVoxel* b =
-                              index.find(octomap::OcTreeKey(u.kx, u.ky, static_cast<uint16_t>(kz)));
-                          if (!b) break;
-                          low = b;
-                        }
-                        if (low == &u) return;  // one voxel: a surface, not a face
-                        // The endpoints of a face voxel spread from one of its boundaries to the
-                        // face's end, so the end lies as far beyond the mean as that boundary lies
-                        // before it.
-                        const double top_floor = z_origin + static_cast<double>(u.kz) * res_;
-                        const double low_floor = z_origin + static_cast<double>(low->kz) * res_;
-                        const double top = std::clamp(2.0 * u.z - top_floor,
-                                                      static_cast<double>(u.z), top_floor + res_);
-                        const double foot = std::clamp(2.0 * low->z - (low_floor + res_), low_floor,
-                                                       static_cast<double>(low->z));
-                        if (foot < zs - tol)
-                          return;  // reaches below the voxel: a slab's body, not a riser
-                        h = std::max(h, top - foot - allowance);
+                        face(u);
                       });
   return h;
 }

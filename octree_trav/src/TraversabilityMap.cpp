@@ -520,7 +520,8 @@ void TraversabilityMap::insertRaysFast(const octomap::Pointcloud& cloud,
     if (i > 0 && far_ends[i].first == far_ends[i - 1].first) continue;
     caster.cast(origin, truncated[far_ends[i].second], surface_z);
   }
-  std::vector<KeyUpdate> misses;
+  thread_local std::vector<KeyUpdate> misses;
+  misses.clear();
   caster.collect(misses);
 
   // One sorted batch: a voxel hit in this scan is not freed by it (occupied wins).

@@ -68,7 +68,16 @@ class TraversabilityEstimator {
  private:
   /// The step shown by a vertical face in the footprint that rises from the voxel's own level,
   /// less the rise the fitted slope gives across one column.
-  double risingFaceStep(const VoxelIndex& index, const IndexedVoxel& v, double slope) const;
+  /// The footprint as the estimate's first gather saw it: per column (offset + radius, row
+  /// major) the occupied levels kz - band .. kz + band as bits, and the surface voxels that lie
+  /// above v's own height within the band (in canonical order).
+  struct FootprintColumns {
+    std::vector<uint64_t> masks;
+    std::vector<const IndexedVoxel*> tops;
+  };
+  /// With `foot` (null: read from the index) the same result without a second gather.
+  double risingFaceStep(const VoxelIndex& index, const IndexedVoxel& v, double slope,
+                        const FootprintColumns* foot) const;
 
   RobotParams p_;
   double res_;
