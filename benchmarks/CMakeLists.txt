@@ -36,3 +36,9 @@ if(TARGET octotrav_scenarios)
   target_link_libraries(octotrav_bench_scenarios PRIVATE octotrav::octotrav_scenarios
                         octotrav::octotrav_robot)
 endif()
+
+if(TARGET octotrav_client AND TARGET octotrav_bench_support)
+  add_executable(octotrav_bench_dds src/dds_main.cpp)
+  octotrav_set_warnings(octotrav_bench_dds)
+  target_link_libraries(octotrav_bench_dds PRIVATE octotrav_bench_support octotrav::octotrav_client)
+endif()

@@ -74,14 +74,15 @@ def main():
         # 1-2. Ingestion and the traversability update, at 0.05 m and 0.1 m, 30 m range.
         for res in ("0.05", "0.1"):
             r = {}
-            for engine in ("octomap", "ours", "exact"):
-                cmd = [b("octotrav_bench_ingest"), "--engine", engine, "--resolution", res,
-                       "--max-range", "30", "--scans", scans]
-                if engine == "ours":
-                    cmd += ["--full-recompute", "--io", tmp]
+            for engine in ("octomap", "ours", "exact", "ours+"):
+                cmd = [b("octotrav_bench_ingest"), "--engine", engine.rstrip("+"),
+                       "--resolution", res, "--max-range", "30", "--scans", scans]
+                if engine == "ours+":  # the extras in a run of their own, off the clock above
+                    cmd += ["--full-recompute", "--io", tmp, "--save",
+                            os.path.join(tmp, f"map_{res}.ot")]
                 print("running", " ".join(os.path.basename(c) for c in cmd), file=sys.stderr)
                 r[engine] = run_json(cmd)
-            o, m, e = r["ours"], r["octomap"], r["exact"]
+            o, m, e, x = r["ours"], r["octomap"], r["exact"], r["ours+"]
             ratio = o["points_per_s"] / m["points_per_s"]
             table.add(f"ingestion {res} m, points/s ({o['scans']} scans, {o['points']} points)",
                       f"{o['points_per_s']:.0f}", f"{m['points_per_s']:.0f}", f"{ratio:.2f}x",
@@ -98,7 +99,7 @@ def main():
                       "(reference)", "-")
             table.add(f"traversability update {res} m, share of a scan", f"{100 * o['trav_share']:.0f}%",
                       "-", "-", "<= 20%", yes(o["trav_share"] <= 0.2))
-            full_ms = 1e3 * o["full_recompute_s"]
+            full_ms = 1e3 * x["full_recompute_s"]
             table.add(f"traversability update {res} m, per scan vs full recomputation [ms]",
                       f"{o['trav_ms_p50']:.1f}", f"{full_ms:.0f}",
                       f"{full_ms / max(o['trav_ms_p50'], 1e-9):.1f}x", "-", "-")
@@ -106,9 +107,9 @@ def main():
             table.add(f"tree memory {res} m [MB] (peak RSS {o['peak_rss_bytes'] / 1e6:.0f} vs "
                       f"{m['peak_rss_bytes'] / 1e6:.0f} MB)", f"{o['memory_bytes'] / 1e6:.1f}",
                       f"{m['memory_bytes'] / 1e6:.1f}", f"{mr:.2f}x", "<= 1.6x", yes(mr <= 1.6))
-            table.add(f".ot write / read {res} m [MB/s] ({o['file_bytes'] / 1e6:.1f} MB)",
-                      f"{o['write_mb_s']:.0f} / {o['read_mb_s']:.0f}", "-", "-", ">= 100",
-                      yes(min(o["write_mb_s"], o["read_mb_s"]) >= 100))
+            table.add(f".ot write / read {res} m [MB/s] ({x['file_bytes'] / 1e6:.1f} MB)",
+                      f"{x['write_mb_s']:.0f} / {x['read_mb_s']:.0f}", "-", "-", ">= 100",
+                      yes(min(x["write_mb_s"], x["read_mb_s"]) >= 100))
 
         # 3. Flat cost over a long run of the large site.
         flat = [b("octotrav_bench_ingest"), "--engine", "ours", "--scene", "large_site",
@@ -137,6 +138,47 @@ def main():
                   yes(min(w["MB_per_s"], rd["MB_per_s"]) >= 100))
         table.add(f"load of the {site} m map at 0.05 m [s]", f"{ld['real_time'] / 1e3:.2f}", "-", "-",
                   "< 2 s", yes(ld["real_time"] < 2000))
+
+        # 6. Over DDS on loopback: the real server on the 0.1 m map, ddsperf beside it.
+        dds = b("octotrav_bench_dds")
+        server = b("octotrav-server")
+        if os.path.exists(dds) and os.path.exists(server):
+            env = dict(os.environ)
+            cfg = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
+                               "config", "cyclonedds-loopback.xml")
+            env["CYCLONEDDS_URI"] = "file://" + cfg
+            print("running the DDS queries and ddsperf", file=sys.stderr)
+            srv = subprocess.Popen([server, "--map", os.path.join(tmp, "map_0.1.ot"), "--save-to",
+                                    os.path.join(tmp, "served.ot"), "--domain", "230"],
+                                   env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            try:
+                d = json.loads(subprocess.run(
+                    [dds, "--domain", "230", "--scans", scans, "--x0", "-10", "--y0", "-10",
+                     "--size", "20"], env=env, check=True, capture_output=True,
+                    text=True).stdout.strip().splitlines()[-1])
+            finally:
+                srv.send_signal(2)
+                srv.wait(timeout=60)
+            pong = subprocess.Popen(["ddsperf", "-D", "6", "-i", "231", "pong"], env=env,
+                                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            ping = subprocess.run(["ddsperf", "-D", "5", "-i", "231", "ping"], env=env,
+                                  capture_output=True, text=True).stdout
+            pong.wait(timeout=30)
+            half = [float(l.split(" 50% ")[1].split("us")[0]) for l in ping.splitlines()
+                    if " 50% " in l]
+            # ddsperf prints half the round trip: doubled, like with like.
+            rtt_ms = 2 * sorted(half)[len(half) // 2] / 1e3 if half else float("nan")
+            r1 = d["one_point_p50_ms"] / rtt_ms
+            table.add("one-point query round trip over DDS, p50 [ms]", f"{d['one_point_p50_ms']:.3f}",
+                      f"{rtt_ms:.3f} (ddsperf)", f"{r1:.1f}x", "<= 3x", yes(r1 <= 3))
+            table.add("10,000-point query over DDS, p50 [ms]", f"{d['query_10k_p50_ms']:.1f}", "-",
+                      "-", "< 10 ms", yes(d["query_10k_p50_ms"] < 10))
+            table.add("one-point queries per second, 4 clients at once", f"{d['clients4_qps']:.0f}",
+                      "-", "-", ">= 5000", yes(d["clients4_qps"] >= 5000))
+            r2 = d["streaming_p99_ms"] / d["one_point_p99_ms"]
+            table.add("one-point query p99 while scans stream at 10 Hz vs idle [ms]",
+                      f"{d['streaming_p99_ms']:.2f}", f"{d['one_point_p99_ms']:.2f}", f"{r2:.1f}x",
+                      "<= 2x", yes(r2 <= 2))
 
         # Scenario scores, fast insertion against exact per-ray casting.
         sc = b("octotrav_bench_scenarios")

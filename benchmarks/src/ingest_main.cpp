@@ -31,7 +31,7 @@ const char* kUsage =
     "usage: octotrav_bench_ingest --engine ours|exact|octomap [--resolution M] [--max-range M]\n"
     "                             (--scans FILE | --scene NAME [--max-scans N] [--speed V])\n"
     "                             [--robot CONFIG] [--threads N] [--full-recompute]\n"
-    "                             [--io DIR]\n"
+    "                             [--io DIR] [--save MAP.ot]\n"
     "                             [--per-scan CSV]\n"
     "  ours     TraversabilityMap::insertScan (fast insertion + incremental update)\n"
     "  exact    the same with exact per-ray casting\n"
@@ -75,7 +75,7 @@ std::string num(double v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string engine, scans_file, scene, io_dir, per_scan_csv, robot_file;
+  std::string engine, scans_file, scene, io_dir, per_scan_csv, robot_file, save_to;
   double resolution = 0, max_range = 0, speed = 0;
   int max_scans = 0, threads = 2;
   bool full_recompute = false;
@@ -97,6 +97,7 @@ int main(int argc, char** argv) {
       } else if (a == "--scene" && value(scene)) {
       } else if (a == "--io" && value(io_dir)) {
       } else if (a == "--robot" && value(robot_file)) {
+      } else if (a == "--save" && value(save_to)) {
       } else if (a == "--per-scan" && value(per_scan_csv)) {
       } else if (a == "--resolution" && value(v)) {
         resolution = std::stod(v);
@@ -261,6 +262,12 @@ int main(int argc, char** argv) {
   } else {
     out += ",\"memory_bytes\":" + std::to_string(octree->memoryUsage()) +
            ",\"leaf_nodes\":" + std::to_string(octree->getNumLeafNodes());
+  }
+  if (map && !save_to.empty()) {
+    if (auto st = map->save(save_to); !st) {
+      std::cerr << "octotrav_bench_ingest: " << st.message() << "\n";
+      return 2;
+    }
   }
   out += ",\"peak_rss_bytes\":" + std::to_string(peakRssBytes()) + "}";
   std::cout << out << std::endl;

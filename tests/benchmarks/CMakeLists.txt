@@ -35,3 +35,11 @@ if(TARGET octotrav_bench_scenarios)
   set_tests_properties(benchmarks.scenarios PROPERTIES LABELS benchmarks
                        PASS_REGULAR_EXPRESSION "\"scenes\":1,")
 endif()
+if(TARGET octotrav_bench_dds AND TARGET octotrav-server AND TARGET octotrav_bench_ingest)
+  add_test(NAME benchmarks.dds
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds_smoke.sh $<TARGET_FILE_DIR:octotrav_bench_dds>
+                   ${PROJECT_SOURCE_DIR}/config ${_scans} ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(benchmarks.dds PROPERTIES LABELS "benchmarks;dds"
+                       FIXTURES_REQUIRED bench_scans TIMEOUT 120
+                       PASS_REGULAR_EXPRESSION "\"clients4_qps\":")
+endif()

@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Runs octotrav_bench_dds once against a real octotrav-server on a tiny map (loopback, its own
+# domain): the DDS benchmark cannot rot. Usage: dds_smoke.sh BIN_DIR CONFIG_DIR SCANS WORK_DIR
+set -euo pipefail
+bin="$1" config="$2" scans="$3" work="$4"
+export CYCLONEDDS_URI="file://$config/cyclonedds-loopback.xml"
+mkdir -p "$work"
+"$bin/octotrav_bench_ingest" --engine ours --resolution 0.1 --scans "$scans" \
+  --save "$work/dds_smoke.ot" >/dev/null
+"$bin/octotrav-server" --map "$work/dds_smoke.ot" --save-to "$work/dds_smoke_out.ot" \
+  --domain 196 >"$work/dds_smoke_server.log" 2>&1 &
+server=$!
+trap 'kill -INT $server 2>/dev/null || true; wait $server 2>/dev/null || true' EXIT
+"$bin/octotrav_bench_dds" --domain 196 --scans "$scans" --x0 -3 --y0 -3 --size 6 --count 20
