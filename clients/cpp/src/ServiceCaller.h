@@ -86,6 +86,12 @@ class ServiceCaller {
     req.client_guid_ = guid;
     req.sequence_number_ = seq;
     dds::ddsCheck(dds_write(writer_.get(), &req), "dds_write", dds::Names::request(name_));
+    // Every client's reader sees every reply, in a history of limited depth: while this thread
+    // is not scheduled, replies to busy other clients can push ours out. The request is then
+    // sent again under the same number (every service of ours is idempotent), after 2 s,
+    // then at doubling intervals, until the deadline.
+    auto resend_at = Clock::now() + std::chrono::milliseconds(2000);
+    auto resend_every = std::chrono::milliseconds(2000);
     for (;;) {
       bool answered = false;
       for (;;) {
@@ -108,8 +114,13 @@ class ServiceCaller {
         throw TimeoutError("octotrav: no reply to '" + name_ + "' within " +
                            std::to_string(timeout_s) + " s");
       }
+      if (Clock::now() >= resend_at) {
+        dds::ddsCheck(dds_write(writer_.get(), &req), "dds_write", dds::Names::request(name_));
+        resend_every *= 2;
+        resend_at = Clock::now() + resend_every;
+      }
       dds_attach_t triggered[1];
-      dds_waitset_wait(waitset_.get(), triggered, 1, left);
+      dds_waitset_wait(waitset_.get(), triggered, 1, std::min(left, remaining(resend_at)));
     }
   }
 
