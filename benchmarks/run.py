@@ -142,7 +142,9 @@ def main():
         # 6. Over DDS on loopback: the real server on the 0.1 m map, ddsperf beside it.
         dds = b("octotrav_bench_dds")
         server = b("octotrav-server")
-        if os.path.exists(dds) and os.path.exists(server):
+        if not (os.path.exists(dds) and os.path.exists(server)):
+            table.add("queries over DDS", "not built", "-", "-", "-", "-")
+        else:
             env = dict(os.environ)
             cfg = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
                                "config", "cyclonedds-loopback.xml")
