@@ -15,29 +15,15 @@ bool TravOcTreeNode::operator==(const TravOcTreeNode& rhs) const {
 }
 
 std::istream& TravOcTreeNode::readData(std::istream& s) {
-  s.read(reinterpret_cast<char*>(&value), sizeof(value));
-  s.read(reinterpret_cast<char*>(&z_mean_), sizeof(z_mean_));
-  s.read(reinterpret_cast<char*>(&n_points_), sizeof(n_points_));
-  s.read(reinterpret_cast<char*>(&z_run_q_), sizeof(z_run_q_));
-  s.read(reinterpret_cast<char*>(&t_q_), sizeof(t_q_));
-  s.read(reinterpret_cast<char*>(&sigma2_), sizeof(sigma2_));
-  s.read(reinterpret_cast<char*>(&flags_), sizeof(flags_));
-  s.read(reinterpret_cast<char*>(&touch_count_), sizeof(touch_count_));
-  s.read(reinterpret_cast<char*>(&last_touch_s_), sizeof(last_touch_s_));
+  char buf[kSerializedBytes];
+  if (s.read(buf, sizeof(buf))) readFrom(buf);
   return s;
 }
 
 std::ostream& TravOcTreeNode::writeData(std::ostream& s) const {
-  s.write(reinterpret_cast<const char*>(&value), sizeof(value));
-  s.write(reinterpret_cast<const char*>(&z_mean_), sizeof(z_mean_));
-  s.write(reinterpret_cast<const char*>(&n_points_), sizeof(n_points_));
-  s.write(reinterpret_cast<const char*>(&z_run_q_), sizeof(z_run_q_));
-  s.write(reinterpret_cast<const char*>(&t_q_), sizeof(t_q_));
-  s.write(reinterpret_cast<const char*>(&sigma2_), sizeof(sigma2_));
-  s.write(reinterpret_cast<const char*>(&flags_), sizeof(flags_));
-  s.write(reinterpret_cast<const char*>(&touch_count_), sizeof(touch_count_));
-  s.write(reinterpret_cast<const char*>(&last_touch_s_), sizeof(last_touch_s_));
-  return s;
+  char buf[kSerializedBytes];
+  writeTo(buf);
+  return s.write(buf, sizeof(buf));
 }
 
 namespace {

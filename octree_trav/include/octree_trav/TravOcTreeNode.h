@@ -60,7 +60,7 @@ class TravOcTreeNode : public octomap::OcTreeNode {
   std::ostream& writeData(std::ostream& s) const;
   /// The same bytes as writeData, into memory; returns the end of what was written.
   char* writeTo(char* out) const;
-  /// The same as readData, from memory (at least kSerializedBytes + 4 bytes readable).
+  /// The same as readData, from memory (kSerializedBytes readable).
   const char* readFrom(const char* in);
   static constexpr std::size_t kSerializedBytes = 4 + 4 + 2 + 2 + 2 + 4 + 1 + 1 + 4;
 
