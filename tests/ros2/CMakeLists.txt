@@ -11,7 +11,8 @@ octotrav_add_test(ros2_cdr_golden_test PREFIX ros2
   SOURCES CdrGoldenTest.cpp support/RawDds.cpp
   LIBS octotrav::idl
   ENV ${_ros2_env})
-target_include_directories(ros2_cdr_golden_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(ros2_cdr_golden_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+  ${PROJECT_SOURCE_DIR}/tests/dds)
 
 # The pure parts, no DDS.
 octotrav_add_test(ros2_io_test PREFIX ros2
@@ -20,7 +21,8 @@ octotrav_add_test(ros2_io_test PREFIX ros2
   LIBS octotrav::octotrav_ros2_io)
 
 # The real server and a ROS 2 robot's messages over loopback, one DDS domain per test
-# (support/Ros2TestDomains.h). The server process support is the dds. tests'.
+# (tests/dds/support/TestDomains.h, the one table of test domains). The server process support
+# is the dds. tests'.
 if(TARGET octotrav-server AND TARGET octotrav_client)
   octotrav_add_test(ros2_server_test PREFIX ros2
     SOURCES Ros2ServerTest.cpp support/RawDds.cpp

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "support/RawDds.h"
-#include "support/Ros2TestDomains.h"
+#include "support/TestDomains.h"
 #include "support/StdCdr.h"
 
 namespace octotrav::test {

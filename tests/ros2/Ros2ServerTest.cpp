@@ -14,7 +14,7 @@
 #include "octotrav_wire/Names.h"
 #include "octotrav_wire/QosProfiles.h"
 #include "support/RawDds.h"
-#include "support/Ros2TestDomains.h"
+#include "support/TestDomains.h"
 #include "support/RosSide.h"
 #include "support/StdCdr.h"
 

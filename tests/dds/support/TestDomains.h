@@ -5,7 +5,9 @@
 namespace octotrav::test {
 
 /// One DDS domain id per integration test, so that ctest may run them in parallel without
-/// one test's server answering another's clients. dds. tests use 110..149, python. 150..189.
+/// one test's server answering another's clients; the one table of them for every part:
+/// dds. tests use 110..149, python. 150..189 (tests/python), ros2. 190..195, and
+/// benchmarks.dds 196 (tests/benchmarks/dds_smoke.sh).
 enum TestDomain : uint32_t {
   kDomainScanQuery = 110,
   kDomainUpdates = 111,
@@ -25,6 +27,13 @@ enum TestDomain : uint32_t {
   kDomainBadMapAtStart = 125,
   kDomainExamplePlanner = 126,
   kDomainTactile = 127,
+  // ros2. tests
+  kDomainCdrGolden = 190,
+  kDomainRos2Grid = 191,
+  kDomainRos2NoTransform = 192,
+  kDomainRos2PoseTopic = 193,
+  kDomainRos2RawService = 194,
+  kDomainRos2Touched = 195,
 };
 
 }  // namespace octotrav::test
