@@ -22,8 +22,10 @@ bool PlaneFitAccumulator::solve(PlaneFit& out) const {
     for (int j = 0; j < i; ++j) s2(i, j) = s2(j, i);
   Eigen::Matrix3d cov = s2 / w_ - mean * mean.transpose();
   cov = 0.5 * (cov + cov.transpose());
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
-  if (es.info() != Eigen::Success) return false;
+  // The closed form for 3 x 3 (no iterations): the estimator solves one per voxel.
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+  es.computeDirect(cov);
+  if (es.info() != Eigen::Success || !es.eigenvalues().allFinite()) return false;
   out.centroid = mean + origin_;
   out.eigenvalues = es.eigenvalues();
   Eigen::Vector3d n = es.eigenvectors().col(0);

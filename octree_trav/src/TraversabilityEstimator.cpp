@@ -46,6 +46,10 @@ TraversabilityEstimator::TraversabilityEstimator(const RobotParams& params, doub
     kernel_tables_.push_back(std::move(table));
     if (r >= r_max - 1e-9) break;
   }
+  dist_table_.resize(static_cast<std::size_t>(VoxelIndex::discD2(rmax_vox_)) + 1);
+  for (std::size_t d2 = 0; d2 < dist_table_.size(); ++d2) {
+    dist_table_[d2] = static_cast<float>(std::sqrt(static_cast<double>(d2)) * res_);
+  }
 }
 
 TravState TraversabilityEstimator::state(float t, float sigma2) const {
@@ -65,66 +69,74 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
   const double band = p_.neighbour_band_m;
   const double h_crit = p_.step_critical_m;
   const double clearance = p_.clearance_height_m;
-  const double r_foot2 = radius_vox_ * radius_vox_ + 1e-9;
   const int n_sat = std::max(1, p_.saturation_points);
 
   // Gathers, within support radius r: the surface voxels of the neighbourhood (in canonical
   // index order), which of the 8 sectors around the voxel hold any observation in the
   // footprint's height range (ground, or an obstacle that blocks it: a drop leaves its sectors
   // empty), and whether an obstacle stands inside the footprint between step and clearance.
-  thread_local std::vector<Neighbour> nbrs;
+  // Scratch reused across calls; referenced once here (each access to a thread_local of a
+  // shared library is a call).
+  thread_local std::vector<Neighbour> tl_nbrs;
+  thread_local FootprintColumns tl_foot;
+  std::vector<Neighbour>& nbrs = tl_nbrs;
   // The footprint's columns as the first gather saw them, for the rising-face rule: which of
   // the levels [kz - band, kz + band] are occupied, and the surface voxels above v's own.
-  thread_local FootprintColumns foot;
-  const int foot_r = static_cast<int>(radius_vox_);
+  FootprintColumns& foot = tl_foot;
+  const int foot_r = VoxelIndex::isqrt(VoxelIndex::discD2(radius_vox_));
   const int foot_w = 2 * foot_r + 1;
   const int kz_lo = static_cast<int>(v.kz) - band_k_;
+  const int kz_band_hi = static_cast<int>(v.kz) + band_k_;
   foot.masks.assign(static_cast<std::size_t>(foot_w) * foot_w, 0u);
   foot.tops.clear();
   const bool foot_masks = 2 * band_k_ + 1 <= 64;
+  const int r_foot2i = VoxelIndex::discD2(radius_vox_);
   std::array<bool, 8> covered{};
   bool blocked = false;
-  bool first_gather = true;
-  auto gather = [&](double r_m) {
-    nbrs.clear();
-    covered.fill(false);
-    blocked = false;
+  nbrs.clear();
+  const float* dist_table = dist_table_.data();
+  const int n_dist = static_cast<int>(dist_table_.size());
+  const float inv_sat = 1.0f / static_cast<float>(n_sat);
+  // Each gather reads the annulus a grown disc adds (columns farther than sqrt(d2_prev)), so a
+  // grown support costs its own area once; what the smaller discs found is kept.
+  auto gather = [&](double r_m, int d2_prev) {
+    const bool first_gather = d2_prev < 0;
     const double r_vox = r_m / res_;
+    const int vkx = v.kx, vky = v.ky, vkz = v.kz;
     index.forEachInDisc(
-        v.kx, v.ky, r_vox, static_cast<int>(v.kz) - band_k_, static_cast<int>(v.kz) + up_k_,
+        vkx, vky, r_vox, kz_lo, vkz + up_k_,
         [&](const IndexedVoxel& u) {
-          const double dxv = static_cast<double>(u.kx) - v.kx;
-          const double dyv = static_cast<double>(u.ky) - v.ky;
-          const double d2v = dxv * dxv + dyv * dyv;
+          const int dxi = static_cast<int>(u.kx) - vkx;
+          const int dyi = static_cast<int>(u.ky) - vky;
+          const int d2i = dxi * dxi + dyi * dyi;
           const double dz = static_cast<double>(u.z) - zs;
-          if (first_gather && d2v <= r_foot2 && u.kz <= v.kz + band_k_) {
-            const int cx = static_cast<int>(u.kx) - v.kx + foot_r;
-            const int cy = static_cast<int>(u.ky) - v.ky + foot_r;
+          const bool in_foot = d2i <= r_foot2i;
+          if (first_gather && in_foot && u.kz <= kz_band_hi) {
             if (foot_masks) {
-              foot.masks[static_cast<std::size_t>(cy) * foot_w + cx] |= uint64_t{1}
-                                                                        << (u.kz - kz_lo);
+              foot.masks[static_cast<std::size_t>(dyi + foot_r) * foot_w + (dxi + foot_r)] |=
+                  uint64_t{1} << (u.kz - kz_lo);
             }
-            if (u.kz >= v.kz && d2v > 0.0 && u.surface() && dz > 0.0 && dz <= band) {
+            if (u.kz >= v.kz && d2i > 0 && u.surface() && dz > 0.0 && dz <= band) {
               foot.tops.push_back(&u);
             }
           }
-          if (d2v > 0.0 && dz >= -band && dz <= clearance) {
-            covered[sectorOf(static_cast<int>(u.kx) - v.kx, static_cast<int>(u.ky) - v.ky)] = true;
-          }
-          if (d2v <= r_foot2 && dz > h_crit && dz <= clearance) blocked = true;
+          if (d2i > 0 && dz >= -band && dz <= clearance) covered[sectorOf(dxi, dyi)] = true;
+          if (in_foot && dz > h_crit && dz <= clearance) blocked = true;
           if (u.surface() && std::abs(dz) <= band) {
             const int n_eff = (u.flags & kFlagFilled) ? n_sat : std::min<int>(u.n, n_sat);
             if (n_eff <= 0) return;
             Neighbour nb;
-            nb.dx = static_cast<float>(dxv * res_);
-            nb.dy = static_cast<float>(dyv * res_);
+            nb.dx = static_cast<float>(dxi * res_);
+            nb.dy = static_cast<float>(dyi * res_);
             nb.dz = static_cast<float>(dz);
-            nb.d = static_cast<float>(std::sqrt(d2v) * res_);
-            nb.w_count = static_cast<float>(n_eff) / static_cast<float>(n_sat);
-            nb.d2 = static_cast<int>(d2v);
+            nb.d = d2i < n_dist ? dist_table[d2i]
+                                : static_cast<float>(std::sqrt(static_cast<double>(d2i)) * res_);
+            nb.w_count = static_cast<float>(n_eff) * inv_sat;
+            nb.d2 = d2i;
             nbrs.push_back(nb);
           }
-        });
+        },
+        d2_prev);
   };
 
   // Support: the footprint first, grown (x2) up to the largest radius only while it cannot fit
@@ -149,9 +161,10 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
     return sparseKernel(nb.d, radius + 0.5 * res_);
   };
   std::size_t level = 0;
+  int d2_prev = -1;
   for (bool first = true;; first = false, ++level) {
-    gather(r);
-    first_gather = false;
+    gather(r, d2_prev);
+    d2_prev = static_cast<int>(std::floor((r / res_) * (r / res_) + 1e-9));
     if (first) blocked_foot = blocked;
     PlaneFitAccumulator acc;
     W = 0.0;
@@ -187,7 +200,7 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
     double h = 0.0;
     const double tan_s = std::tan(p_.slope_critical_rad);
     for (const Neighbour& nb : nbrs) {
-      if (static_cast<double>(nb.d) * nb.d > r_foot2 * res_ * res_) continue;
+      if (nb.d2 > r_foot2i) continue;
       h = std::max(h, std::abs(static_cast<double>(nb.dz)) - nb.d * tan_s);
     }
     h = std::max(h, risingFaceStep(index, v, fit.slope(), foot_masks ? &foot : nullptr));
@@ -239,7 +252,7 @@ double TraversabilityEstimator::risingFaceStep(const VoxelIndex& index, const In
   const double r_foot2 = radius_vox_ * radius_vox_ + 1e-9;
   const int kz_lo = static_cast<int>(v.kz) - band_k_;  // inside the read range
   const double z_origin = -32768.0 * res_;             // height of key 0's floor
-  const int foot_r = static_cast<int>(radius_vox_);
+  const int foot_r = VoxelIndex::isqrt(VoxelIndex::discD2(radius_vox_));
   const int foot_w = 2 * foot_r + 1;
   double h = 0.0;
   const auto face = [&](const IndexedVoxel& u) {

@@ -3,42 +3,43 @@
 namespace octotrav {
 
 void VoxelIndex::upsert(const IndexedVoxel& v) {
-  auto& c = cells_[cellKey(v.kx >> kCellBits, v.ky >> kCellBits)];
-  auto it = std::lower_bound(c.begin(), c.end(), v, less);
-  if (it != c.end() && it->kx == v.kx && it->ky == v.ky && it->kz == v.kz) {
+  Cell& c = cells_[cellKey(v.kx >> kCellBits, v.ky >> kCellBits)];
+  const int col = columnOf(v.kx, v.ky);
+  auto b = c.voxels.begin() + c.begin[col];
+  auto e = c.voxels.begin() + c.begin[col + 1];
+  auto it = std::lower_bound(b, e, v.kz, [](const IndexedVoxel& a, int z) { return a.kz < z; });
+  if (it != e && it->kz == v.kz) {
     *it = v;
     return;
   }
-  c.insert(it, v);
+  c.voxels.insert(it, v);
+  for (int k = col + 1; k <= kCellColumns; ++k) ++c.begin[k];
   ++size_;
 }
 
 bool VoxelIndex::erase(const octomap::OcTreeKey& key) {
   auto cit = cells_.find(cellKey(key[0] >> kCellBits, key[1] >> kCellBits));
   if (cit == cells_.end()) return false;
-  auto& c = cit->second;
-  IndexedVoxel probe;
-  probe.kx = key[0];
-  probe.ky = key[1];
-  probe.kz = key[2];
-  auto it = std::lower_bound(c.begin(), c.end(), probe, less);
-  if (it == c.end() || it->kx != key[0] || it->ky != key[1] || it->kz != key[2]) return false;
-  c.erase(it);
+  Cell& c = cit->second;
+  const int col = columnOf(key[0], key[1]);
+  auto b = c.voxels.begin() + c.begin[col];
+  auto e = c.voxels.begin() + c.begin[col + 1];
+  auto it = std::lower_bound(b, e, static_cast<int>(key[2]),
+                             [](const IndexedVoxel& a, int z) { return a.kz < z; });
+  if (it == e || it->kz != key[2]) return false;
+  c.voxels.erase(it);
+  for (int k = col + 1; k <= kCellColumns; ++k) --c.begin[k];
   --size_;
-  if (c.empty()) cells_.erase(cit);
+  if (c.voxels.empty()) cells_.erase(cit);
   return true;
 }
 
 const IndexedVoxel* VoxelIndex::find(const octomap::OcTreeKey& key) const {
-  const std::vector<IndexedVoxel>* c = cell(key[0] >> kCellBits, key[1] >> kCellBits);
+  const Cell* c = cell(key[0] >> kCellBits, key[1] >> kCellBits);
   if (!c) return nullptr;
-  IndexedVoxel probe;
-  probe.kx = key[0];
-  probe.ky = key[1];
-  probe.kz = key[2];
-  auto it = std::lower_bound(c->begin(), c->end(), probe, less);
-  if (it == c->end() || it->kx != key[0] || it->ky != key[1] || it->kz != key[2]) return nullptr;
-  return &*it;
+  const IndexedVoxel *b, *e;
+  columnRange(*c, columnOf(key[0], key[1]), key[2], key[2], b, e);
+  return b != e ? b : nullptr;
 }
 
 }  // namespace octotrav

@@ -84,6 +84,7 @@ class TraversabilityEstimator {
   double radius_vox_;                               // footprint radius in voxel edges
   double rmax_vox_;                                 // largest support radius in voxel edges
   std::vector<std::vector<double>> kernel_tables_;  // per growth level, by squared distance
+  std::vector<float> dist_table_;                   // horizontal distance [m] by squared distance
   int band_k_;                                      // keys below a voxel that can hold neighbours
   int up_k_;  // keys above a voxel that are read (band, clearance, surface bits)
 };

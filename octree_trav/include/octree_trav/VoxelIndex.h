@@ -8,6 +8,7 @@
 #include <octomap/OcTreeKey.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <unordered_map>
@@ -32,13 +33,17 @@ struct IndexedVoxel {
   octomap::OcTreeKey key() const { return octomap::OcTreeKey(kx, ky, kz); }
 };
 
-/// A spatial index of the occupied leaf voxels of the tree, in cells of 8 x 8 columns, each cell
-/// a vector sorted by (kz, ky, kx). It is derived data: rebuilt from the tree on load, kept in
-/// step with it after each change. Iteration order is canonical (cells by (cy, cx), voxels in
-/// cell order), so every computation over it is deterministic whatever the update history.
+/// A spatial index of the occupied leaf voxels of the tree, in cells of 8 x 8 columns. A cell
+/// keeps its voxels column by column (sorted by (ky, kx, kz)) with the offset of each column, so
+/// a disc or a column is read without scanning the cell's other columns. It is derived data:
+/// rebuilt from the tree on load, kept in step with it after each change. Iteration order is
+/// canonical (cells by (cy, cx), voxels in cell order), so every computation over it is
+/// deterministic whatever the update history.
 class VoxelIndex {
  public:
   static constexpr int kCellBits = 3;
+  static constexpr int kCellSide = 1 << kCellBits;
+  static constexpr int kCellColumns = kCellSide * kCellSide;
 
   void clear() {
     cells_.clear();
@@ -56,15 +61,31 @@ class VoxelIndex {
   }
   /// Occupied-voxel cells (8 x 8 columns) as (cx, cy) pairs, for dirty-region bookkeeping.
   static uint32_t cellOf(int kx, int ky) { return cellKey(kx >> kCellBits, ky >> kCellBits); }
-  /// Calls f for the voxels of cell (cx, cy) with kz in [kz_lo, kz_hi].
+  /// Calls f for the voxels of cell (cx, cy) with kz in [kz_lo, kz_hi], in cell order.
   template <typename F>
   void forEachInCell(int cx, int cy, int kz_lo, int kz_hi, F&& f) const;
   bool contains(const octomap::OcTreeKey& key) const { return find(key) != nullptr; }
 
   /// Calls f(const IndexedVoxel&) for each voxel whose column centre lies within r_vox voxel
-  /// edges of column (kx, ky) and whose kz is in [kz_lo, kz_hi].
+  /// edges of column (kx, ky) and whose kz is in [kz_lo, kz_hi]. With d2_min >= 0, only the
+  /// columns farther than sqrt(d2_min) (an annulus: what a grown disc adds to a smaller one).
   template <typename F>
-  void forEachInDisc(int kx, int ky, double r_vox, int kz_lo, int kz_hi, F&& f) const;
+  void forEachInDisc(int kx, int ky, double r_vox, int kz_lo, int kz_hi, F&& f,
+                     int d2_min = -1) const;
+
+  /// The largest squared column distance [voxel edges^2] inside a disc of radius r_vox:
+  /// distances between columns are integers, so d2 <= r_vox^2 iff d2 <= floor(r_vox^2) (with a
+  /// tolerance: 0.35 / 0.05 is 6.999...).
+  static int discD2(double r_vox) { return static_cast<int>(std::floor(r_vox * r_vox + 1e-9)); }
+  /// floor(sqrt(n)), exact: the half side of the square around a disc of squared radius n, so
+  /// that the columns at (+-r, 0) and (0, +-r) are in.
+  static int isqrt(int n) {
+    if (n <= 0) return 0;
+    int r = static_cast<int>(std::sqrt(static_cast<double>(n)));
+    while (r * r > n) --r;
+    while ((r + 1) * (r + 1) <= n) ++r;
+    return r;
+  }
 
   /// Calls f for the voxels of one column with kz in [kz_lo, kz_hi], bottom up.
   template <typename F>
@@ -75,54 +96,77 @@ class VoxelIndex {
   void forEach(F&& f) const;
 
  private:
+  struct Cell {
+    std::vector<IndexedVoxel> voxels;  ///< column by column, each column bottom up
+    /// voxels of column c (c = (ky & 7) * 8 + (kx & 7)) are [begin[c], begin[c + 1])
+    std::array<uint32_t, kCellColumns + 1> begin{};
+  };
   static uint32_t cellKey(int cx, int cy) {
     return (static_cast<uint32_t>(cx) << 16) | static_cast<uint32_t>(cy);
   }
-  static bool less(const IndexedVoxel& a, const IndexedVoxel& b) {
-    if (a.kz != b.kz) return a.kz < b.kz;
-    if (a.ky != b.ky) return a.ky < b.ky;
-    return a.kx < b.kx;
+  static int columnOf(int kx, int ky) {
+    return ((ky & (kCellSide - 1)) << kCellBits) | (kx & (kCellSide - 1));
   }
-  const std::vector<IndexedVoxel>* cell(int cx, int cy) const {
+  const Cell* cell(int cx, int cy) const {
     auto it = cells_.find(cellKey(cx, cy));
     return it == cells_.end() ? nullptr : &it->second;
   }
+  /// The voxels of column col of cell c with kz in [kz_lo, kz_hi].
+  static void columnRange(const Cell& c, int col, int kz_lo, int kz_hi, const IndexedVoxel*& first,
+                          const IndexedVoxel*& last) {
+    const IndexedVoxel* b = c.voxels.data() + c.begin[col];
+    const IndexedVoxel* e = c.voxels.data() + c.begin[col + 1];
+    if (e - b > 8) {
+      b = std::lower_bound(b, e, kz_lo, [](const IndexedVoxel& v, int z) { return v.kz < z; });
+    } else {
+      while (b != e && b->kz < kz_lo) ++b;
+    }
+    const IndexedVoxel* x = b;
+    while (x != e && x->kz <= kz_hi) ++x;
+    first = b;
+    last = x;
+  }
 
-  std::unordered_map<uint32_t, std::vector<IndexedVoxel>> cells_;
+  std::unordered_map<uint32_t, Cell> cells_;
   std::size_t size_ = 0;
 };
 
 template <typename F>
-void VoxelIndex::forEachInDisc(int kx, int ky, double r_vox, int kz_lo, int kz_hi, F&& f) const {
-  if (kz_hi < kz_lo) return;
-  const int r = static_cast<int>(r_vox);
-  // Squared distances between columns are integers: d2 <= r_vox^2 iff d2 <= floor(r_vox^2).
-  const int r2i = static_cast<int>(std::floor(r_vox * r_vox + 1e-9));
+void VoxelIndex::forEachInDisc(int kx, int ky, double r_vox, int kz_lo, int kz_hi, F&& f,
+                               int d2_min) const {
+  if (kz_hi < kz_lo || r_vox < 0.0) return;
+  const int r2i = discD2(r_vox);
+  const int r = isqrt(r2i);
   const int x0 = std::max(0, kx - r), x1 = std::min(65535, kx + r);
   const int y0 = std::max(0, ky - r), y1 = std::min(65535, ky + r);
-  IndexedVoxel probe;
-  probe.kz = static_cast<uint16_t>(std::clamp(kz_lo, 0, 65535));
-  probe.ky = 0;
-  probe.kx = 0;
   for (int cy = y0 >> kCellBits; cy <= (y1 >> kCellBits); ++cy) {
+    const int ya = std::max(y0, cy << kCellBits), yb = std::min(y1, (cy << kCellBits) + 7);
     for (int cx = x0 >> kCellBits; cx <= (x1 >> kCellBits); ++cx) {
-      const std::vector<IndexedVoxel>* c = cell(cx, cy);
+      const Cell* c = cell(cx, cy);
       if (!c) continue;
-      auto it = std::lower_bound(c->begin(), c->end(), probe, less);
-      const auto end = c->end();
-      while (it != end && it->kz <= kz_hi) {
-        // Rows of this level past the disc: jump to the next level (entries are sorted by
-        // kz, ky, kx). Integer distances: exact, and no conversions in the scan.
-        if (it->ky > y1) {
-          IndexedVoxel next;
-          next.kz = static_cast<uint16_t>(it->kz + 1);
-          if (next.kz == 0) break;
-          it = std::lower_bound(it, end, next, less);
-          continue;
+      const int xa = std::max(x0, cx << kCellBits), xb = std::min(x1, (cx << kCellBits) + 7);
+      for (int y = ya; y <= yb; ++y) {
+        const int dy = y - ky;
+        const int rest = r2i - dy * dy;
+        if (rest < 0) continue;
+        // Columns of this row inside the disc: |dx| <= w.
+        const int w = isqrt(rest);
+        const int lo = std::max(xa, kx - w), hi = std::min(xb, kx + w);
+        // Columns at d2 <= d2_min were read by the smaller disc: |dx| <= wi.
+        const int inner = d2_min - dy * dy;
+        const int wi = inner >= 0 ? isqrt(inner) : -1;
+        const int row = (y & (kCellSide - 1)) << kCellBits;
+        for (int x = lo; x <= hi; ++x) {
+          if (wi >= 0 && x >= kx - wi && x <= kx + wi) {
+            x = kx + wi;  // skip the inner run
+            continue;
+          }
+          const int col = row | (x & (kCellSide - 1));
+          if (c->begin[col] == c->begin[col + 1]) continue;
+          const IndexedVoxel *b, *e;
+          columnRange(*c, col, kz_lo, kz_hi, b, e);
+          for (; b != e; ++b) f(*b);
         }
-        const int dx = static_cast<int>(it->kx) - kx, dy = static_cast<int>(it->ky) - ky;
-        if (dy >= -r && dx * dx + dy * dy <= r2i) f(*it);
-        ++it;
       }
     }
   }
@@ -131,25 +175,24 @@ void VoxelIndex::forEachInDisc(int kx, int ky, double r_vox, int kz_lo, int kz_h
 template <typename F>
 void VoxelIndex::forEachInColumn(int kx, int ky, int kz_lo, int kz_hi, F&& f) const {
   if (kz_hi < kz_lo) return;
-  const std::vector<IndexedVoxel>* c = cell(kx >> kCellBits, ky >> kCellBits);
+  const Cell* c = cell(kx >> kCellBits, ky >> kCellBits);
   if (!c) return;
-  IndexedVoxel probe;
-  probe.kz = static_cast<uint16_t>(std::clamp(kz_lo, 0, 65535));
-  auto it = std::lower_bound(c->begin(), c->end(), probe, less);
-  for (; it != c->end() && it->kz <= kz_hi; ++it) {
-    if (it->kx == kx && it->ky == ky) f(*it);
-  }
+  const IndexedVoxel *b, *e;
+  columnRange(*c, columnOf(kx, ky), kz_lo, kz_hi, b, e);
+  for (; b != e; ++b) f(*b);
 }
 
 template <typename F>
 void VoxelIndex::forEachInCell(int cx, int cy, int kz_lo, int kz_hi, F&& f) const {
   if (kz_hi < kz_lo) return;
-  const std::vector<IndexedVoxel>* c = cell(cx, cy);
+  const Cell* c = cell(cx, cy);
   if (!c) return;
-  IndexedVoxel probe;
-  probe.kz = static_cast<uint16_t>(std::clamp(kz_lo, 0, 65535));
-  auto it = std::lower_bound(c->begin(), c->end(), probe, less);
-  for (; it != c->end() && it->kz <= kz_hi; ++it) f(*it);
+  for (int col = 0; col < kCellColumns; ++col) {
+    if (c->begin[col] == c->begin[col + 1]) continue;
+    const IndexedVoxel *b, *e;
+    columnRange(*c, col, kz_lo, kz_hi, b, e);
+    for (; b != e; ++b) f(*b);
+  }
 }
 
 template <typename F>
@@ -162,7 +205,7 @@ void VoxelIndex::forEach(F&& f) const {
     return ay != by ? ay < by : (a >> 16) < (b >> 16);
   });
   for (uint32_t k : keys) {
-    for (const IndexedVoxel& v : cells_.at(k)) f(v);
+    for (const IndexedVoxel& v : cells_.at(k).voxels) f(v);
   }
 }
 

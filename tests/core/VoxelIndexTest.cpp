@@ -1,0 +1,127 @@
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+#include <tuple>
+#include <vector>
+
+#include "octree_trav/VoxelIndex.h"
+
+namespace octotrav {
+namespace {
+
+using Key3 = std::tuple<int, int, int>;
+
+IndexedVoxel voxelAt(int kx, int ky, int kz) {
+  IndexedVoxel v;
+  v.kx = static_cast<uint16_t>(kx);
+  v.ky = static_cast<uint16_t>(ky);
+  v.kz = static_cast<uint16_t>(kz);
+  return v;
+}
+
+// A random cloud of voxels around (1000, 1000, 500), crossing cell boundaries, with some tall
+// columns (longer than the short linear scan of a column).
+struct RandomIndex {
+  VoxelIndex index;
+  std::set<Key3> keys;
+  explicit RandomIndex(unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_int_distribution<int> xy(980, 1020), z(490, 510);
+    for (int i = 0; i < 4000; ++i) add(xy(rng), xy(rng), z(rng));
+    for (int kz = 480; kz < 520; ++kz) add(1001, 999, kz);
+  }
+  void add(int x, int y, int z) {
+    index.upsert(voxelAt(x, y, z));
+    keys.insert({x, y, z});
+  }
+};
+
+std::vector<Key3> bruteDisc(const std::set<Key3>& keys, int kx, int ky, int d2_max, int d2_min,
+                            int kz_lo, int kz_hi) {
+  std::vector<Key3> out;
+  for (const auto& [x, y, z] : keys) {
+    const int d2 = (x - kx) * (x - kx) + (y - ky) * (y - ky);
+    if (d2 <= d2_max && d2 > d2_min && z >= kz_lo && z <= kz_hi) out.emplace_back(x, y, z);
+  }
+  return out;
+}
+
+TEST(VoxelIndex, FindUpsertEraseKeepEveryColumnSorted) {
+  RandomIndex r(1);
+  EXPECT_EQ(r.index.size(), r.keys.size());
+  for (const auto& [x, y, z] : r.keys) {
+    const IndexedVoxel* v = r.index.find(octomap::OcTreeKey(x, y, z));
+    ASSERT_NE(v, nullptr);
+    EXPECT_EQ(v->kx, x);
+    EXPECT_EQ(v->ky, y);
+    EXPECT_EQ(v->kz, z);
+  }
+  EXPECT_EQ(r.index.find(octomap::OcTreeKey(1001, 999, 520)), nullptr);
+  // Erase half, then every column still reads bottom up and finds exactly what is left.
+  std::set<Key3> left;
+  int i = 0;
+  for (const auto& k : r.keys) {
+    const auto& [x, y, z] = k;
+    if (i++ % 2) {
+      EXPECT_TRUE(r.index.erase(octomap::OcTreeKey(x, y, z)));
+    } else {
+      left.insert(k);
+    }
+  }
+  EXPECT_FALSE(r.index.erase(octomap::OcTreeKey(1, 1, 1)));
+  EXPECT_EQ(r.index.size(), left.size());
+  std::set<Key3> seen;
+  r.index.forEach([&](const IndexedVoxel& v) { seen.insert({v.kx, v.ky, v.kz}); });
+  EXPECT_EQ(seen, left);
+  int last = -1;
+  r.index.forEachInColumn(1001, 999, 0, 65535, [&](const IndexedVoxel& v) {
+    EXPECT_GT(static_cast<int>(v.kz), last);
+    last = v.kz;
+  });
+}
+
+TEST(VoxelIndex, DiscAndAnnulusEqualBruteForce) {
+  RandomIndex r(2);
+  // 0.35 / 0.05 is 6.999...: the disc must still hold the columns at distance 7 on the axes.
+  for (double r_vox : {0.0, 1.0, 2.5, 0.35 / 0.05, 8.0, 14.0, 20.0}) {
+    for (int c = 0; c < 12; ++c) {
+      const int kx = 990 + 2 * c, ky = 1010 - 3 * c;
+      const int kz_lo = 495 - c, kz_hi = 505 + (c % 3);
+      const int d2_max = VoxelIndex::discD2(r_vox);
+      for (int d2_min : {-1, d2_max / 4, d2_max - 1}) {
+        std::vector<Key3> got;
+        r.index.forEachInDisc(
+            kx, ky, r_vox, kz_lo, kz_hi,
+            [&](const IndexedVoxel& v) { got.emplace_back(v.kx, v.ky, v.kz); }, d2_min);
+        std::vector<Key3> want = bruteDisc(r.keys, kx, ky, d2_max, d2_min, kz_lo, kz_hi);
+        std::sort(got.begin(), got.end());
+        EXPECT_EQ(got, want) << "r " << r_vox << " centre " << kx << "," << ky << " d2_min "
+                             << d2_min;
+      }
+    }
+  }
+  EXPECT_EQ(VoxelIndex::discD2(0.35 / 0.05), 49);
+  EXPECT_EQ(VoxelIndex::isqrt(49), 7);
+  EXPECT_EQ(VoxelIndex::isqrt(48), 6);
+  EXPECT_EQ(VoxelIndex::isqrt(0), 0);
+}
+
+TEST(VoxelIndex, CellVisitsEachVoxelOnceInTheKzRange) {
+  RandomIndex r(3);
+  const int cx = 1000 >> VoxelIndex::kCellBits, cy = 1000 >> VoxelIndex::kCellBits;
+  std::vector<Key3> got;
+  r.index.forEachInCell(cx, cy, 498, 503,
+                        [&](const IndexedVoxel& v) { got.emplace_back(v.kx, v.ky, v.kz); });
+  std::vector<Key3> want;
+  for (const auto& [x, y, z] : r.keys) {
+    if ((x >> VoxelIndex::kCellBits) == cx && (y >> VoxelIndex::kCellBits) == cy && z >= 498 &&
+        z <= 503)
+      want.emplace_back(x, y, z);
+  }
+  std::sort(got.begin(), got.end());
+  EXPECT_EQ(got, want);
+}
+
+}  // namespace
+}  // namespace octotrav
