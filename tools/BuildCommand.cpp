@@ -283,6 +283,8 @@ int runBuild(const Args& args) {
   } catch (const std::exception& e) {
     return failUsage("build", e.what());
   }
+  // Offline, nobody reads the map before the end: one traversability update for all scans.
+  map->setRefreshEvery(0);
   Builder builder(o, *map);
   std::size_t cloud_index = 0;
   for (std::size_t i = 0; i < o.inputs.size(); ++i) {
@@ -316,8 +318,15 @@ int runBuild(const Args& args) {
     return failUsage("build", "no scan could be inserted (" +
                                   std::to_string(builder.totals().skipped) + " skipped)");
   }
+  Totals totals = builder.totals();
+  const auto t_refresh = std::chrono::steady_clock::now();
+  map->refreshTraversability();
+  const double refresh_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_refresh).count();
+  totals.seconds_trav += refresh_s;
+  totals.seconds_total += refresh_s;
   if (Status saved = map->save(o.out); !saved.isOk()) return failUsage("build", saved.message());
-  printSummary(builder.totals(), *map, o, builder);
+  printSummary(totals, *map, o, builder);
   return kExitOk;
 }
 

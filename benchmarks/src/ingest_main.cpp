@@ -30,12 +30,14 @@ double since(Clock::time_point t0) {
 const char* kUsage =
     "usage: octotrav_bench_ingest --engine ours|exact|octomap [--resolution M] [--max-range M]\n"
     "                             (--scans FILE | --scene NAME [--max-scans N] [--speed V])\n"
-    "                             [--robot CONFIG] [--threads N] [--full-recompute]\n"
+    "                             [--robot CONFIG] [--threads N] [--refresh-every N]\n"
+    "                             [--full-recompute]\n"
     "                             [--io DIR] [--save MAP.ot]\n"
     "                             [--per-scan CSV]\n"
     "  ours     TraversabilityMap::insertScan (fast insertion + incremental update)\n"
     "  exact    the same with exact per-ray casting\n"
-    "  octomap  plain octomap::OcTree::insertPointCloud, as octomap_server does per scan\n";
+    "  octomap  plain octomap::OcTree::insertPointCloud, as octomap_server does per scan\n"
+    "  --refresh-every N  the traversability update once every N scans (1: each scan)\n";
 
 int usage(const std::string& why) {
   std::cerr << "octotrav_bench_ingest: " << why << "\n" << kUsage;
@@ -77,7 +79,7 @@ std::string num(double v) {
 int main(int argc, char** argv) {
   std::string engine, scans_file, scene, io_dir, per_scan_csv, robot_file, save_to;
   double resolution = 0, max_range = 0, speed = 0;
-  int max_scans = 0, threads = 2;
+  int max_scans = 0, threads = 2, refresh_every = 1;
   bool full_recompute = false;
   std::vector<std::string> args(argv + 1, argv + argc);
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -105,6 +107,8 @@ int main(int argc, char** argv) {
         max_range = std::stod(v);
       } else if (a == "--speed" && value(v)) {
         speed = std::stod(v);
+      } else if (a == "--refresh-every" && value(v)) {
+        refresh_every = std::stoi(v);
       } else if (a == "--threads" && value(v)) {
         threads = std::stoi(v);
       } else if (a == "--max-scans" && value(v)) {
@@ -168,6 +172,7 @@ int main(int argc, char** argv) {
     map->setInsertionMode(engine == "exact" ? octotrav::InsertionMode::kExact
                                             : octotrav::InsertionMode::kFast);
     map->setThreads(static_cast<unsigned>(std::max(1, threads)));
+    map->setRefreshEvery(static_cast<unsigned>(std::max(0, refresh_every)));
   }
 
   std::vector<double> scan_s, trav_s;
@@ -204,6 +209,14 @@ int main(int argc, char** argv) {
       recomputed_sum += double(r->voxels_recomputed);
     }
   }
+  if (map && map->traversabilityPending()) {
+    // The scans after the last update: folded in on the clock, as the last scan's.
+    const auto t0 = Clock::now();
+    recomputed_sum += double(map->refreshTraversability());
+    const double w = since(t0);
+    scan_s.back() += w;
+    trav_s.back() += w;
+  }
   const double wall_ingest = since(t_all);
   double total = 0, trav = 0;
   for (double v : scan_s) total += v;
@@ -220,7 +233,8 @@ int main(int argc, char** argv) {
                     ",\"tenth2_median_ms\":" + num(1e3 * tenthMedian(scan_s, 1)) +
                     ",\"tenth10_median_ms\":" + num(1e3 * tenthMedian(scan_s, 9));
   if (map) {
-    out += ",\"trav_share\":" + num(total > 0 ? trav / total : 0) +
+    out += ",\"refresh_every\":" + std::to_string(refresh_every) +
+           ",\"trav_share\":" + num(total > 0 ? trav / total : 0) +
            ",\"trav_ms_p50\":" + num(1e3 * median(trav_s)) +
            ",\"changed_per_scan\":" + num(changed_sum / double(scan_s.size())) +
            ",\"recomputed_per_scan\":" + num(recomputed_sum / double(scan_s.size()));

@@ -84,6 +84,14 @@ Result<std::unique_ptr<TraversabilityMap>> TraversabilityMap::load(const std::st
 }
 
 Status TraversabilityMap::save(const std::string& path) const {
+  if (!pending_.empty()) {
+    // The file keeps scores as they are and a load does not recompute them: saving now would
+    // store stale scores for good.
+    return Status(StatusCode::kFailedPrecondition,
+                  "TraversabilityMap::save: " + std::to_string(pending_scans_) +
+                      " scan(s) not yet folded into the traversability scores; call "
+                      "refreshTraversability() first");
+  }
   return tree_->writeFileAtomic(path);
 }
 
@@ -91,6 +99,8 @@ void TraversabilityMap::clear() {
   tree_->clear();
   index_.clear();
   last_changed_.clear();
+  pending_.clear();
+  pending_scans_ = 0;
   ++revision_;
 }
 
@@ -258,6 +268,25 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
 }
 
 std::size_t TraversabilityMap::refreshKeys(const std::vector<octomap::OcTreeKey>& keys) {
+  indexChanges(keys);
+  return refreshTraversability();
+}
+
+void TraversabilityMap::setRefreshEvery(unsigned scans) { refresh_every_ = scans; }
+
+std::size_t TraversabilityMap::refreshTraversability() {
+  pending_scans_ = 0;
+  if (pending_.empty()) return 0;
+  // Scans in a row change the same places (the rings move a little each scan): one key once.
+  std::sort(pending_.begin(), pending_.end(),
+            [](const auto& a, const auto& b) { return packKey(a) < packKey(b); });
+  pending_.erase(std::unique(pending_.begin(), pending_.end()), pending_.end());
+  const std::size_t n = recomputeDirty(pending_);
+  pending_.clear();
+  return n;
+}
+
+void TraversabilityMap::indexChanges(const std::vector<octomap::OcTreeKey>& keys) {
   std::unordered_set<uint64_t> seen;
   last_unchanged_ = 0;
   std::vector<octomap::OcTreeKey> changed;
@@ -290,11 +319,13 @@ std::size_t TraversabilityMap::refreshKeys(const std::vector<octomap::OcTreeKey>
     updateSurfaceBit(k);
     if (k[2] > 0) updateSurfaceBit(octomap::OcTreeKey(k[0], k[1], static_cast<uint16_t>(k[2] - 1)));
   }
-  return recomputeDirty(changed);
+  pending_.insert(pending_.end(), changed.begin(), changed.end());
 }
 
 std::size_t TraversabilityMap::recomputeAll() {
   last_changed_.clear();
+  pending_.clear();
+  pending_scans_ = 0;
   rebuildIndex();
   std::vector<octomap::OcTreeKey> all;
   all.reserve(index_.size());
@@ -392,7 +423,13 @@ Result<ScanInsertStats> TraversabilityMap::insertScanWorld(const octomap::Pointc
   const auto t1 = Clock::now();
   last_changed_.clear();
   st.voxels_changed = changed.size();
-  st.voxels_recomputed = refreshKeys(changed);
+  indexChanges(changed);
+  if (refresh_every_ > 0 && ++pending_scans_ >= refresh_every_) {
+    st.voxels_recomputed = refreshTraversability();
+    st.traversability_updated = true;
+  } else if (refresh_every_ == 0) {
+    ++pending_scans_;
+  }
   st.voxels_unchanged = last_unchanged_;
   st.seconds_traversability = secondsSince(t1);
   ++revision_;

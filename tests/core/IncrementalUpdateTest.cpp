@@ -116,6 +116,70 @@ INSTANTIATE_TEST_SUITE_P(IncrementalUpdate, IncrementalUpdateModes,
                            return std::string(i.param == InsertionMode::kFast ? "Fast" : "Exact");
                          });
 
+// The update run once every few scans (or only when asked) folds all pending scans in at once;
+// the result is the same full recomputation's.
+TEST(IncrementalUpdate, RefreshEveryFewScansEqualsFullRecomputation) {
+  for (unsigned every : {3u, 0u}) {
+    RobotParams p = testParams(0.1);
+    p.max_range_m = 12.0;
+    TraversabilityMap map(p);
+    map.setRefreshEvery(every);
+    EXPECT_EQ(map.refreshEvery(), every);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-4.0, 4.0);
+    std::vector<Box> boxes = {{1, 1.6, -0.5, 0.5, 0, 0.3}, {-2, -1.5, 1, 3, 0, 1.5}};
+    std::size_t updates = 0;
+    for (int scan = 0; scan < 14; ++scan) {
+      if (scan == 7) boxes[0].x0 += 0.7, boxes[0].x1 += 0.7;
+      const octomap::point3d o(static_cast<float>(u(rng)), static_cast<float>(u(rng)), 0.6f);
+      auto r = map.insertScanWorld(castScan(o, boxes, rng, p.max_range_m), o);
+      ASSERT_TRUE(r.isOk()) << r.status().message();
+      EXPECT_EQ(r->traversability_updated, every != 0 && scan % every == every - 1);
+      if (r->traversability_updated) {
+        ++updates;
+        EXPECT_EQ(map.pendingScans(), 0u);
+        EXPECT_FALSE(map.traversabilityPending());
+        expectEqualToFullRecompute(map);
+      } else {
+        EXPECT_EQ(r->voxels_recomputed, 0u);
+        EXPECT_GT(map.pendingScans(), 0u);
+      }
+    }
+    EXPECT_EQ(updates, every == 0 ? 0u : 14u / every);
+    ASSERT_TRUE(map.traversabilityPending());
+    // A save now would keep stale scores for good: refused, and nothing is lost.
+    const std::string path = ::testing::TempDir() + "octotrav_pending.ot";
+    const Status refused = map.save(path);
+    EXPECT_EQ(refused.code(), StatusCode::kFailedPrecondition);
+    EXPECT_NE(refused.message().find("refreshTraversability"), std::string::npos);
+    EXPECT_GT(map.refreshTraversability(), 0u);
+    expectEqualToFullRecompute(map);
+    EXPECT_TRUE(map.save(path).isOk());
+    std::remove(path.c_str());
+  }
+}
+
+TEST(IncrementalUpdate, PendingScansLeaveNewGroundUnscoredUntilTheUpdate) {
+  RobotParams p = testParams(0.1);
+  p.max_range_m = 12.0;
+  TraversabilityMap map(p);
+  map.setRefreshEvery(0);
+  std::mt19937 rng(3);
+  const octomap::point3d o(0.f, 0.f, 0.6f);
+  ASSERT_TRUE(map.insertScanWorld(castScan(o, {}, rng, p.max_range_m), o).isOk());
+  // The ground is in the tree and the index at once; its scores wait for the update.
+  const MapCounts pending = map.counts();
+  EXPECT_GT(pending.surface_voxels, 100u);
+  EXPECT_EQ(pending.traversable, 0u);
+  EXPECT_EQ(map.pendingScans(), 1u);
+  EXPECT_GT(map.refreshTraversability(), 100u);
+  const MapCounts done = map.counts();
+  EXPECT_EQ(done.surface_voxels, pending.surface_voxels);
+  EXPECT_GT(done.traversable, 100u);
+  EXPECT_EQ(map.pendingScans(), 0u);
+  EXPECT_EQ(map.refreshTraversability(), 0u);  // nothing left
+}
+
 TEST(IncrementalUpdate, RemeasuringWithoutChangeRecomputesNothing) {
   RobotParams p = testParams(0.1);
   TraversabilityMap map(p);

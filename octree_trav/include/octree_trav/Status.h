@@ -9,12 +9,13 @@ namespace octotrav {
 /// Error codes shared by the core, the command line and the wire (`status` fields).
 enum class StatusCode : int {
   kOk = 0,
-  kInvalidArgument = 1,  ///< a value given by the caller is wrong (NaN point, bad quaternion...)
-  kNotFound = 2,         ///< a file or an entity does not exist
-  kBadFile = 3,          ///< a file exists but is not what it should be (truncated, wrong type)
-  kIoError = 4,          ///< the operating system refused a read or a write
-  kOutOfRange = 5,       ///< a point outside the octree's addressable range
-  kInternal = 6,         ///< a broken invariant reported instead of crashing a server
+  kInvalidArgument = 1,     ///< a value given by the caller is wrong (NaN point, bad quaternion...)
+  kNotFound = 2,            ///< a file or an entity does not exist
+  kBadFile = 3,             ///< a file exists but is not what it should be (truncated, wrong type)
+  kIoError = 4,             ///< the operating system refused a read or a write
+  kOutOfRange = 5,          ///< a point outside the octree's addressable range
+  kInternal = 6,            ///< a broken invariant reported instead of crashing a server
+  kFailedPrecondition = 7,  ///< the call needs another first (save with scores not yet updated)
 };
 
 /// The result of an operation on input: ok, or a code with a message that names the function,

@@ -32,6 +32,7 @@ struct ScanInsertStats {
   std::size_t voxels_changed = 0;        ///< occupied voxels created, removed or re-measured
   std::size_t voxels_unchanged = 0;      ///< of those, re-measured but the same to the estimator
   std::size_t voxels_recomputed = 0;     ///< voxels whose traversability was recomputed
+  bool traversability_updated = false;   ///< the update ran after this scan (setRefreshEvery)
   double seconds_insert = 0.0;           ///< ray casting and tree update
   double seconds_traversability = 0.0;   ///< the incremental traversability update
 };
@@ -97,6 +98,21 @@ class TraversabilityMap {
   void setThreads(unsigned threads) { threads_ = std::max(1u, threads); }
   unsigned threads() const { return threads_; }
 
+  /// The traversability update of inserted scans runs once every `scans` scans: 1 (the
+  /// default) after each scan, 0 only when refreshTraversability() is called. In between, the
+  /// occupancy, the index and the heights are current, and the scores are those of the last
+  /// update (a voxel first seen since has none yet). The update folds in every pending scan at
+  /// once, so a stretch of scans that keep changing the same ground is estimated once; the
+  /// result equals a full recomputation either way. Touches and recomputeAll() update at once.
+  void setRefreshEvery(unsigned scans);
+  unsigned refreshEvery() const { return refresh_every_; }
+  /// Runs the pending traversability update now; returns the number of voxels recomputed.
+  std::size_t refreshTraversability();
+  /// Scans inserted since the last traversability update.
+  unsigned pendingScans() const { return pending_scans_; }
+  /// Whether changes wait for the traversability update (save() refuses until it ran).
+  bool traversabilityPending() const { return !pending_.empty(); }
+
   /// Folds tactile contacts in (DESIGN.md section 3): touched flags and counts, blind-spot fill,
   /// then the neighbourhood recomputed.
   Result<TouchStats> applyTouches(const std::vector<TouchObservation>& contacts);
@@ -146,6 +162,9 @@ class TraversabilityMap {
                       std::vector<octomap::OcTreeKey>& changed);
   IndexedVoxel indexedFrom(const octomap::OcTreeKey& key, const TravOcTreeNode& node) const;
   void updateSurfaceBit(const octomap::OcTreeKey& key);
+  /// Brings the index in step with the tree for these keys; what changed for the estimator
+  /// joins pending_.
+  void indexChanges(const std::vector<octomap::OcTreeKey>& keys);
   std::size_t recomputeDirty(const std::vector<octomap::OcTreeKey>& changed);
   bool writeEstimate(const octomap::OcTreeKey& key, const VoxelEstimate& e);
   VoxelAnswer answerFrom(const IndexedVoxel& v) const;
@@ -156,7 +175,10 @@ class TraversabilityMap {
   VoxelIndex index_;
   uint64_t revision_ = 0;
   std::vector<octomap::OcTreeKey> last_changed_;
-  std::size_t last_unchanged_ = 0;  // voxels the last refreshKeys found unchanged
+  std::size_t last_unchanged_ = 0;           // voxels the last refreshKeys found unchanged
+  std::vector<octomap::OcTreeKey> pending_;  // changed for the estimator, not yet recomputed
+  unsigned refresh_every_ = 1;
+  unsigned pending_scans_ = 0;
   InsertionMode mode_ = InsertionMode::kFast;
   unsigned threads_ = 2;
   std::unique_ptr<FreeSpaceCaster> caster_;  // per-scan scratch of the fast insertion
