@@ -62,7 +62,8 @@ TravState TraversabilityEstimator::state(float t, float sigma2) const {
 VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
                                                 const IndexedVoxel& v) const {
   VoxelEstimate e;
-  e.surface = isSurface(index, v.key());
+  // The index keeps the surface bit current (isSurface on every change and the voxel below).
+  e.surface = v.surface();
   if (!e.surface) return e;
 
   const double zs = v.z;
@@ -77,12 +78,16 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
   // empty), and whether an obstacle stands inside the footprint between step and clearance.
   // Scratch reused across calls; referenced once here (each access to a thread_local of a
   // shared library is a call).
-  thread_local std::vector<Neighbour> tl_nbrs;
-  thread_local FootprintColumns tl_foot;
-  std::vector<Neighbour>& nbrs = tl_nbrs;
+  struct Scratch {
+    std::vector<Neighbour> nbrs;
+    FootprintColumns foot;
+  };
+  thread_local Scratch tl_scratch;
+  Scratch& scratch = tl_scratch;
+  std::vector<Neighbour>& nbrs = scratch.nbrs;
   // The footprint's columns as the first gather saw them, for the rising-face rule: which of
   // the levels [kz - band, kz + band] are occupied, and the surface voxels above v's own.
-  FootprintColumns& foot = tl_foot;
+  FootprintColumns& foot = scratch.foot;
   const int foot_r = VoxelIndex::isqrt(VoxelIndex::discD2(radius_vox_));
   const int foot_w = 2 * foot_r + 1;
   const int kz_lo = static_cast<int>(v.kz) - band_k_;

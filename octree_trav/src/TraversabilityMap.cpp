@@ -165,9 +165,9 @@ void TraversabilityMap::rebuildIndex() {
   for (const auto& k : keys) updateSurfaceBit(k);
 }
 
-bool TraversabilityMap::writeEstimate(const octomap::OcTreeKey& key, const VoxelEstimate& e) {
+bool TraversabilityMap::writeEstimate(IndexedVoxel* v, const VoxelEstimate& e) {
+  const octomap::OcTreeKey key = v->key();
   TravOcTreeNode* node = tree_->search(key);
-  IndexedVoxel* v = index_.findMutable(key);
   if (!node) return false;
   const uint16_t old_t = node->scoreQuantized();
   const float old_s = node->sigma2();
@@ -243,7 +243,8 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
   }
   // Then, per voxel, whether a changed column lies within its own reach.
   const ChangedColumns columns(changed);
-  std::vector<octomap::OcTreeKey> todo;
+  // Pointers into the index: nothing is inserted or erased until the estimates are written.
+  std::vector<const IndexedVoxel*> todo;
   for (const auto& kv : dirty_cells) {
     const int dist = kv.second.dist;
     index_.forEachInCell(static_cast<int>(kv.first >> 16), static_cast<int>(kv.first & 0xFFFF),
@@ -253,16 +254,16 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
                            const int r = static_cast<int>(v.reach);
                            if (r + 1 < dist) return;
                            if (v.reach == 0xFFFF || columns.anyWithinDisc(v.kx, v.ky, r)) {
-                             todo.push_back(v.key());
+                             todo.push_back(&v);
                            }
                          });
   }
   std::vector<VoxelEstimate> results(todo.size());
-  parallelFor(todo.size(), threads_, [&](std::size_t i) {
-    results[i] = estimator_.estimate(index_, *index_.find(todo[i]));
-  });
+  parallelFor(todo.size(), threads_,
+              [&](std::size_t i) { results[i] = estimator_.estimate(index_, *todo[i]); });
   for (std::size_t i = 0; i < todo.size(); ++i) {
-    if (writeEstimate(todo[i], results[i])) last_changed_.push_back(todo[i]);
+    IndexedVoxel* v = const_cast<IndexedVoxel*>(todo[i]);
+    if (writeEstimate(v, results[i])) last_changed_.push_back(v->key());
   }
   return todo.size();
 }
@@ -327,15 +328,15 @@ std::size_t TraversabilityMap::recomputeAll() {
   pending_.clear();
   pending_scans_ = 0;
   rebuildIndex();
-  std::vector<octomap::OcTreeKey> all;
+  std::vector<const IndexedVoxel*> all;
   all.reserve(index_.size());
-  index_.forEach([&](const IndexedVoxel& v) { all.push_back(v.key()); });
+  index_.forEach([&](const IndexedVoxel& v) { all.push_back(&v); });
   std::vector<VoxelEstimate> results(all.size());
-  parallelFor(all.size(), threads_, [&](std::size_t i) {
-    results[i] = estimator_.estimate(index_, *index_.find(all[i]));
-  });
+  parallelFor(all.size(), threads_,
+              [&](std::size_t i) { results[i] = estimator_.estimate(index_, *all[i]); });
   for (std::size_t i = 0; i < all.size(); ++i) {
-    if (writeEstimate(all[i], results[i])) last_changed_.push_back(all[i]);
+    IndexedVoxel* v = const_cast<IndexedVoxel*>(all[i]);
+    if (writeEstimate(v, results[i])) last_changed_.push_back(v->key());
   }
   ++revision_;
   return all.size();

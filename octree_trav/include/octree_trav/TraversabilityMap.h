@@ -166,7 +166,8 @@ class TraversabilityMap {
   /// joins pending_.
   void indexChanges(const std::vector<octomap::OcTreeKey>& keys);
   std::size_t recomputeDirty(const std::vector<octomap::OcTreeKey>& changed);
-  bool writeEstimate(const octomap::OcTreeKey& key, const VoxelEstimate& e);
+  /// Writes an estimate to the node and the index entry v; returns whether the answer changed.
+  bool writeEstimate(IndexedVoxel* v, const VoxelEstimate& e);
   VoxelAnswer answerFrom(const IndexedVoxel& v) const;
 
   RobotParams params_;
