@@ -25,6 +25,19 @@ struct Neighbour {
 };
 }  // namespace
 
+struct TraversabilityEstimator::Scratch {
+  std::vector<Neighbour> nbrs;
+  FootprintColumns foot;
+};
+
+// Not inlined: inlined, the compiler may recompute the thread_local's address (a call into the
+// dynamic loader) at every use in the gather loop instead of keeping it.
+__attribute__((noinline)) TraversabilityEstimator::Scratch&
+TraversabilityEstimator::scratchOfThisThread() {
+  thread_local Scratch s;
+  return s;
+}
+
 TraversabilityEstimator::TraversabilityEstimator(const RobotParams& params, double resolution)
     : p_(params), res_(resolution) {
   Status st = params.validate();
@@ -78,12 +91,7 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
   // empty), and whether an obstacle stands inside the footprint between step and clearance.
   // Scratch reused across calls; referenced once here (each access to a thread_local of a
   // shared library is a call).
-  struct Scratch {
-    std::vector<Neighbour> nbrs;
-    FootprintColumns foot;
-  };
-  thread_local Scratch tl_scratch;
-  Scratch& scratch = tl_scratch;
+  Scratch& scratch = scratchOfThisThread();
   std::vector<Neighbour>& nbrs = scratch.nbrs;
   // The footprint's columns as the first gather saw them, for the rising-face rule: which of
   // the levels [kz - band, kz + band] are occupied, and the surface voxels above v's own.
@@ -102,6 +110,17 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
   const float* dist_table = dist_table_.data();
   const int n_dist = static_cast<int>(dist_table_.size());
   const float inv_sat = 1.0f / static_cast<float>(n_sat);
+  // The footprint-level plane sums and the geometric step are taken in the first gather itself
+  // (most estimates end there); a grown support refits from the neighbour list.
+  PlaneFitAccumulator acc0;
+  double W0 = 0.0;
+  double h_geom = 0.0;  // max |dz| - d tan(s*) over the footprint's neighbours
+  const double tan_s = std::tan(p_.slope_critical_rad);
+  const double* kernel0 = kernel_tables_.front().data();
+  const int n_kernel0 = static_cast<int>(kernel_tables_.front().size());
+  // A pseudo-observation stands for the area of one voxel, so that the variance of a fully seen
+  // floor does not depend on the resolution: measurement_variance is per 0.1 m x 0.1 m.
+  const double area_scale = res_ * res_ / 0.01;
   // Each gather reads the annulus a grown disc adds (columns farther than sqrt(d2_prev)), so a
   // grown support costs its own area once; what the smaller discs found is kept.
   auto gather = [&](double r_m, int d2_prev) {
@@ -139,6 +158,19 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
             nb.w_count = static_cast<float>(n_eff) * inv_sat;
             nb.d2 = d2i;
             nbrs.push_back(nb);
+            if (first_gather) {
+              // Bayesian generalized kernel inference: each supporting voxel is a
+              // pseudo-observation of weight k(d) * min(n, n_sat) / n_sat; the same weights fit
+              // the plane.
+              const double w =
+                  (d2i < n_kernel0 ? kernel0[d2i] : sparseKernel(nb.d, r_m + 0.5 * res_)) *
+                  nb.w_count;
+              acc0.addRelative(nb.dx, nb.dy, nb.dz, w);
+              W0 += w * area_scale;
+              if (in_foot) {
+                h_geom = std::max(h_geom, std::abs(static_cast<double>(nb.dz)) - nb.d * tan_s);
+              }
+            }
           }
         },
         d2_prev);
@@ -154,9 +186,6 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
   int support = 0;
   bool blocked_foot = false;
   double W = 0.0;
-  // A pseudo-observation stands for the area of one voxel, so that the variance of a fully seen
-  // floor does not depend on the resolution: measurement_variance is per 0.1 m x 0.1 m.
-  const double area_scale = res_ * res_ / 0.01;
   // The kernel at the support radii the growth visits, tabulated by squared column distance
   // (the same values sparseKernel gives, without a sin and a cos per neighbour).
   const auto kernelAt = [this](std::size_t lvl, double radius, const Neighbour& nb) {
@@ -172,13 +201,16 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
     d2_prev = static_cast<int>(std::floor((r / res_) * (r / res_) + 1e-9));
     if (first) blocked_foot = blocked;
     PlaneFitAccumulator acc;
-    W = 0.0;
-    for (const Neighbour& nb : nbrs) {
-      // Bayesian generalized kernel inference: each supporting voxel is a pseudo-observation
-      // of weight k(d) * min(n, n_sat) / n_sat; the same weights fit the plane.
-      const double w = kernelAt(level, r, nb) * nb.w_count;
-      acc.add(Eigen::Vector3d(nb.dx, nb.dy, nb.dz), w);
-      W += w * area_scale;
+    if (first) {
+      acc = acc0;
+      W = W0;
+    } else {
+      W = 0.0;
+      for (const Neighbour& nb : nbrs) {
+        const double w = kernelAt(level, r, nb) * nb.w_count;
+        acc.addRelative(nb.dx, nb.dy, nb.dz, w);
+        W += w * area_scale;
+      }
     }
     support = acc.count();
     ok =
@@ -202,12 +234,9 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
   double t_lidar = std::numeric_limits<double>::quiet_NaN();
   double var_lidar = p_.prior_variance;
   if (ok) {
-    double h = 0.0;
-    const double tan_s = std::tan(p_.slope_critical_rad);
-    for (const Neighbour& nb : nbrs) {
-      if (nb.d2 > r_foot2i) continue;
-      h = std::max(h, std::abs(static_cast<double>(nb.dz)) - nb.d * tan_s);
-    }
+    // The footprint lies within the first disc: its neighbours were all seen by the first
+    // gather, whatever the support grew to.
+    double h = h_geom;
     h = std::max(h, risingFaceStep(index, v, fit.slope(), foot_masks ? &foot : nullptr));
     const double s = fit.slope();
     const double rough = fit.roughness();

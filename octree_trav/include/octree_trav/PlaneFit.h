@@ -35,6 +35,20 @@ class PlaneFitAccumulator {
     w_ += w;
     ++count_;
   }
+  /// The same for points already given relative to a point near them (a voxel's neighbours
+  /// relative to the voxel): no shift. Not to be mixed with add() in one accumulator.
+  void addRelative(double x, double y, double z, double w) {
+    if (!(w > 0.0)) return;
+    s1_ += w * Eigen::Vector3d(x, y, z);
+    s2_(0, 0) += w * x * x;
+    s2_(0, 1) += w * x * y;
+    s2_(0, 2) += w * x * z;
+    s2_(1, 1) += w * y * y;
+    s2_(1, 2) += w * y * z;
+    s2_(2, 2) += w * z * z;
+    w_ += w;
+    ++count_;
+  }
   int count() const { return count_; }
   double weight() const { return w_; }
   /// Solves; returns false with fewer than 3 points or no weight.

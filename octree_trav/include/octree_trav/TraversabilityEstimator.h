@@ -75,6 +75,8 @@ class TraversabilityEstimator {
     std::vector<uint64_t> masks;
     std::vector<const IndexedVoxel*> tops;
   };
+  struct Scratch;  // per-thread buffers of estimate()
+  static Scratch& scratchOfThisThread();
   /// With `foot` (null: read from the index) the same result without a second gather.
   double risingFaceStep(const VoxelIndex& index, const IndexedVoxel& v, double slope,
                         const FootprintColumns* foot) const;
