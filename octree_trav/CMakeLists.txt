@@ -11,6 +11,7 @@ octotrav_library(octotrav_core SHARED SOURCES
   src/VoxelIndex.cpp
   src/PlaneFit.cpp
   src/TraversabilityEstimator.cpp
+  src/ColumnInference.cpp
   src/TraversabilityMap.cpp
 )
 target_include_directories(octotrav_core PUBLIC

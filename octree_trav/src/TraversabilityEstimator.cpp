@@ -294,107 +294,12 @@ double TraversabilityEstimator::risingFaceStep(const VoxelIndex& index, const In
 
 VoxelAnswer TraversabilityEstimator::infer(const VoxelIndex& index, const octomap::OcTreeKey& ck,
                                            double z_hint, double resolution) const {
-  VoxelAnswer a;
-  struct Support {
-    double dx, dy, z, d, w, t;
-  };
-  struct Obstacle {
-    double d2, z;
-  };
-  const double clearance = p_.clearance_height_m;
-  const int n_sat = std::max(1, p_.saturation_points);
-  const double r_foot = p_.footprint_radius_m;
-  const double r_max = rmax_vox_ * res_;
-  const auto key_of = [&](double z) {
-    return static_cast<int>(std::floor(z / resolution)) + 32768;
-  };
-  std::vector<Support> sup;
-  std::vector<Obstacle> obstacles;
-  std::array<bool, 8> covered{};
-  double r = std::min(r_foot, r_max);
-  for (;;) {
-    // Surface voxels near the hinted height; then those in the band of the one nearest to it.
-    std::vector<Support> cand;
-    obstacles.clear();
-    index.forEachInDisc(
-        ck[0], ck[1], r / res_, key_of(z_hint - clearance) - 1, key_of(z_hint + 2 * clearance) + 1,
-        [&](const IndexedVoxel& u) {
-          const double dx = (static_cast<double>(u.kx) - ck[0]) * res_;
-          const double dy = (static_cast<double>(u.ky) - ck[1]) * res_;
-          const double d2 = dx * dx + dy * dy;
-          if (d2 <= r_foot * r_foot + 1e-9) obstacles.push_back({d2, u.z});
-          if (!u.surface() || std::abs(u.z - z_hint) > clearance) return;
-          const int n_eff = (u.flags & kFlagFilled) ? n_sat : std::min<int>(u.n, n_sat);
-          if (n_eff <= 0 || u.t_q == TravOcTreeNode::kNoScore) return;
-          cand.push_back({dx, dy, u.z, std::sqrt(d2), static_cast<double>(n_eff) / n_sat,
-                          static_cast<double>(u.t_q) / 65534.0});
-        });
-    sup.clear();
-    covered.fill(false);
-    if (!cand.empty()) {
-      double z_ref = cand.front().z;
-      for (const Support& c : cand)
-        if (std::abs(c.z - z_hint) < std::abs(z_ref - z_hint)) z_ref = c.z;
-      for (const Support& c : cand) {
-        if (std::abs(c.z - z_ref) > p_.neighbour_band_m) continue;
-        sup.push_back(c);
-        double ang = std::atan2(c.dy, c.dx);
-        if (ang < 0) ang += 2 * kPi;
-        covered[std::min(7, static_cast<int>(ang / (kPi / 4)))] = true;
-      }
-    }
-    const int missing = 8 - static_cast<int>(std::count(covered.begin(), covered.end(), true));
-    if ((missing <= 1 && static_cast<int>(sup.size()) >= p_.min_support_voxels) ||
-        r >= r_max - 1e-9)
-      break;
-    r = std::min(2.0 * r, r_max);
-  }
-  const int missing = 8 - static_cast<int>(std::count(covered.begin(), covered.end(), true));
-  if (missing > 1 || static_cast<int>(sup.size()) < p_.min_support_voxels) return a;
-
-  // The kernel-weighted plane gives the ground height; the kernel-weighted mean of the
-  // surrounding scores is the prediction, their spread adds to its variance.
-  PlaneFitAccumulator acc;
-  double sk = 0, skt = 0, W = 0;
-  const double area_scale = res_ * res_ / 0.01;
-  for (const Support& c : sup) {
-    const double k = sparseKernel(c.d, r + 0.5 * res_) * c.w;
-    acc.add(Eigen::Vector3d(c.dx, c.dy, c.z), k);
-    sk += k;
-    skt += k * c.t;
-    W += k * area_scale;
-  }
-  PlaneFit fit;
-  if (!(sk > 0) || !acc.solve(fit) || !fit.wellConditioned(kWellConditioned)) return a;
-  const double t_mean = skt / sk;
-  double spread = 0;
-  for (const Support& c : sup) {
-    const double k = sparseKernel(c.d, r + 0.5 * res_) * c.w;
-    spread += k * (c.t - t_mean) * (c.t - t_mean);
-  }
-  spread /= sk;
-  const Eigen::Vector3d& n = fit.normal;
-  const double z_pred =
-      fit.centroid.z() -
-      (n.x() * (0.0 - fit.centroid.x()) + n.y() * (0.0 - fit.centroid.y())) / std::max(1e-6, n.z());
-  bool blocked = false;
-  for (const Obstacle& o : obstacles) {
-    const double dz = o.z - z_pred;
-    if (dz > p_.step_critical_m && dz <= clearance) blocked = true;
-  }
-  double t = blocked ? 1.0 : t_mean;
-  if (fit.slope() >= p_.slope_critical_rad) t = 1.0;
-  const double var = std::min(
-      p_.prior_variance, 1.0 / (1.0 / p_.prior_variance + W / p_.measurement_variance) + spread);
-  const int kz = key_of(z_pred);
-  if (kz < 0 || kz > 65535) return a;
-  a.found = true;
-  a.key = octomap::OcTreeKey(ck[0], ck[1], static_cast<uint16_t>(kz));
-  a.t = static_cast<float>(t);
-  a.sigma2 = static_cast<float>(var);
-  a.state = state(a.t, a.sigma2);
-  a.flags = kFlagInferred;
-  return a;
+  // The prediction lives in ColumnInference (octree_trav/ColumnInference.h), which batches of
+  // queries also use with a cache; declared here so that this file's includes stay as they are.
+  VoxelAnswer inferColumn(const TraversabilityEstimator& estimator, const VoxelIndex& index,
+                          double res, const octomap::OcTreeKey& column_key, double z_hint,
+                          double resolution);
+  return inferColumn(*this, index, res_, ck, z_hint, resolution);
 }
 
 }  // namespace octotrav
