@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
+#include <limits>
 
 #include "octree_trav/PlaneFit.h"
 #include "octree_trav/SparseKernel.h"
@@ -23,7 +25,8 @@ constexpr std::size_t kMaxCachedCells = 1u << 16;
 /// dy = 0 passes the distance test and is visited when its cell is read: the prediction keeps
 /// reading the disc exactly so.)
 struct Disc {
-  int kx, ky, r, r2i, cx0, cx1, y0, y1;
+  int kx = 0, ky = 0, r = -1, r2i = -1, cx0 = 0, cx1 = -1, y0 = 0, y1 = -1;
+  Disc() = default;
   Disc(int x, int y, double r_vox)
       : kx(x),
         ky(y),
@@ -58,78 +61,194 @@ int sectorOf(int ix, int iy, double dx, double dy) {
   if (ix < 0) return ay < ax ? 4 : 5;
   return ay > ax ? 6 : 7;
 }
+
+/// Marks the sectors (of 8) that a lattice point of the box of offsets [x0, x1] x [y0, y1] can
+/// fall in: those the box's range of angles meets, closed and a little wider (a point on a
+/// boundary may go either way).
+void markSectors(int x0, int x1, int y0, int y1, std::array<bool, 8>& possible) {
+  if (x0 <= 0 && 0 <= x1 && y0 <= 0 && 0 <= y1) {
+    possible.fill(true);
+    return;
+  }
+  const double mid = std::atan2(0.5 * (y0 + y1), 0.5 * (x0 + x1));
+  double lo = 0, hi = 0;
+  for (const int x : {x0, x1}) {
+    for (const int y : {y0, y1}) {
+      double rel = std::atan2(static_cast<double>(y), static_cast<double>(x)) - mid;
+      if (rel > kPi) rel -= 2 * kPi;
+      if (rel < -kPi) rel += 2 * kPi;
+      lo = std::min(lo, rel);
+      hi = std::max(hi, rel);
+    }
+  }
+  constexpr double kSlack = 1e-6, kOctant = kPi / 4;
+  double a0 = mid + lo - kSlack;
+  while (a0 < 0) a0 += 2 * kPi;
+  const double a1 = a0 + (hi - lo) + 2 * kSlack;
+  for (int o = static_cast<int>(std::floor(a0 / kOctant)); o * kOctant <= a1; ++o) {
+    possible[static_cast<std::size_t>(o % 8)] = true;
+  }
+}
 }  // namespace
 
 ColumnInference::ColumnInference(const TraversabilityEstimator& estimator, const VoxelIndex& index,
                                  double res, bool cache)
-    : est_(estimator), index_(index), res_(res), use_cache_(cache) {}
+    : est_(estimator),
+      index_(index),
+      res_(res),
+      use_cache_(cache),
+      table_r_(static_cast<int>(estimator.readRadiusVoxels()) + 2) {}
 
-ColumnInference::Entry ColumnInference::entryOf(const IndexedVoxel& u) const {
-  const int n_sat = std::max(1, est_.params().saturation_points);
-  Entry e;
-  e.kx = u.kx;
-  e.ky = u.ky;
-  e.z = u.z;
-  e.t_q = u.t_q;
-  e.n_eff = static_cast<uint16_t>((u.flags & kFlagFilled) ? n_sat : std::min<int>(u.n, n_sat));
-  e.surface = u.surface();
-  return e;
+int ColumnInference::sectorAt(int ix, int iy) {
+  const auto direct = [&] { return sectorOf(ix, iy, ix * res_, iy * res_); };
+  if (!use_cache_ || std::abs(ix) > table_r_ || std::abs(iy) > table_r_) return direct();
+  if (sectors_.empty())
+    sectors_.assign(static_cast<std::size_t>(2 * table_r_ + 1) * (2 * table_r_ + 1), -1);
+  int8_t& s =
+      sectors_[static_cast<std::size_t>(iy + table_r_) * (2 * table_r_ + 1) + (ix + table_r_)];
+  if (s < 0) s = static_cast<int8_t>(direct());
+  return s;
 }
 
-const std::vector<ColumnInference::Entry>& ColumnInference::cachedCell(int cx, int cy, int kz_lo,
-                                                                       int kz_hi) {
+double ColumnInference::kernelAt(int ix, int iy, double r) {
+  // The distance as the prediction always computed it: from the offsets in metres.
+  const auto direct = [&] {
+    const double dx = ix * res_, dy = iy * res_;
+    return sparseKernel(std::sqrt(dx * dx + dy * dy), r + 0.5 * res_);
+  };
+  const int ax = std::abs(ix), ay = std::abs(iy);
+  if (!use_cache_ || ax > table_r_ || ay > table_r_) return direct();
+  std::size_t level = 0;
+  while (level < kernel_radii_.size() && kernel_radii_[level] != r) ++level;
+  if (level == kernel_radii_.size()) {
+    kernel_radii_.push_back(r);
+    kernels_.emplace_back(static_cast<std::size_t>(table_r_ + 1) * (table_r_ + 1),
+                          std::numeric_limits<double>::quiet_NaN());
+  }
+  double& k = kernels_[level][static_cast<std::size_t>(ay) * (table_r_ + 1) + ax];
+  if (std::isnan(k)) k = direct();
+  return k;
+}
+
+template <typename Out>
+void ColumnInference::classify(const IndexedVoxel& u, double z_hint, Out&& out) const {
+  const RobotParams& p = est_.params();
+  const int n_sat = std::max(1, p.saturation_points);
+  const int n_eff = (u.flags & kFlagFilled) ? n_sat : std::min<int>(u.n, n_sat);
+  const bool candidate = u.surface() && std::abs(u.z - z_hint) <= p.clearance_height_m &&
+                         n_eff > 0 && u.t_q != TravOcTreeNode::kNoScore;
+  out(Obstacle{u.kx, u.ky, u.z},
+      candidate ? Candidate{u.kx, u.ky, u.z, u.t_q, static_cast<uint16_t>(n_eff), 0} : Candidate{},
+      candidate);
+}
+
+const ColumnInference::Slice& ColumnInference::slice(int cx, int cy, int kz_lo, int kz_hi,
+                                                     double z_hint) {
+  uint64_t z_bits;
+  std::memcpy(&z_bits, &z_hint, sizeof z_bits);
+  if (z_bits != cache_z_ || cells_.size() > kMaxCachedCells) {
+    cells_.clear();
+    cache_z_ = z_bits;
+  }
   const uint64_t key = (static_cast<uint64_t>(VoxelIndex::cellOf(cx << VoxelIndex::kCellBits,
                                                                  cy << VoxelIndex::kCellBits))
                         << 32) |
                        (static_cast<uint64_t>(kz_lo) << 16) | static_cast<uint64_t>(kz_hi);
   auto it = cells_.find(key);
   if (it != cells_.end()) return it->second;
-  std::vector<Entry>& out = cells_[key];
-  index_.forEachInCell(cx, cy, kz_lo, kz_hi,
-                       [&](const IndexedVoxel& u) { out.push_back(entryOf(u)); });
+  Slice& out = cells_[key];
+  index_.forEachInCell(cx, cy, kz_lo, kz_hi, [&](const IndexedVoxel& u) {
+    classify(u, z_hint, [&](const Obstacle& o, const Candidate& c, bool candidate) {
+      out.other.push_back(o);
+      if (!candidate) return;
+      if (out.cand.empty()) {
+        out.x0 = out.x1 = c.kx;
+        out.y0 = out.y1 = c.ky;
+      }
+      out.x0 = std::min<int>(out.x0, c.kx);
+      out.x1 = std::max<int>(out.x1, c.kx);
+      out.y0 = std::min<int>(out.y0, c.ky);
+      out.y1 = std::max<int>(out.y1, c.ky);
+      out.cand.push_back(c);
+    });
+  });
   return out;
 }
 
-template <typename F>
-void ColumnInference::forEachInDisc(int kx, int ky, double r_vox, int kz_lo, int kz_hi, F&& f) {
+void ColumnInference::gather(const octomap::OcTreeKey& ck, double r, int kz_lo, int kz_hi,
+                             double z_hint) {
+  const double r_foot = est_.params().footprint_radius_m;
+  cand_.clear();
+  obstacles_.clear();
+  const auto obstacle = [&](const Obstacle& o) {
+    const double dx = (static_cast<double>(o.kx) - ck[0]) * res_;
+    const double dy = (static_cast<double>(o.ky) - ck[1]) * res_;
+    if (dx * dx + dy * dy <= r_foot * r_foot + 1e-9) obstacles_.push_back(o);
+  };
+  const auto candidate = [&](Candidate c) {
+    const int ix = static_cast<int>(c.kx) - ck[0], iy = static_cast<int>(c.ky) - ck[1];
+    c.sector = sectorAt(ix, iy);
+    cand_.push_back(c);
+  };
   if (!use_cache_) {
-    index_.forEachInDisc(kx, ky, r_vox, kz_lo, kz_hi,
-                         [&](const IndexedVoxel& u) { f(entryOf(u)); });
+    index_.forEachInDisc(ck[0], ck[1], r / res_, kz_lo, kz_hi, [&](const IndexedVoxel& u) {
+      classify(u, z_hint, [&](const Obstacle& o, const Candidate& c, bool is_candidate) {
+        obstacle(o);
+        if (is_candidate) candidate(c);
+      });
+    });
     return;
   }
   // The same voxels in the same order as the index's: cells by (cy, cx), each in its own order.
   if (kz_hi < kz_lo) return;
   const int lo = std::clamp(kz_lo, 0, 65535), hi = std::min(kz_hi, 65535);
   if (hi < lo) return;
-  const Disc disc(kx, ky, r_vox);
+  const Disc disc(ck[0], ck[1], r / res_);
+  const double foot_vox = r_foot / res_ + 1.0;
+  const double foot_r2 = foot_vox * foot_vox;
   for (int cy = disc.y0 >> VoxelIndex::kCellBits; cy <= (disc.y1 >> VoxelIndex::kCellBits); ++cy) {
     for (int cx = disc.cx0; cx <= disc.cx1; ++cx) {
-      for (const Entry& e : cachedCell(cx, cy, lo, hi)) {
-        if (disc.holds(e.kx, e.ky)) f(e);
+      const Slice& s = slice(cx, cy, lo, hi, z_hint);
+      // Obstacles lie in the footprint: only the cells that meet it can hold one.
+      const int nx = std::clamp(static_cast<int>(ck[0]), cx << VoxelIndex::kCellBits,
+                                (cx << VoxelIndex::kCellBits) + 7) -
+                     ck[0];
+      const int ny = std::clamp(static_cast<int>(ck[1]), cy << VoxelIndex::kCellBits,
+                                (cy << VoxelIndex::kCellBits) + 7) -
+                     ck[1];
+      if (nx * nx + ny * ny <= foot_r2) {
+        for (const Obstacle& o : s.other) {
+          if (disc.holds(o.kx, o.ky)) obstacle(o);
+        }
+      }
+      for (const Candidate& c : s.cand) {
+        if (disc.holds(c.kx, c.ky)) candidate(c);
       }
     }
   }
 }
 
-void ColumnInference::gather(const octomap::OcTreeKey& ck, double r, int kz_lo, int kz_hi,
-                             double z_hint) {
-  const RobotParams& p = est_.params();
-  const double clearance = p.clearance_height_m;
-  const double r_foot = p.footprint_radius_m;
-  const int n_sat = std::max(1, p.saturation_points);
-  cand_.clear();
-  obstacles_.clear();
-  forEachInDisc(ck[0], ck[1], r / res_, kz_lo, kz_hi, [&](const Entry& u) {
-    const int ix = static_cast<int>(u.kx) - ck[0], iy = static_cast<int>(u.ky) - ck[1];
-    const double dx = (static_cast<double>(u.kx) - ck[0]) * res_;
-    const double dy = (static_cast<double>(u.ky) - ck[1]) * res_;
-    const double d2 = dx * dx + dy * dy;
-    if (d2 <= r_foot * r_foot + 1e-9) obstacles_.push_back({d2, u.z, u.kx, u.ky});
-    if (!u.surface || std::abs(u.z - z_hint) > clearance) return;
-    if (u.n_eff <= 0 || u.t_q == TravOcTreeNode::kNoScore) return;
-    cand_.push_back({dx, dy, u.z, std::sqrt(d2), static_cast<double>(u.n_eff) / n_sat,
-                     static_cast<double>(u.t_q) / 65534.0, u.kx, u.ky, sectorOf(ix, iy, dx, dy)});
-  });
+bool ColumnInference::mightSurround(const octomap::OcTreeKey& ck, double r_max, int kz_lo,
+                                    int kz_hi, double z_hint) {
+  if (kz_hi < kz_lo) return false;
+  const int lo = std::clamp(kz_lo, 0, 65535), hi = std::min(kz_hi, 65535);
+  if (hi < lo) return false;
+  const Disc disc(ck[0], ck[1], r_max / res_);
+  std::array<bool, 8> possible{};
+  std::size_t count = 0;
+  for (int cy = disc.y0 >> VoxelIndex::kCellBits; cy <= (disc.y1 >> VoxelIndex::kCellBits); ++cy) {
+    for (int cx = disc.cx0; cx <= disc.cx1; ++cx) {
+      const Slice& s = slice(cx, cy, lo, hi, z_hint);
+      if (s.cand.empty()) continue;
+      const int x0 = s.x0 - ck[0], x1 = s.x1 - ck[0], y0 = s.y0 - ck[1], y1 = s.y1 - ck[1];
+      const int nx = std::clamp(0, x0, x1), ny = std::clamp(0, y0, y1);
+      if (nx * nx + ny * ny > disc.r2i) continue;  // no candidate of the cell in the disc
+      count += s.cand.size();
+      markSectors(x0, x1, y0, y1, possible);
+    }
+  }
+  return count >= static_cast<std::size_t>(est_.params().min_support_voxels) &&
+         std::count(possible.begin(), possible.end(), false) <= 1;
 }
 
 bool ColumnInference::support(const octomap::OcTreeKey& ck, double r, double z_hint) {
@@ -154,8 +273,68 @@ bool ColumnInference::support(const octomap::OcTreeKey& ck, double r, double z_h
   return missing <= 1 && static_cast<int>(sup_.size()) >= p.min_support_voxels;
 }
 
+bool ColumnInference::grow(const octomap::OcTreeKey& ck, double& r, double r_max, double z_hint) {
+  // The radii past r that the support grows through, and for each candidate the discs that hold
+  // it; then for every radius at once, in two passes in the index's order, what support() finds
+  // at it: the nearest height to z_hint, then the count and the sectors in its band.
+  constexpr int kMaxLevels = 32;
+  std::array<double, kMaxLevels> radii;
+  std::array<Disc, kMaxLevels> discs;
+  int levels = 0;
+  for (double q = r; q < r_max - 1e-9 && levels < kMaxLevels;) {
+    q = std::min(2.0 * q, r_max);
+    radii[levels] = q;
+    discs[levels] = Disc(ck[0], ck[1], q / res_);
+    ++levels;
+  }
+  if (levels == 0) return false;
+  std::array<double, kMaxLevels> z_ref, best;
+  std::array<int, kMaxLevels> count{};
+  std::array<unsigned, kMaxLevels> sectors{};
+  uint32_t seen = 0;  // the radii with a nearest height so far
+  masks_.resize(cand_.size());
+  for (std::size_t i = 0; i < cand_.size(); ++i) {
+    const Candidate& c = cand_[i];
+    uint32_t m = 0;
+    const double dz = std::abs(c.z - z_hint);
+    for (int l = 0; l < levels; ++l) {
+      if (!discs[l].holds(c.kx, c.ky)) continue;
+      m |= 1u << l;
+      if (!(seen >> l & 1u) || dz < best[l]) {  // the first of equally near ones stays
+        seen |= 1u << l;
+        best[l] = dz;
+        z_ref[l] = c.z;
+      }
+    }
+    masks_[i] = m;
+  }
+  const double band = est_.params().neighbour_band_m;
+  for (std::size_t i = 0; i < cand_.size(); ++i) {
+    const Candidate& c = cand_[i];
+    for (uint32_t m = masks_[i]; m != 0; m &= m - 1) {
+      const int l = __builtin_ctz(m);
+      if (std::abs(c.z - z_ref[l]) > band) continue;
+      ++count[l];
+      sectors[l] |= 1u << c.sector;
+    }
+  }
+  for (int l = 0; l < levels; ++l) {
+    if (__builtin_popcount(sectors[l]) < 7 || count[l] < est_.params().min_support_voxels) {
+      continue;
+    }
+    r = radii[l];
+    sup_.clear();
+    for (std::size_t i = 0; i < cand_.size(); ++i) {
+      if ((masks_[i] >> l & 1u) && std::abs(cand_[i].z - z_ref[l]) <= band) {
+        sup_.push_back(&cand_[i]);
+      }
+    }
+    return true;
+  }
+  return false;
+}
+
 VoxelAnswer ColumnInference::infer(const octomap::OcTreeKey& ck, double z_hint, double resolution) {
-  if (cells_.size() > kMaxCachedCells) cells_.clear();
   VoxelAnswer a;
   const RobotParams& p = est_.params();
   const double clearance = p.clearance_height_m;
@@ -170,22 +349,12 @@ VoxelAnswer ColumnInference::infer(const octomap::OcTreeKey& ck, double z_hint, 
   // the column. The footprint is read on its own (most predictions end there); the larger radii
   // filter one read of the largest disc.
   double r = std::min(r_foot, r_max);
+  if (use_cache_ && !mightSurround(ck, r_max, kz_lo, kz_hi, z_hint)) return a;
   gather(ck, r, kz_lo, kz_hi, z_hint);
   bool ok = support(ck, r, z_hint);
   if (!ok && r < r_max - 1e-9) {
     gather(ck, r_max, kz_lo, kz_hi, z_hint);
-    // Every support is a subset of these candidates: if all of them leave two sectors empty
-    // (or are too few), so does every radius, and nothing answers.
-    std::array<bool, 8> any{};
-    for (const Candidate& c : cand_) any[c.sector] = true;
-    if (std::count(any.begin(), any.end(), false) > 1 ||
-        static_cast<int>(cand_.size()) < p.min_support_voxels) {
-      return a;
-    }
-    do {
-      r = std::min(2.0 * r, r_max);
-      ok = support(ck, r, z_hint);
-    } while (!ok && r < r_max - 1e-9);
+    ok = grow(ck, r, r_max, z_hint);
   }
   if (!ok) return a;
 
@@ -196,12 +365,17 @@ VoxelAnswer ColumnInference::infer(const octomap::OcTreeKey& ck, double z_hint, 
   const double area_scale = res_ * res_ / 0.01;
   std::vector<double>& kern = kernel_;
   kern.clear();
+  const int n_sat = std::max(1, p.saturation_points);
+  const auto score = [](const Candidate* c) { return static_cast<double>(c->t_q) / 65534.0; };
   for (const Candidate* c : sup_) {
-    const double k = sparseKernel(c->d, r + 0.5 * res_) * c->w;
+    const double dx = (static_cast<double>(c->kx) - ck[0]) * res_;
+    const double dy = (static_cast<double>(c->ky) - ck[1]) * res_;
+    const double k = kernelAt(static_cast<int>(c->kx) - ck[0], static_cast<int>(c->ky) - ck[1], r) *
+                     (static_cast<double>(c->n_eff) / n_sat);
     kern.push_back(k);
-    acc.add(Eigen::Vector3d(c->dx, c->dy, c->z), k);
+    acc.add(Eigen::Vector3d(dx, dy, c->z), k);
     sk += k;
-    skt += k * c->t;
+    skt += k * score(c);
     W += k * area_scale;
   }
   PlaneFit fit;
@@ -209,7 +383,8 @@ VoxelAnswer ColumnInference::infer(const octomap::OcTreeKey& ck, double z_hint, 
   const double t_mean = skt / sk;
   double spread = 0;
   for (std::size_t i = 0; i < sup_.size(); ++i) {
-    spread += kern[i] * (sup_[i]->t - t_mean) * (sup_[i]->t - t_mean);
+    const double dt = score(sup_[i]) - t_mean;
+    spread += kern[i] * dt * dt;
   }
   spread /= sk;
   const Eigen::Vector3d& n = fit.normal;

@@ -9,6 +9,7 @@
 #include <unordered_set>
 
 #include "octree_trav/ChangedColumns.h"
+#include "octree_trav/ColumnInference.h"
 #include "octree_trav/FreeSpaceCaster.h"
 #include "octree_trav/MortonKey.h"
 #include "octree_trav/ParallelFor.h"
@@ -653,6 +654,105 @@ VoxelAnswer TraversabilityMap::query(double x, double y, double z) const {
   inferred.y = c.y();
   inferred.z = c.z();
   return inferred;
+}
+
+std::vector<VoxelAnswer> TraversabilityMap::queryPoints(
+    const std::vector<std::array<double, 3>>& points) const {
+  std::vector<VoxelAnswer> out(points.size());
+  const double res = tree_->getResolution();
+  const double clearance = params_.clearance_height_m;
+  // The points by index cell (then input order): a cell is searched once for all its points.
+  struct Item {
+    uint32_t cell;
+    uint32_t i;
+    octomap::OcTreeKey key;
+    int lo, hi;  // the kz window query() searches
+  };
+  std::vector<Item> items;
+  items.reserve(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const auto& p = points[i];
+    VoxelAnswer& a = out[i];
+    a.x = p[0];
+    a.y = p[1];
+    a.z = p[2];
+    octomap::OcTreeKey key;
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]) ||
+        !tree_->coordToKeyChecked(p[0], p[1], p[2], key)) {
+      continue;
+    }
+    const int lo = static_cast<int>(std::floor((p[2] - clearance) / res)) - 1;
+    const int hi = static_cast<int>(std::ceil((p[2] + clearance) / res)) + 1;
+    items.push_back({VoxelIndex::cellOf(key[0], key[1]), static_cast<uint32_t>(i), key,
+                     std::max(0, lo + 32768), std::min(65535, hi + 32768)});
+  }
+  std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
+    return a.cell != b.cell ? a.cell < b.cell : a.i < b.i;
+  });
+  std::vector<const IndexedVoxel*> best;
+  std::vector<double> best_d;
+  std::vector<const Item*> pending;  // no voxel near z in the column: predicted below
+  for (std::size_t g = 0; g < items.size();) {
+    std::size_t e = g;
+    int lo = items[g].lo, hi = items[g].hi;
+    while (e < items.size() && items[e].cell == items[g].cell) {
+      lo = std::min(lo, items[e].lo);
+      hi = std::max(hi, items[e].hi);
+      ++e;
+    }
+    best.assign(e - g, nullptr);
+    best_d.assign(e - g, std::numeric_limits<double>::infinity());
+    // Bottom up within each column, as query() reads it: the first of equally near voxels wins.
+    index_.forEachInCell(
+        items[g].key[0] >> VoxelIndex::kCellBits, items[g].key[1] >> VoxelIndex::kCellBits, lo, hi,
+        [&](const IndexedVoxel& v) {
+          if (!v.surface()) return;
+          for (std::size_t j = g; j < e; ++j) {
+            const Item& it = items[j];
+            if (v.kx != it.key[0] || v.ky != it.key[1] || v.kz < it.lo || v.kz > it.hi) continue;
+            const double d = std::abs(tree_->keyToCoord(v.kz) - points[it.i][2]);
+            if (d <= clearance + 1e-9 && d < best_d[j - g]) {
+              best_d[j - g] = d;
+              best[j - g] = &v;
+            }
+          }
+        });
+    for (std::size_t j = g; j < e; ++j) {
+      if (best[j - g]) {
+        out[items[j].i] = answerFrom(*best[j - g]);
+      } else {
+        pending.push_back(&items[j]);
+      }
+    }
+    g = e;
+  }
+  if (pending.empty()) return out;
+  // Predictions at one height next to each other, then by cell: neighbours share the cells read.
+  std::sort(pending.begin(), pending.end(), [&](const Item* a, const Item* b) {
+    const double za = points[a->i][2], zb = points[b->i][2];
+    if (za != zb) return za < zb;
+    return a->cell != b->cell ? a->cell < b->cell : a->i < b->i;
+  });
+  const unsigned shares = pending.size() >= 256 ? threads_ : 1u;
+  const std::size_t per = (pending.size() + shares - 1) / shares;
+  parallelFor(
+      shares, shares,
+      [&](std::size_t k) {
+        ColumnInference inference(estimator_, index_, params_.resolution_m, true);
+        const std::size_t b = std::min(pending.size(), (k + 1) * per);
+        for (std::size_t j = k * per; j < b; ++j) {
+          const Item& it = *pending[j];
+          VoxelAnswer inferred = inference.infer(it.key, points[it.i][2], res);
+          if (!inferred.found) continue;
+          const octomap::point3d c = tree_->keyToCoord(inferred.key);
+          inferred.x = c.x();
+          inferred.y = c.y();
+          inferred.z = c.z();
+          out[it.i] = inferred;
+        }
+      },
+      1);
+  return out;
 }
 
 Result<VoxelAnswer> TraversabilityMap::queryChecked(double x, double y, double z) const {

@@ -294,13 +294,21 @@ Result<VoxelList> MapService::queryPoints(const std::vector<std::array<double, 3
   return map_.read([&](const TraversabilityMap& m, uint64_t revision) -> Result<VoxelList> {
     VoxelList out;
     out.revision = revision;
-    out.voxels.reserve(points.size());
     for (std::size_t i = 0; i < points.size(); ++i) {
       const auto& p = points[i];
+      octomap::OcTreeKey key;
+      if (finite3(p[0], p[1], p[2]) &&
+          m.tree().coordToKeyChecked(
+              octomap::point3d(static_cast<float>(p[0]), static_cast<float>(p[1]),
+                               static_cast<float>(p[2])),
+              key)) {
+        continue;  // the common case: no message to build
+      }
       const std::string what = "query_points: point " + std::to_string(i);
       if (Status s = checkPoint(m, p[0], p[1], p[2], what.c_str()); !s.isOk()) return s;
-      out.voxels.push_back(m.query(p[0], p[1], p[2]));
     }
+    // One batch: the points by index cell, the predictions sharing their reads of the index.
+    out.voxels = m.queryPoints(points);
     return out;
   });
 }

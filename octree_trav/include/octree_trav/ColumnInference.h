@@ -25,9 +25,11 @@ namespace octotrav {
 /// by distance (the index's canonical order is kept, so every sum is the same). When even the
 /// whole disc cannot surround the column, the answer is known at once: nothing.
 ///
-/// For a batch of queries on one map (unchanged while it lives), the index cells read are copied
-/// once per height window into a cache that the following queries share, so a query costs no
-/// hash look-ups of the index. Not thread-safe: one per thread.
+/// With the cache (a batch of queries on one map, unchanged while it lives), the index cells a
+/// query reads are sorted once per query height into the voxels that can support a prediction at
+/// that height and the others, with the bounds of the former; the queries that follow share them
+/// and need no look-up in the index, and a column the supporting voxels of the cells around it
+/// cannot surround is answered from the bounds alone. Not thread-safe: one per thread.
 class ColumnInference {
  public:
   /// @param res the estimator's resolution; `cache` keeps the cells read for later queries
@@ -38,46 +40,62 @@ class ColumnInference {
   VoxelAnswer infer(const octomap::OcTreeKey& column_key, double z_hint, double resolution);
 
  private:
-  /// One voxel of a cell as the prediction reads it.
-  struct Entry {
+  /// A voxel that can support a prediction at the query height, with its sector once gathered.
+  struct Candidate {
     uint16_t kx, ky;
     float z;
-    uint16_t t_q;    // quantised score (kNoScore: none)
+    uint16_t t_q;    // quantised score
     uint16_t n_eff;  // min(n, n_sat), n_sat for a filled voxel
-    bool surface;
-  };
-  /// A supporting candidate, with its squared column distance and its sector.
-  struct Candidate {
-    double dx, dy, z, d, w, t;
-    int kx, ky;
     int sector;
   };
+  /// Any voxel in the height window: an obstacle when it lies in the footprint.
   struct Obstacle {
-    double d2, z;
-    int kx, ky;
+    uint16_t kx, ky;
+    float z;
+  };
+  /// One index cell as the queries at one height read it, in the index's order.
+  struct Slice {
+    std::vector<Candidate> cand;
+    std::vector<Obstacle> other;           // every voxel of the window (candidates too)
+    int x0 = 0, y0 = 0, x1 = -1, y1 = -1;  // bounds of the candidates' columns
   };
 
-  /// Calls f(entry) for the voxels of the index within r_vox of (kx, ky) and with kz in
-  /// [kz_lo, kz_hi], in the index's canonical order (that of VoxelIndex::forEachInDisc).
-  template <typename F>
-  void forEachInDisc(int kx, int ky, double r_vox, int kz_lo, int kz_hi, F&& f);
-  const std::vector<Entry>& cachedCell(int cx, int cy, int kz_lo, int kz_hi);
-  Entry entryOf(const IndexedVoxel& u) const;
-  /// Gathers the candidates and obstacles of the disc r [m].
+  /// Sorts voxel u into candidate and obstacle for a query at z_hint.
+  template <typename Out>
+  void classify(const IndexedVoxel& u, double z_hint, Out&& out) const;
+  /// The sector of a candidate at offset (ix, iy), and the kernel at radius r [m] (tabulated per
+  /// offset with the cache: the same values, computed once).
+  int sectorAt(int ix, int iy);
+  double kernelAt(int ix, int iy, double r);
+  const Slice& slice(int cx, int cy, int kz_lo, int kz_hi, double z_hint);
+  /// Gathers the candidates and obstacles of the disc r [m], in the index's order.
   void gather(const octomap::OcTreeKey& ck, double r, int kz_lo, int kz_hi, double z_hint);
+  /// From the cached cells' bounds alone: false when the candidates within the largest disc
+  /// cannot surround the column (too few, or two sectors empty whatever their exact places).
+  bool mightSurround(const octomap::OcTreeKey& ck, double r_max, int kz_lo, int kz_hi,
+                     double z_hint);
   /// The support within the disc r [m] among the gathered candidates: those in the band of the
   /// one nearest to z_hint; true when it surrounds the column.
   bool support(const octomap::OcTreeKey& ck, double r, double z_hint);
+  /// support() at each radius the growth visits after r, up to r_max, over the candidates of the
+  /// largest disc: true, with r set to the first that surrounds the column and sup_ its support.
+  bool grow(const octomap::OcTreeKey& ck, double& r, double r_max, double z_hint);
 
   const TraversabilityEstimator& est_;
   const VoxelIndex& index_;
   double res_;
   bool use_cache_;
-  std::unordered_map<uint64_t, std::vector<Entry>> cells_;  // (cell, kz window) -> voxels
+  std::unordered_map<uint64_t, Slice> cells_;  // (cell, kz window) -> slice, for cache_z_
+  uint64_t cache_z_ = 0;                       // bits of the query height the cache holds
   std::vector<Candidate> cand_;
   std::vector<Obstacle> obstacles_;
   std::vector<const Candidate*> sup_;
+  std::vector<uint32_t> masks_;  // per candidate: the radii of grow() whose disc holds it
   std::vector<double> kernel_;
+  int table_r_;                               // half-width of the tables [voxel edges]
+  std::vector<int8_t> sectors_;               // by offset; -1: not yet computed
+  std::vector<double> kernel_radii_;          // the radii kernels_ holds, in order of first use
+  std::vector<std::vector<double>> kernels_;  // by (|iy|, |ix|); NaN: not yet computed
   std::array<bool, 8> covered_{};
 };
 

@@ -4,6 +4,7 @@
 #include <octomap/math/Pose6D.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -106,6 +107,10 @@ class TraversabilityMap {
 
   /// The surface voxel answering for ground point (x, y, z) (DESIGN.md section 5, query).
   VoxelAnswer query(double x, double y, double z) const;
+  /// query() for many points at once, the answers in input order and each equal to query()'s:
+  /// the points are taken cell by cell, one pass over a cell answering all its points, and the
+  /// predictions share their reads of the index (ColumnInference) on up to threads() threads.
+  std::vector<VoxelAnswer> queryPoints(const std::vector<std::array<double, 3>>& points) const;
   /// Same, refusing non-finite input and points outside the octree's range.
   Result<VoxelAnswer> queryChecked(double x, double y, double z) const;
   /// Every surface voxel of the column at (x, y), bottom up.

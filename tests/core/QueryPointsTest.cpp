@@ -1,0 +1,96 @@
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "MapTestUtils.h"
+#include "octree_trav/TraversabilityMap.h"
+
+namespace octotrav {
+namespace {
+
+template <typename T>
+bool sameBits(T a, T b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+// Rings of endpoints on a floor, a deck over part of it and a box standing on it: measured
+// columns, columns between rings (predicted), and places where nothing answers.
+TraversabilityMap ringMap(double res) {
+  TraversabilityMap map(test::testParams(res));
+  std::vector<octomap::point3d> pts;
+  for (double rr = 0.8; rr < 5.0; rr += 0.7) {
+    for (double a = 0; a < 2 * M_PI; a += 0.004) {
+      pts.emplace_back(static_cast<float>(rr * std::cos(a)), static_cast<float>(rr * std::sin(a)),
+                       0.012f);
+    }
+  }
+  for (const auto& p :
+       test::sampleSurface(1.0, 3.0, -1.0, 1.0, res / 2, [](double, double) { return 1.212; }))
+    pts.push_back(p);
+  for (const auto& p : test::boxSurface(-2.0, -1.5, -0.5, 0.0, 0.012, 0.4, res / 2))
+    pts.push_back(p);
+  test::addEndpoints(map, pts);
+  return map;
+}
+
+void expectBatchEqualsSingle(double res, unsigned seed) {
+  TraversabilityMap map = ringMap(res);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> xy(-5.5, 5.5);
+  std::vector<std::array<double, 3>> pts;
+  for (int i = 0; i < 3000; ++i) {
+    const double z = i % 4 == 0 ? 1.2 : (i % 7 == 0 ? xy(rng) * 0.2 : 0.0);
+    pts.push_back({xy(rng), xy(rng), z});
+  }
+  // Repeated points, and points the map cannot hold.
+  pts.push_back(pts[5]);
+  pts.push_back(pts[5]);
+  pts.push_back({std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0});
+  pts.push_back({1e9, 0.0, 0.0});
+  for (unsigned threads : {1u, 2u}) {
+    map.setThreads(threads);
+    const std::vector<VoxelAnswer> batch = map.queryPoints(pts);
+    ASSERT_EQ(batch.size(), pts.size());
+    int found = 0, inferred = 0;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const VoxelAnswer one = map.query(pts[i][0], pts[i][1], pts[i][2]);
+      const VoxelAnswer& b = batch[i];
+      ASSERT_EQ(one.found, b.found) << "point " << i;
+      EXPECT_EQ(one.key, b.key) << "point " << i;
+      EXPECT_TRUE(sameBits(one.x, b.x)) << "point " << i;
+      EXPECT_TRUE(sameBits(one.y, b.y)) << "point " << i;
+      EXPECT_TRUE(sameBits(one.z, b.z)) << "point " << i;
+      EXPECT_TRUE(sameBits(one.t, b.t)) << "point " << i;
+      EXPECT_TRUE(sameBits(one.sigma2, b.sigma2)) << "point " << i;
+      EXPECT_EQ(one.state, b.state) << "point " << i;
+      EXPECT_EQ(one.flags, b.flags) << "point " << i;
+      EXPECT_EQ(one.touch_count, b.touch_count) << "point " << i;
+      found += one.found;
+      inferred += (one.flags & kFlagInferred) != 0;
+    }
+    // The points must exercise each way of answering.
+    EXPECT_GT(found - inferred, 100);
+    EXPECT_GT(inferred, 100);
+    EXPECT_GT(static_cast<int>(pts.size()) - found, 100);
+  }
+}
+
+TEST(QueryPoints, BatchEqualsSingleQueriesAt5cm) { expectBatchEqualsSingle(0.05, 1); }
+TEST(QueryPoints, BatchEqualsSingleQueriesAt10cm) { expectBatchEqualsSingle(0.1, 2); }
+
+TEST(QueryPoints, EmptyBatchAndEmptyMap) {
+  TraversabilityMap map(test::testParams());
+  EXPECT_TRUE(map.queryPoints({}).empty());
+  const auto out = map.queryPoints({{0.0, 0.0, 0.0}, {1.0, 2.0, 3.0}});
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_FALSE(out[0].found);
+  EXPECT_EQ(out[1].z, 3.0);
+}
+
+}  // namespace
+}  // namespace octotrav
