@@ -38,8 +38,8 @@ struct Disc {
         y1(std::min(65535, y + r)) {}
   bool holds(int ux, int uy) const {
     const int dx = ux - kx, dy = uy - ky;
-    return (ux >> VoxelIndex::kCellBits) >= cx0 && (ux >> VoxelIndex::kCellBits) <= cx1 &&
-           uy >= y0 && uy <= y1 && dx * dx + dy * dy <= r2i;
+    const int cx = ux >> VoxelIndex::kCellBits;
+    return (cx >= cx0) & (cx <= cx1) & (uy >= y0) & (uy <= y1) & (dx * dx + dy * dy <= r2i);
   }
 };
 
@@ -62,26 +62,40 @@ int sectorOf(int ix, int iy, double dx, double dy) {
   return ay > ax ? 6 : 7;
 }
 
+/// atan2 within 2e-5 rad (a polynomial for atan on [0, 1], folded into the quadrants): bounds
+/// tests only, which leave a wide margin.
+double roughAtan2(double y, double x) {
+  const double ax = std::abs(x), ay = std::abs(y);
+  const double hi = std::max(ax, ay);
+  if (hi == 0.0) return 0.0;
+  const double a = std::min(ax, ay) / hi, a2 = a * a;
+  double r =
+      a * (0.9998660 + a2 * (-0.3302995 + a2 * (0.1801410 + a2 * (-0.0851330 + a2 * 0.0208351))));
+  if (ay > ax) r = kPi / 2 - r;
+  if (x < 0) r = kPi - r;
+  return y < 0 ? -r : r;
+}
+
 /// Marks the sectors (of 8) that a lattice point of the box of offsets [x0, x1] x [y0, y1] can
-/// fall in: those the box's range of angles meets, closed and a little wider (a point on a
-/// boundary may go either way).
+/// fall in: those the box's range of angles meets, closed and wider by far more than the error
+/// of roughAtan2 (a point on a boundary may go either way).
 void markSectors(int x0, int x1, int y0, int y1, std::array<bool, 8>& possible) {
   if (x0 <= 0 && 0 <= x1 && y0 <= 0 && 0 <= y1) {
     possible.fill(true);
     return;
   }
-  const double mid = std::atan2(0.5 * (y0 + y1), 0.5 * (x0 + x1));
+  const double mid = roughAtan2(0.5 * (y0 + y1), 0.5 * (x0 + x1));
   double lo = 0, hi = 0;
   for (const int x : {x0, x1}) {
     for (const int y : {y0, y1}) {
-      double rel = std::atan2(static_cast<double>(y), static_cast<double>(x)) - mid;
+      double rel = roughAtan2(static_cast<double>(y), static_cast<double>(x)) - mid;
       if (rel > kPi) rel -= 2 * kPi;
       if (rel < -kPi) rel += 2 * kPi;
       lo = std::min(lo, rel);
       hi = std::max(hi, rel);
     }
   }
-  constexpr double kSlack = 1e-6, kOctant = kPi / 4;
+  constexpr double kSlack = 1e-3, kOctant = kPi / 4;
   double a0 = mid + lo - kSlack;
   while (a0 < 0) a0 += 2 * kPi;
   const double a1 = a0 + (hi - lo) + 2 * kSlack;
@@ -97,37 +111,42 @@ ColumnInference::ColumnInference(const TraversabilityEstimator& estimator, const
       index_(index),
       res_(res),
       use_cache_(cache),
-      table_r_(static_cast<int>(estimator.readRadiusVoxels()) + 2) {}
-
-int ColumnInference::sectorAt(int ix, int iy) {
-  const auto direct = [&] { return sectorOf(ix, iy, ix * res_, iy * res_); };
-  if (!use_cache_ || std::abs(ix) > table_r_ || std::abs(iy) > table_r_) return direct();
-  if (sectors_.empty())
-    sectors_.assign(static_cast<std::size_t>(2 * table_r_ + 1) * (2 * table_r_ + 1), -1);
-  int8_t& s =
-      sectors_[static_cast<std::size_t>(iy + table_r_) * (2 * table_r_ + 1) + (ix + table_r_)];
-  if (s < 0) s = static_cast<int8_t>(direct());
-  return s;
+      table_r_(static_cast<int>(estimator.readRadiusVoxels()) + 2) {
+  if (!use_cache_) return;
+  const int w = 2 * table_r_ + 1;
+  sectors_.resize(static_cast<std::size_t>(w) * w);
+  for (int iy = -table_r_; iy <= table_r_; ++iy) {
+    for (int ix = -table_r_; ix <= table_r_; ++ix) {
+      sectors_[static_cast<std::size_t>(iy + table_r_) * w + (ix + table_r_)] =
+          static_cast<int8_t>(sectorOf(ix, iy, ix * res_, iy * res_));
+    }
+  }
 }
 
-double ColumnInference::kernelAt(int ix, int iy, double r) {
-  // The distance as the prediction always computed it: from the offsets in metres.
-  const auto direct = [&] {
-    const double dx = ix * res_, dy = iy * res_;
-    return sparseKernel(std::sqrt(dx * dx + dy * dy), r + 0.5 * res_);
-  };
-  const int ax = std::abs(ix), ay = std::abs(iy);
-  if (!use_cache_ || ax > table_r_ || ay > table_r_) return direct();
-  std::size_t level = 0;
-  while (level < kernel_radii_.size() && kernel_radii_[level] != r) ++level;
-  if (level == kernel_radii_.size()) {
-    kernel_radii_.push_back(r);
-    kernels_.emplace_back(static_cast<std::size_t>(table_r_ + 1) * (table_r_ + 1),
-                          std::numeric_limits<double>::quiet_NaN());
+int ColumnInference::sectorAt(int ix, int iy) const {
+  if (use_cache_ && std::abs(ix) <= table_r_ && std::abs(iy) <= table_r_) {
+    return sectors_[static_cast<std::size_t>(iy + table_r_) * (2 * table_r_ + 1) + (ix + table_r_)];
   }
-  double& k = kernels_[level][static_cast<std::size_t>(ay) * (table_r_ + 1) + ax];
-  if (std::isnan(k)) k = direct();
-  return k;
+  return sectorOf(ix, iy, ix * res_, iy * res_);
+}
+
+const double* ColumnInference::kernelTable(double r) {
+  if (!use_cache_) return nullptr;
+  for (std::size_t l = 0; l < kernel_radii_.size(); ++l) {
+    if (kernel_radii_[l] == r) return kernels_[l].data();
+  }
+  // The distance as the prediction always computed it: from the offsets in metres.
+  std::vector<double> table(static_cast<std::size_t>(table_r_ + 1) * (table_r_ + 1));
+  for (int ay = 0; ay <= table_r_; ++ay) {
+    for (int ax = 0; ax <= table_r_; ++ax) {
+      const double dx = ax * res_, dy = ay * res_;
+      table[static_cast<std::size_t>(ay) * (table_r_ + 1) + ax] =
+          sparseKernel(std::sqrt(dx * dx + dy * dy), r + 0.5 * res_);
+    }
+  }
+  kernel_radii_.push_back(r);
+  kernels_.push_back(std::move(table));
+  return kernels_.back().data();
 }
 
 template <typename Out>
@@ -274,9 +293,10 @@ bool ColumnInference::support(const octomap::OcTreeKey& ck, double r, double z_h
 }
 
 bool ColumnInference::grow(const octomap::OcTreeKey& ck, double& r, double r_max, double z_hint) {
-  // The radii past r that the support grows through, and for each candidate the discs that hold
-  // it; then for every radius at once, in two passes in the index's order, what support() finds
-  // at it: the nearest height to z_hint, then the count and the sectors in its band.
+  // The radii past r that the support grows through. Their discs are nested, so a candidate
+  // belongs to the discs from the first that holds it on; support() at every radius then takes
+  // two passes over the largest disc: the nearest height to z_hint (the first of equally near
+  // ones in the index's order), then the count and the sectors in its band.
   constexpr int kMaxLevels = 32;
   std::array<double, kMaxLevels> radii;
   std::array<Disc, kMaxLevels> discs;
@@ -288,34 +308,45 @@ bool ColumnInference::grow(const octomap::OcTreeKey& ck, double& r, double r_max
     ++levels;
   }
   if (levels == 0) return false;
-  std::array<double, kMaxLevels> z_ref, best;
-  std::array<int, kMaxLevels> count{};
-  std::array<unsigned, kMaxLevels> sectors{};
-  uint32_t seen = 0;  // the radii with a nearest height so far
-  masks_.resize(cand_.size());
+  // Per radius, the nearest candidate among those that first enter its disc: (dz, position).
+  std::array<double, kMaxLevels> near_dz;
+  std::array<std::size_t, kMaxLevels> near_at;
+  near_dz.fill(std::numeric_limits<double>::infinity());
+  near_at.fill(cand_.size());
+  first_.resize(cand_.size());
   for (std::size_t i = 0; i < cand_.size(); ++i) {
     const Candidate& c = cand_[i];
-    uint32_t m = 0;
+    int l = 0;
+    while (l < levels && !discs[l].holds(c.kx, c.ky)) ++l;
+    first_[i] = static_cast<uint8_t>(l);
+    if (l == levels) continue;
     const double dz = std::abs(c.z - z_hint);
-    for (int l = 0; l < levels; ++l) {
-      if (!discs[l].holds(c.kx, c.ky)) continue;
-      m |= 1u << l;
-      if (!(seen >> l & 1u) || dz < best[l]) {  // the first of equally near ones stays
-        seen |= 1u << l;
-        best[l] = dz;
-        z_ref[l] = c.z;
-      }
+    if (near_at[l] == cand_.size() || dz < near_dz[l]) {
+      near_dz[l] = dz;
+      near_at[l] = i;
     }
-    masks_[i] = m;
+  }
+  std::array<double, kMaxLevels> z_ref;
+  std::size_t at = cand_.size();
+  double dz_at = 0;
+  for (int l = 0; l < levels; ++l) {
+    if (near_at[l] != cand_.size() &&
+        (at == cand_.size() || near_dz[l] < dz_at || (near_dz[l] == dz_at && near_at[l] < at))) {
+      at = near_at[l];
+      dz_at = near_dz[l];
+    }
+    z_ref[l] = at == cand_.size() ? 0.0 : cand_[at].z;
   }
   const double band = est_.params().neighbour_band_m;
+  std::array<int, kMaxLevels> count{};
+  std::array<unsigned, kMaxLevels> sectors{};
   for (std::size_t i = 0; i < cand_.size(); ++i) {
     const Candidate& c = cand_[i];
-    for (uint32_t m = masks_[i]; m != 0; m &= m - 1) {
-      const int l = __builtin_ctz(m);
-      if (std::abs(c.z - z_ref[l]) > band) continue;
-      ++count[l];
-      sectors[l] |= 1u << c.sector;
+    const double z = c.z;
+    for (int l = first_[i]; l < levels; ++l) {
+      const bool in = std::abs(z - z_ref[l]) <= band;
+      count[l] += in;
+      sectors[l] |= static_cast<unsigned>(in) << c.sector;
     }
   }
   for (int l = 0; l < levels; ++l) {
@@ -325,9 +356,7 @@ bool ColumnInference::grow(const octomap::OcTreeKey& ck, double& r, double r_max
     r = radii[l];
     sup_.clear();
     for (std::size_t i = 0; i < cand_.size(); ++i) {
-      if ((masks_[i] >> l & 1u) && std::abs(cand_[i].z - z_ref[l]) <= band) {
-        sup_.push_back(&cand_[i]);
-      }
+      if (first_[i] <= l && std::abs(cand_[i].z - z_ref[l]) <= band) sup_.push_back(&cand_[i]);
     }
     return true;
   }
@@ -366,12 +395,17 @@ VoxelAnswer ColumnInference::infer(const octomap::OcTreeKey& ck, double z_hint, 
   std::vector<double>& kern = kernel_;
   kern.clear();
   const int n_sat = std::max(1, p.saturation_points);
+  const double* table = kernelTable(r);
   const auto score = [](const Candidate* c) { return static_cast<double>(c->t_q) / 65534.0; };
   for (const Candidate* c : sup_) {
     const double dx = (static_cast<double>(c->kx) - ck[0]) * res_;
     const double dy = (static_cast<double>(c->ky) - ck[1]) * res_;
-    const double k = kernelAt(static_cast<int>(c->kx) - ck[0], static_cast<int>(c->ky) - ck[1], r) *
-                     (static_cast<double>(c->n_eff) / n_sat);
+    const int ax = std::abs(static_cast<int>(c->kx) - ck[0]);
+    const int ay = std::abs(static_cast<int>(c->ky) - ck[1]);
+    const double kd = table && ax <= table_r_ && ay <= table_r_
+                          ? table[static_cast<std::size_t>(ay) * (table_r_ + 1) + ax]
+                          : sparseKernel(std::sqrt(dx * dx + dy * dy), r + 0.5 * res_);
+    const double k = kd * (static_cast<double>(c->n_eff) / n_sat);
     kern.push_back(k);
     acc.add(Eigen::Vector3d(dx, dy, c->z), k);
     sk += k;

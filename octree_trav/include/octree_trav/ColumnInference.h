@@ -63,10 +63,10 @@ class ColumnInference {
   /// Sorts voxel u into candidate and obstacle for a query at z_hint.
   template <typename Out>
   void classify(const IndexedVoxel& u, double z_hint, Out&& out) const;
-  /// The sector of a candidate at offset (ix, iy), and the kernel at radius r [m] (tabulated per
-  /// offset with the cache: the same values, computed once).
-  int sectorAt(int ix, int iy);
-  double kernelAt(int ix, int iy, double r);
+  /// The sector of a candidate at offset (ix, iy), and the kernel at radius r [m] by offset:
+  /// tabulated with the cache (the same values, computed once per batch).
+  int sectorAt(int ix, int iy) const;
+  const double* kernelTable(double r);  // by (|iy|, |ix|); null without the cache
   const Slice& slice(int cx, int cy, int kz_lo, int kz_hi, double z_hint);
   /// Gathers the candidates and obstacles of the disc r [m], in the index's order.
   void gather(const octomap::OcTreeKey& ck, double r, int kz_lo, int kz_hi, double z_hint);
@@ -90,12 +90,12 @@ class ColumnInference {
   std::vector<Candidate> cand_;
   std::vector<Obstacle> obstacles_;
   std::vector<const Candidate*> sup_;
-  std::vector<uint32_t> masks_;  // per candidate: the radii of grow() whose disc holds it
+  std::vector<uint8_t> first_;  // per candidate: the first radius of grow() whose disc holds it
   std::vector<double> kernel_;
   int table_r_;                               // half-width of the tables [voxel edges]
   std::vector<int8_t> sectors_;               // by offset; -1: not yet computed
   std::vector<double> kernel_radii_;          // the radii kernels_ holds, in order of first use
-  std::vector<std::vector<double>> kernels_;  // by (|iy|, |ix|); NaN: not yet computed
+  std::vector<std::vector<double>> kernels_;  // by (|iy|, |ix|)
   std::array<bool, 8> covered_{};
 };
 
