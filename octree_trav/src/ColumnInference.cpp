@@ -240,8 +240,22 @@ void ColumnInference::gather(const octomap::OcTreeKey& ck, double r, int kz_lo, 
           if (disc.holds(o.kx, o.ky)) obstacle(o);
         }
       }
+      // A cell wholly inside the disc needs no test per voxel.
+      const int fx = std::max(std::abs((cx << VoxelIndex::kCellBits) - ck[0]),
+                              std::abs((cx << VoxelIndex::kCellBits) + 7 - ck[0]));
+      const int fy = std::max(std::abs((cy << VoxelIndex::kCellBits) - ck[1]),
+                              std::abs((cy << VoxelIndex::kCellBits) + 7 - ck[1]));
+      const bool inside = fx * fx + fy * fy <= disc.r2i && fy <= disc.r && fx <= disc.r;
+      const int w = 2 * table_r_ + 1;
+      const int8_t* sectors =
+          sectors_.data() + static_cast<std::ptrdiff_t>(table_r_) * w + table_r_;
       for (const Candidate& c : s.cand) {
-        if (disc.holds(c.kx, c.ky)) candidate(c);
+        if (!inside && !disc.holds(c.kx, c.ky)) continue;
+        const int ix = static_cast<int>(c.kx) - ck[0], iy = static_cast<int>(c.ky) - ck[1];
+        cand_.push_back(c);
+        cand_.back().sector = (std::abs(ix) <= table_r_ && std::abs(iy) <= table_r_)
+                                  ? sectors[static_cast<std::ptrdiff_t>(iy) * w + ix]
+                                  : sectorAt(ix, iy);
       }
     }
   }
@@ -316,7 +330,12 @@ bool ColumnInference::grow(const octomap::OcTreeKey& ck, double& r, double r_max
   first_.resize(cand_.size());
   for (std::size_t i = 0; i < cand_.size(); ++i) {
     const Candidate& c = cand_[i];
+    // The first disc by distance alone, then the full test (it differs only where a disc's
+    // radius lies just below an integer, see Disc).
+    const int ix = static_cast<int>(c.kx) - ck[0], iy = static_cast<int>(c.ky) - ck[1];
+    const int d2 = ix * ix + iy * iy;
     int l = 0;
+    while (l < levels && d2 > discs[l].r2i) ++l;
     while (l < levels && !discs[l].holds(c.kx, c.ky)) ++l;
     first_[i] = static_cast<uint8_t>(l);
     if (l == levels) continue;
