@@ -132,6 +132,9 @@ def main():
         q = bm["BM_PointQueries10k/real_time"]
         table.add("10,000 point queries in process [ms]", f"{q['real_time']:.2f}", "-", "-",
                   "< 2 ms", yes(q["real_time"] < 2))
+        qb = bm["BM_PointQueries10kBatch/real_time"]
+        table.add("10,000 point queries in process, one batch [ms]", f"{qb['real_time']:.2f}", "-",
+                  "-", "< 2 ms", yes(qb["real_time"] < 2))
         w, rd, ld = bm["BM_OtWrite/real_time"], bm["BM_OtRead/real_time"], bm["BM_MapLoad/real_time"]
         table.add(f".ot write / read, {site} m site at 0.05 m [MB/s] ({w['bytes'] / 1e6:.0f} MB)",
                   f"{w['MB_per_s']:.0f} / {rd['MB_per_s']:.0f}", "-", "-", ">= 100",

@@ -1,7 +1,8 @@
 // octotrav_bench_kernels: Google Benchmark kernels of the core on a synthetic site: point
-// queries, .ot write and read, load (read + index), a full recomputation. The site is a
-// SITE x SITE m rolling floor (default 50 m) at RES (default 0.05 m), built straight into the
-// tree (no ray casting), scored once. Options before Google Benchmark's own:
+// queries (one by one and in a batch), .ot write and read, load (read + index), a full
+// recomputation. The site is a SITE x SITE m rolling floor (default 50 m) at RES (default 0.05 m),
+// built straight into the tree (no ray casting), scored once. Options before Google Benchmark's
+// own:
 //   --site-m M  --resolution M
 #include <benchmark/benchmark.h>
 #include <unistd.h>
@@ -91,6 +92,31 @@ void BM_PointQueries10k(benchmark::State& state) {
       benchmark::Counter(10000.0 * double(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_PointQueries10k)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The same points in one batch (TraversabilityMap::queryPoints), as the server answers a
+// QueryPoints request.
+void BM_PointQueries10kBatch(benchmark::State& state) {
+  auto& map = site();
+  std::mt19937 rng(1);
+  const double h = 0.5 * g_site_m;
+  std::uniform_real_distribution<double> u(-h, h);
+  std::vector<std::array<double, 3>> pts(10000);
+  for (auto& p : pts) {
+    p[0] = u(rng);
+    p[1] = u(rng);
+    p[2] = floorHeight(p[0], p[1]);
+  }
+  std::size_t traversable = 0;
+  for (auto _ : state) {
+    for (const auto& a : map.queryPoints(pts)) {
+      traversable += a.state == octotrav::TravState::kTraversable;
+    }
+  }
+  benchmark::DoNotOptimize(traversable);
+  state.counters["queries_per_s"] =
+      benchmark::Counter(10000.0 * double(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_PointQueries10kBatch)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_OtWrite(benchmark::State& state) {
   auto& map = site();
