@@ -734,11 +734,13 @@ std::vector<VoxelAnswer> TraversabilityMap::queryPoints(
     return a->cell != b->cell ? a->cell < b->cell : a->i < b->i;
   });
   const unsigned shares = pending.size() >= 256 ? threads_ : 1u;
+  // The cache's tables cost more than a few predictions save: small batches go without.
+  const bool cache = pending.size() >= 32;
   const std::size_t per = (pending.size() + shares - 1) / shares;
   parallelFor(
       shares, shares,
       [&](std::size_t k) {
-        ColumnInference inference(estimator_, index_, params_.resolution_m, true);
+        ColumnInference inference(estimator_, index_, params_.resolution_m, cache);
         const std::size_t b = std::min(pending.size(), (k + 1) * per);
         for (std::size_t j = k * per; j < b; ++j) {
           const Item& it = *pending[j];

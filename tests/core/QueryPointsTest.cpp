@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
@@ -52,8 +53,10 @@ void expectBatchEqualsSingle(double res, unsigned seed) {
   pts.push_back(pts[5]);
   pts.push_back({std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0});
   pts.push_back({1e9, 0.0, 0.0});
-  for (unsigned threads : {1u, 2u}) {
-    map.setThreads(threads);
+  // A large batch (cached predictions, two threads) and a small one (neither).
+  for (unsigned threads : {1u, 2u, 0u}) {
+    map.setThreads(std::max(1u, threads));
+    if (threads == 0) pts.resize(40);
     const std::vector<VoxelAnswer> batch = map.queryPoints(pts);
     ASSERT_EQ(batch.size(), pts.size());
     int found = 0, inferred = 0;
@@ -74,6 +77,10 @@ void expectBatchEqualsSingle(double res, unsigned seed) {
       inferred += (one.flags & kFlagInferred) != 0;
     }
     // The points must exercise each way of answering.
+    if (threads == 0) {
+      EXPECT_GT(inferred, 2);
+      continue;
+    }
     EXPECT_GT(found - inferred, 100);
     EXPECT_GT(inferred, 100);
     EXPECT_GT(static_cast<int>(pts.size()) - found, 100);
