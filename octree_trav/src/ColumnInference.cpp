@@ -357,16 +357,37 @@ bool ColumnInference::grow(const octomap::OcTreeKey& ck, double& r, double r_max
     z_ref[l] = at == cand_.size() ? 0.0 : cand_[at].z;
   }
   const double band = est_.params().neighbour_band_m;
-  std::array<int, kMaxLevels> count{};
-  std::array<unsigned, kMaxLevels> sectors{};
+  // Where the nearest height stays the same from a radius on, a candidate entering there is
+  // tested once and counted for all of them (a running sum below).
+  std::array<bool, kMaxLevels> same_on;
+  same_on[levels - 1] = true;
+  for (int l = levels - 2; l >= 0; --l) same_on[l] = same_on[l + 1] && z_ref[l] == z_ref[l + 1];
+  std::array<int, kMaxLevels> count{}, enter_count{};
+  std::array<unsigned, kMaxLevels> sectors{}, enter_sectors{};
   for (std::size_t i = 0; i < cand_.size(); ++i) {
     const Candidate& c = cand_[i];
     const double z = c.z;
-    for (int l = first_[i]; l < levels; ++l) {
+    const int first = first_[i];
+    if (first == levels) continue;
+    if (same_on[first]) {
+      const bool in = std::abs(z - z_ref[first]) <= band;
+      enter_count[first] += in;
+      enter_sectors[first] |= static_cast<unsigned>(in) << c.sector;
+      continue;
+    }
+    for (int l = first; l < levels; ++l) {
       const bool in = std::abs(z - z_ref[l]) <= band;
       count[l] += in;
       sectors[l] |= static_cast<unsigned>(in) << c.sector;
     }
+  }
+  int run_count = 0;
+  unsigned run_sectors = 0;
+  for (int l = 0; l < levels; ++l) {
+    run_count += enter_count[l];
+    run_sectors |= enter_sectors[l];
+    count[l] += run_count;
+    sectors[l] |= run_sectors;
   }
   for (int l = 0; l < levels; ++l) {
     if (__builtin_popcount(sectors[l]) < 7 || count[l] < est_.params().min_support_voxels) {
@@ -411,11 +432,17 @@ VoxelAnswer ColumnInference::infer(const octomap::OcTreeKey& ck, double z_hint, 
   PlaneFitAccumulator acc;
   double sk = 0, skt = 0, W = 0;
   const double area_scale = res_ * res_ / 0.01;
+  // Kernel and score per support, each computed once (the same divisions as ever).
   std::vector<double>& kern = kernel_;
+  std::vector<double>& score = scores_;
   kern.clear();
+  score.clear();
   const int n_sat = std::max(1, p.saturation_points);
+  if (static_cast<int>(count_weights_.size()) != n_sat + 1) {
+    count_weights_.resize(static_cast<std::size_t>(n_sat) + 1);
+    for (int n = 0; n <= n_sat; ++n) count_weights_[n] = static_cast<double>(n) / n_sat;
+  }
   const double* table = kernelTable(r);
-  const auto score = [](const Candidate* c) { return static_cast<double>(c->t_q) / 65534.0; };
   for (const Candidate* c : sup_) {
     const double dx = (static_cast<double>(c->kx) - ck[0]) * res_;
     const double dy = (static_cast<double>(c->ky) - ck[1]) * res_;
@@ -424,11 +451,13 @@ VoxelAnswer ColumnInference::infer(const octomap::OcTreeKey& ck, double z_hint, 
     const double kd = table && ax <= table_r_ && ay <= table_r_
                           ? table[static_cast<std::size_t>(ay) * (table_r_ + 1) + ax]
                           : sparseKernel(std::sqrt(dx * dx + dy * dy), r + 0.5 * res_);
-    const double k = kd * (static_cast<double>(c->n_eff) / n_sat);
+    const double k = kd * count_weights_[c->n_eff];
+    const double t_c = static_cast<double>(c->t_q) / 65534.0;
     kern.push_back(k);
+    score.push_back(t_c);
     acc.add(Eigen::Vector3d(dx, dy, c->z), k);
     sk += k;
-    skt += k * score(c);
+    skt += k * t_c;
     W += k * area_scale;
   }
   PlaneFit fit;
@@ -436,7 +465,7 @@ VoxelAnswer ColumnInference::infer(const octomap::OcTreeKey& ck, double z_hint, 
   const double t_mean = skt / sk;
   double spread = 0;
   for (std::size_t i = 0; i < sup_.size(); ++i) {
-    const double dt = score(sup_[i]) - t_mean;
+    const double dt = score[i] - t_mean;
     spread += kern[i] * dt * dt;
   }
   spread /= sk;

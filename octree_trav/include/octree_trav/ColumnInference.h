@@ -91,7 +91,8 @@ class ColumnInference {
   std::vector<Obstacle> obstacles_;
   std::vector<const Candidate*> sup_;
   std::vector<uint8_t> first_;  // per candidate: the first radius of grow() whose disc holds it
-  std::vector<double> kernel_;
+  std::vector<double> kernel_, scores_;       // per support of the prediction
+  std::vector<double> count_weights_;         // min(n, n_sat) / n_sat by n
   int table_r_;                               // half-width of the tables [voxel edges]
   std::vector<int8_t> sectors_;               // by offset; -1: not yet computed
   std::vector<double> kernel_radii_;          // the radii kernels_ holds, in order of first use
