@@ -94,7 +94,7 @@ class ColumnInference {
   std::vector<double> kernel_, scores_;       // per support of the prediction
   std::vector<double> count_weights_;         // min(n, n_sat) / n_sat by n
   int table_r_;                               // half-width of the tables [voxel edges]
-  std::vector<int8_t> sectors_;               // by offset; -1: not yet computed
+  std::vector<int8_t> sectors_;               // by offset (filled with the cache)
   std::vector<double> kernel_radii_;          // the radii kernels_ holds, in order of first use
   std::vector<std::vector<double>> kernels_;  // by (|iy|, |ix|)
   std::array<bool, 8> covered_{};
