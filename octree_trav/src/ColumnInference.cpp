@@ -1,0 +1,500 @@
+#include "octree_trav/ColumnInference.h"
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+
+#include "octree_trav/PlaneFit.h"
+#include "octree_trav/SparseKernel.h"
+#include "octree_trav/TravOcTreeNode.h"
+
+namespace octotrav {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kWellConditioned = 0.04;  // as the estimator's: an area, not a LiDAR ring
+constexpr std::size_t kMaxCachedCells = 1u << 16;
+
+/// The columns VoxelIndex::forEachInDisc visits for a radius of r_vox voxel edges around
+/// (kx, ky): those at a squared distance of at most VoxelIndex::discD2(r_vox).
+struct Disc {
+  int kx = 0, ky = 0, r = -1, r2i = -1, cx0 = 0, cx1 = -1, y0 = 0, y1 = -1;
+  Disc() = default;
+  Disc(int x, int y, double r_vox)
+      : kx(x),
+        ky(y),
+        r(VoxelIndex::isqrt(VoxelIndex::discD2(r_vox))),
+        r2i(VoxelIndex::discD2(r_vox)),
+        cx0(std::max(0, x - r) >> VoxelIndex::kCellBits),
+        cx1(std::min(65535, x + r) >> VoxelIndex::kCellBits),
+        y0(std::max(0, y - r)),
+        y1(std::min(65535, y + r)) {}
+  bool holds(int ux, int uy) const {
+    const int dx = ux - kx, dy = uy - ky;
+    const int cx = ux >> VoxelIndex::kCellBits;
+    return (cx >= cx0) & (cx <= cx1) & (uy >= y0) & (uy <= y1) & (dx * dx + dy * dy <= r2i);
+  }
+};
+
+/// The sector (of 8) the prediction files an offset under: that of its angle, atan2 in
+/// [0, 2 pi) over pi/4. Off the axes and diagonals the octant follows from comparisons alone
+/// (an integer offset lies far from a boundary on the scale of rounding); on them the angle is
+/// computed as before, so that every boundary case falls where it always did.
+int sectorOf(int ix, int iy, double dx, double dy) {
+  const int ax = std::abs(ix), ay = std::abs(iy);
+  if (ix == 0 || iy == 0 || ax == ay) {
+    double ang = std::atan2(dy, dx);
+    if (ang < 0) ang += 2 * kPi;
+    return std::min(7, static_cast<int>(ang / (kPi / 4)));
+  }
+  if (iy > 0) {
+    if (ix > 0) return ay < ax ? 0 : 1;
+    return ay > ax ? 2 : 3;
+  }
+  if (ix < 0) return ay < ax ? 4 : 5;
+  return ay > ax ? 6 : 7;
+}
+
+/// atan2 within 2e-5 rad (a polynomial for atan on [0, 1], folded into the quadrants): bounds
+/// tests only, which leave a wide margin.
+double roughAtan2(double y, double x) {
+  const double ax = std::abs(x), ay = std::abs(y);
+  const double hi = std::max(ax, ay);
+  if (hi == 0.0) return 0.0;
+  const double a = std::min(ax, ay) / hi, a2 = a * a;
+  double r =
+      a * (0.9998660 + a2 * (-0.3302995 + a2 * (0.1801410 + a2 * (-0.0851330 + a2 * 0.0208351))));
+  if (ay > ax) r = kPi / 2 - r;
+  if (x < 0) r = kPi - r;
+  return y < 0 ? -r : r;
+}
+
+/// Marks the sectors (of 8) that a lattice point of the box of offsets [x0, x1] x [y0, y1] can
+/// fall in: those the box's range of angles meets, closed and wider by far more than the error
+/// of roughAtan2 (a point on a boundary may go either way).
+void markSectors(int x0, int x1, int y0, int y1, std::array<bool, 8>& possible) {
+  if (x0 <= 0 && 0 <= x1 && y0 <= 0 && 0 <= y1) {
+    possible.fill(true);
+    return;
+  }
+  const double mid = roughAtan2(0.5 * (y0 + y1), 0.5 * (x0 + x1));
+  double lo = 0, hi = 0;
+  for (const int x : {x0, x1}) {
+    for (const int y : {y0, y1}) {
+      double rel = roughAtan2(static_cast<double>(y), static_cast<double>(x)) - mid;
+      if (rel > kPi) rel -= 2 * kPi;
+      if (rel < -kPi) rel += 2 * kPi;
+      lo = std::min(lo, rel);
+      hi = std::max(hi, rel);
+    }
+  }
+  constexpr double kSlack = 1e-3, kOctant = kPi / 4;
+  double a0 = mid + lo - kSlack;
+  while (a0 < 0) a0 += 2 * kPi;
+  const double a1 = a0 + (hi - lo) + 2 * kSlack;
+  for (int o = static_cast<int>(std::floor(a0 / kOctant)); o * kOctant <= a1; ++o) {
+    possible[static_cast<std::size_t>(o % 8)] = true;
+  }
+}
+}  // namespace
+
+ColumnInference::ColumnInference(const TraversabilityEstimator& estimator, const VoxelIndex& index,
+                                 double res, bool cache)
+    : est_(estimator),
+      index_(index),
+      res_(res),
+      use_cache_(cache),
+      table_r_(static_cast<int>(estimator.readRadiusVoxels()) + 2) {
+  if (!use_cache_) return;
+  const int w = 2 * table_r_ + 1;
+  sectors_.resize(static_cast<std::size_t>(w) * w);
+  for (int iy = -table_r_; iy <= table_r_; ++iy) {
+    for (int ix = -table_r_; ix <= table_r_; ++ix) {
+      sectors_[static_cast<std::size_t>(iy + table_r_) * w + (ix + table_r_)] =
+          static_cast<int8_t>(sectorOf(ix, iy, ix * res_, iy * res_));
+    }
+  }
+}
+
+int ColumnInference::sectorAt(int ix, int iy) const {
+  if (use_cache_ && std::abs(ix) <= table_r_ && std::abs(iy) <= table_r_) {
+    return sectors_[static_cast<std::size_t>(iy + table_r_) * (2 * table_r_ + 1) + (ix + table_r_)];
+  }
+  return sectorOf(ix, iy, ix * res_, iy * res_);
+}
+
+const double* ColumnInference::kernelTable(double r) {
+  if (!use_cache_) return nullptr;
+  for (std::size_t l = 0; l < kernel_radii_.size(); ++l) {
+    if (kernel_radii_[l] == r) return kernels_[l].data();
+  }
+  // The distance as the prediction always computed it: from the offsets in metres.
+  std::vector<double> table(static_cast<std::size_t>(table_r_ + 1) * (table_r_ + 1));
+  for (int ay = 0; ay <= table_r_; ++ay) {
+    for (int ax = 0; ax <= table_r_; ++ax) {
+      const double dx = ax * res_, dy = ay * res_;
+      table[static_cast<std::size_t>(ay) * (table_r_ + 1) + ax] =
+          sparseKernel(std::sqrt(dx * dx + dy * dy), r + 0.5 * res_);
+    }
+  }
+  kernel_radii_.push_back(r);
+  kernels_.push_back(std::move(table));
+  return kernels_.back().data();
+}
+
+template <typename Out>
+void ColumnInference::classify(const IndexedVoxel& u, double z_hint, Out&& out) const {
+  const RobotParams& p = est_.params();
+  const int n_sat = std::max(1, p.saturation_points);
+  const int n_eff = (u.flags & kFlagFilled) ? n_sat : std::min<int>(u.n, n_sat);
+  const bool candidate = u.surface() && std::abs(u.z - z_hint) <= p.clearance_height_m &&
+                         n_eff > 0 && u.t_q != TravOcTreeNode::kNoScore;
+  out(Obstacle{u.kx, u.ky, u.z},
+      candidate ? Candidate{u.kx, u.ky, u.z, u.t_q, static_cast<uint16_t>(n_eff), 0} : Candidate{},
+      candidate);
+}
+
+const ColumnInference::Slice& ColumnInference::slice(int cx, int cy, int kz_lo, int kz_hi,
+                                                     double z_hint) {
+  uint64_t z_bits;
+  std::memcpy(&z_bits, &z_hint, sizeof z_bits);
+  if (z_bits != cache_z_ || cells_.size() > kMaxCachedCells) {
+    cells_.clear();
+    cache_z_ = z_bits;
+  }
+  const uint64_t key = (static_cast<uint64_t>(VoxelIndex::cellOf(cx << VoxelIndex::kCellBits,
+                                                                 cy << VoxelIndex::kCellBits))
+                        << 32) |
+                       (static_cast<uint64_t>(kz_lo) << 16) | static_cast<uint64_t>(kz_hi);
+  auto it = cells_.find(key);
+  if (it != cells_.end()) return it->second;
+  Slice& out = cells_[key];
+  index_.forEachInCell(cx, cy, kz_lo, kz_hi, [&](const IndexedVoxel& u) {
+    classify(u, z_hint, [&](const Obstacle& o, const Candidate& c, bool candidate) {
+      out.other.push_back(o);
+      if (!candidate) return;
+      if (out.cand.empty()) {
+        out.x0 = out.x1 = c.kx;
+        out.y0 = out.y1 = c.ky;
+      }
+      out.x0 = std::min<int>(out.x0, c.kx);
+      out.x1 = std::max<int>(out.x1, c.kx);
+      out.y0 = std::min<int>(out.y0, c.ky);
+      out.y1 = std::max<int>(out.y1, c.ky);
+      out.cand.push_back(c);
+    });
+  });
+  return out;
+}
+
+void ColumnInference::gather(const octomap::OcTreeKey& ck, double r, int kz_lo, int kz_hi,
+                             double z_hint) {
+  const double r_foot = est_.params().footprint_radius_m;
+  cand_.clear();
+  obstacles_.clear();
+  const auto obstacle = [&](const Obstacle& o) {
+    const double dx = (static_cast<double>(o.kx) - ck[0]) * res_;
+    const double dy = (static_cast<double>(o.ky) - ck[1]) * res_;
+    if (dx * dx + dy * dy <= r_foot * r_foot + 1e-9) obstacles_.push_back(o);
+  };
+  const auto candidate = [&](Candidate c) {
+    const int ix = static_cast<int>(c.kx) - ck[0], iy = static_cast<int>(c.ky) - ck[1];
+    c.sector = sectorAt(ix, iy);
+    cand_.push_back(c);
+  };
+  if (!use_cache_) {
+    index_.forEachInDisc(ck[0], ck[1], r / res_, kz_lo, kz_hi, [&](const IndexedVoxel& u) {
+      classify(u, z_hint, [&](const Obstacle& o, const Candidate& c, bool is_candidate) {
+        obstacle(o);
+        if (is_candidate) candidate(c);
+      });
+    });
+    return;
+  }
+  // The same voxels in the same order as the index's: cells by (cy, cx), each in its own order.
+  if (kz_hi < kz_lo) return;
+  const int lo = std::clamp(kz_lo, 0, 65535), hi = std::min(kz_hi, 65535);
+  if (hi < lo) return;
+  const Disc disc(ck[0], ck[1], r / res_);
+  const double foot_vox = r_foot / res_ + 1.0;
+  const double foot_r2 = foot_vox * foot_vox;
+  for (int cy = disc.y0 >> VoxelIndex::kCellBits; cy <= (disc.y1 >> VoxelIndex::kCellBits); ++cy) {
+    for (int cx = disc.cx0; cx <= disc.cx1; ++cx) {
+      const Slice& s = slice(cx, cy, lo, hi, z_hint);
+      // Obstacles lie in the footprint: only the cells that meet it can hold one.
+      const int nx = std::clamp(static_cast<int>(ck[0]), cx << VoxelIndex::kCellBits,
+                                (cx << VoxelIndex::kCellBits) + 7) -
+                     ck[0];
+      const int ny = std::clamp(static_cast<int>(ck[1]), cy << VoxelIndex::kCellBits,
+                                (cy << VoxelIndex::kCellBits) + 7) -
+                     ck[1];
+      if (nx * nx + ny * ny <= foot_r2) {
+        for (const Obstacle& o : s.other) {
+          if (disc.holds(o.kx, o.ky)) obstacle(o);
+        }
+      }
+      // A cell wholly inside the disc needs no test per voxel.
+      const int fx = std::max(std::abs((cx << VoxelIndex::kCellBits) - ck[0]),
+                              std::abs((cx << VoxelIndex::kCellBits) + 7 - ck[0]));
+      const int fy = std::max(std::abs((cy << VoxelIndex::kCellBits) - ck[1]),
+                              std::abs((cy << VoxelIndex::kCellBits) + 7 - ck[1]));
+      const bool inside = fx * fx + fy * fy <= disc.r2i && fy <= disc.r && fx <= disc.r;
+      const int w = 2 * table_r_ + 1;
+      const int8_t* sectors =
+          sectors_.data() + static_cast<std::ptrdiff_t>(table_r_) * w + table_r_;
+      for (const Candidate& c : s.cand) {
+        if (!inside && !disc.holds(c.kx, c.ky)) continue;
+        const int ix = static_cast<int>(c.kx) - ck[0], iy = static_cast<int>(c.ky) - ck[1];
+        cand_.push_back(c);
+        cand_.back().sector = (std::abs(ix) <= table_r_ && std::abs(iy) <= table_r_)
+                                  ? sectors[static_cast<std::ptrdiff_t>(iy) * w + ix]
+                                  : sectorAt(ix, iy);
+      }
+    }
+  }
+}
+
+bool ColumnInference::mightSurround(const octomap::OcTreeKey& ck, double r_max, int kz_lo,
+                                    int kz_hi, double z_hint) {
+  if (kz_hi < kz_lo) return false;
+  const int lo = std::clamp(kz_lo, 0, 65535), hi = std::min(kz_hi, 65535);
+  if (hi < lo) return false;
+  const Disc disc(ck[0], ck[1], r_max / res_);
+  std::array<bool, 8> possible{};
+  std::size_t count = 0;
+  for (int cy = disc.y0 >> VoxelIndex::kCellBits; cy <= (disc.y1 >> VoxelIndex::kCellBits); ++cy) {
+    for (int cx = disc.cx0; cx <= disc.cx1; ++cx) {
+      const Slice& s = slice(cx, cy, lo, hi, z_hint);
+      if (s.cand.empty()) continue;
+      const int x0 = s.x0 - ck[0], x1 = s.x1 - ck[0], y0 = s.y0 - ck[1], y1 = s.y1 - ck[1];
+      const int nx = std::clamp(0, x0, x1), ny = std::clamp(0, y0, y1);
+      if (nx * nx + ny * ny > disc.r2i) continue;  // no candidate of the cell in the disc
+      count += s.cand.size();
+      markSectors(x0, x1, y0, y1, possible);
+    }
+  }
+  return count >= static_cast<std::size_t>(est_.params().min_support_voxels) &&
+         std::count(possible.begin(), possible.end(), false) <= 1;
+}
+
+bool ColumnInference::support(const octomap::OcTreeKey& ck, double r, double z_hint) {
+  const RobotParams& p = est_.params();
+  const Disc disc(ck[0], ck[1], r / res_);
+  sup_.clear();
+  covered_.fill(false);
+  const Candidate* ref = nullptr;
+  for (const Candidate& c : cand_) {
+    if (!disc.holds(c.kx, c.ky)) continue;
+    if (!ref || std::abs(c.z - z_hint) < std::abs(ref->z - z_hint)) ref = &c;
+  }
+  if (ref) {
+    const double z_ref = ref->z;
+    for (const Candidate& c : cand_) {
+      if (!disc.holds(c.kx, c.ky) || std::abs(c.z - z_ref) > p.neighbour_band_m) continue;
+      sup_.push_back(&c);
+      covered_[c.sector] = true;
+    }
+  }
+  const int missing = 8 - static_cast<int>(std::count(covered_.begin(), covered_.end(), true));
+  return missing <= 1 && static_cast<int>(sup_.size()) >= p.min_support_voxels;
+}
+
+bool ColumnInference::grow(const octomap::OcTreeKey& ck, double& r, double r_max, double z_hint) {
+  // The radii past r that the support grows through. Their discs are nested, so a candidate
+  // belongs to the discs from the first that holds it on; support() at every radius then takes
+  // two passes over the largest disc: the nearest height to z_hint (the first of equally near
+  // ones in the index's order), then the count and the sectors in its band.
+  constexpr int kMaxLevels = 32;
+  std::array<double, kMaxLevels> radii;
+  std::array<Disc, kMaxLevels> discs;
+  int levels = 0;
+  for (double q = r; q < r_max - 1e-9 && levels < kMaxLevels;) {
+    q = std::min(2.0 * q, r_max);
+    radii[levels] = q;
+    discs[levels] = Disc(ck[0], ck[1], q / res_);
+    ++levels;
+  }
+  if (levels == 0) return false;
+  // Per radius, the nearest candidate among those that first enter its disc: (dz, position).
+  std::array<double, kMaxLevels> near_dz;
+  std::array<std::size_t, kMaxLevels> near_at;
+  near_dz.fill(std::numeric_limits<double>::infinity());
+  near_at.fill(cand_.size());
+  first_.resize(cand_.size());
+  for (std::size_t i = 0; i < cand_.size(); ++i) {
+    const Candidate& c = cand_[i];
+    // The first disc by distance alone, then the full test (it differs only where a disc's
+    // radius lies just below an integer, see Disc).
+    const int ix = static_cast<int>(c.kx) - ck[0], iy = static_cast<int>(c.ky) - ck[1];
+    const int d2 = ix * ix + iy * iy;
+    int l = 0;
+    while (l < levels && d2 > discs[l].r2i) ++l;
+    while (l < levels && !discs[l].holds(c.kx, c.ky)) ++l;
+    first_[i] = static_cast<uint8_t>(l);
+    if (l == levels) continue;
+    const double dz = std::abs(c.z - z_hint);
+    if (near_at[l] == cand_.size() || dz < near_dz[l]) {
+      near_dz[l] = dz;
+      near_at[l] = i;
+    }
+  }
+  std::array<double, kMaxLevels> z_ref;
+  std::size_t at = cand_.size();
+  double dz_at = 0;
+  for (int l = 0; l < levels; ++l) {
+    if (near_at[l] != cand_.size() &&
+        (at == cand_.size() || near_dz[l] < dz_at || (near_dz[l] == dz_at && near_at[l] < at))) {
+      at = near_at[l];
+      dz_at = near_dz[l];
+    }
+    z_ref[l] = at == cand_.size() ? 0.0 : cand_[at].z;
+  }
+  const double band = est_.params().neighbour_band_m;
+  // Where the nearest height stays the same from a radius on, a candidate entering there is
+  // tested once and counted for all of them (a running sum below).
+  std::array<bool, kMaxLevels> same_on;
+  same_on[levels - 1] = true;
+  for (int l = levels - 2; l >= 0; --l) same_on[l] = same_on[l + 1] && z_ref[l] == z_ref[l + 1];
+  std::array<int, kMaxLevels> count{}, enter_count{};
+  std::array<unsigned, kMaxLevels> sectors{}, enter_sectors{};
+  for (std::size_t i = 0; i < cand_.size(); ++i) {
+    const Candidate& c = cand_[i];
+    const double z = c.z;
+    const int first = first_[i];
+    if (first == levels) continue;
+    if (same_on[first]) {
+      const bool in = std::abs(z - z_ref[first]) <= band;
+      enter_count[first] += in;
+      enter_sectors[first] |= static_cast<unsigned>(in) << c.sector;
+      continue;
+    }
+    for (int l = first; l < levels; ++l) {
+      const bool in = std::abs(z - z_ref[l]) <= band;
+      count[l] += in;
+      sectors[l] |= static_cast<unsigned>(in) << c.sector;
+    }
+  }
+  int run_count = 0;
+  unsigned run_sectors = 0;
+  for (int l = 0; l < levels; ++l) {
+    run_count += enter_count[l];
+    run_sectors |= enter_sectors[l];
+    count[l] += run_count;
+    sectors[l] |= run_sectors;
+  }
+  for (int l = 0; l < levels; ++l) {
+    if (__builtin_popcount(sectors[l]) < 7 || count[l] < est_.params().min_support_voxels) {
+      continue;
+    }
+    r = radii[l];
+    sup_.clear();
+    for (std::size_t i = 0; i < cand_.size(); ++i) {
+      if (first_[i] <= l && std::abs(cand_[i].z - z_ref[l]) <= band) sup_.push_back(&cand_[i]);
+    }
+    return true;
+  }
+  return false;
+}
+
+VoxelAnswer ColumnInference::infer(const octomap::OcTreeKey& ck, double z_hint, double resolution) {
+  VoxelAnswer a;
+  const RobotParams& p = est_.params();
+  const double clearance = p.clearance_height_m;
+  const double r_foot = p.footprint_radius_m;
+  const double r_max = est_.readRadiusVoxels() * res_;
+  const auto key_of = [&](double z) {
+    return static_cast<int>(std::floor(z / resolution)) + 32768;
+  };
+  const int kz_lo = key_of(z_hint - clearance) - 1, kz_hi = key_of(z_hint + 2 * clearance) + 1;
+
+  // The support grows from the footprint, doubling up to the largest radius, until it surrounds
+  // the column. The footprint is read on its own (most predictions end there); the larger radii
+  // filter one read of the largest disc.
+  double r = std::min(r_foot, r_max);
+  if (use_cache_ && !mightSurround(ck, r_max, kz_lo, kz_hi, z_hint)) return a;
+  gather(ck, r, kz_lo, kz_hi, z_hint);
+  bool ok = support(ck, r, z_hint);
+  if (!ok && r < r_max - 1e-9) {
+    gather(ck, r_max, kz_lo, kz_hi, z_hint);
+    ok = grow(ck, r, r_max, z_hint);
+  }
+  if (!ok) return a;
+
+  // The kernel-weighted plane gives the ground height; the kernel-weighted mean of the
+  // surrounding scores is the prediction, their spread adds to its variance.
+  PlaneFitAccumulator acc;
+  double sk = 0, skt = 0, W = 0;
+  const double area_scale = res_ * res_ / 0.01;
+  // Kernel and score per support, each computed once (the same divisions as ever).
+  std::vector<double>& kern = kernel_;
+  std::vector<double>& score = scores_;
+  kern.clear();
+  score.clear();
+  const int n_sat = std::max(1, p.saturation_points);
+  if (static_cast<int>(count_weights_.size()) != n_sat + 1) {
+    count_weights_.resize(static_cast<std::size_t>(n_sat) + 1);
+    for (int n = 0; n <= n_sat; ++n) count_weights_[n] = static_cast<double>(n) / n_sat;
+  }
+  const double* table = kernelTable(r);
+  for (const Candidate* c : sup_) {
+    const double dx = (static_cast<double>(c->kx) - ck[0]) * res_;
+    const double dy = (static_cast<double>(c->ky) - ck[1]) * res_;
+    const int ax = std::abs(static_cast<int>(c->kx) - ck[0]);
+    const int ay = std::abs(static_cast<int>(c->ky) - ck[1]);
+    const double kd = table && ax <= table_r_ && ay <= table_r_
+                          ? table[static_cast<std::size_t>(ay) * (table_r_ + 1) + ax]
+                          : sparseKernel(std::sqrt(dx * dx + dy * dy), r + 0.5 * res_);
+    const double k = kd * count_weights_[c->n_eff];
+    const double t_c = static_cast<double>(c->t_q) / 65534.0;
+    kern.push_back(k);
+    score.push_back(t_c);
+    acc.add(Eigen::Vector3d(dx, dy, c->z), k);
+    sk += k;
+    skt += k * t_c;
+    W += k * area_scale;
+  }
+  PlaneFit fit;
+  if (!(sk > 0) || !acc.solve(fit) || !fit.wellConditioned(kWellConditioned)) return a;
+  const double t_mean = skt / sk;
+  double spread = 0;
+  for (std::size_t i = 0; i < sup_.size(); ++i) {
+    const double dt = score[i] - t_mean;
+    spread += kern[i] * dt * dt;
+  }
+  spread /= sk;
+  const Eigen::Vector3d& n = fit.normal;
+  const double z_pred =
+      fit.centroid.z() -
+      (n.x() * (0.0 - fit.centroid.x()) + n.y() * (0.0 - fit.centroid.y())) / std::max(1e-6, n.z());
+  const Disc disc(ck[0], ck[1], r / res_);
+  bool blocked = false;
+  for (const Obstacle& o : obstacles_) {
+    if (!disc.holds(o.kx, o.ky)) continue;
+    const double dz = o.z - z_pred;
+    if (dz > p.step_critical_m && dz <= clearance) blocked = true;
+  }
+  double t = blocked ? 1.0 : t_mean;
+  if (fit.slope() >= p.slope_critical_rad) t = 1.0;
+  const double var = std::min(p.prior_variance,
+                              1.0 / (1.0 / p.prior_variance + W / p.measurement_variance) + spread);
+  const int kz = key_of(z_pred);
+  if (kz < 0 || kz > 65535) return a;
+  a.found = true;
+  a.key = octomap::OcTreeKey(ck[0], ck[1], static_cast<uint16_t>(kz));
+  a.t = static_cast<float>(t);
+  a.sigma2 = static_cast<float>(var);
+  a.state = est_.state(a.t, a.sigma2);
+  a.flags = kFlagInferred;
+  return a;
+}
+
+VoxelAnswer inferColumn(const TraversabilityEstimator& estimator, const VoxelIndex& index,
+                        double res, const octomap::OcTreeKey& column_key, double z_hint,
+                        double resolution) {
+  return ColumnInference(estimator, index, res, false).infer(column_key, z_hint, resolution);
+}
+
+}  // namespace octotrav
