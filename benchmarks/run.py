@@ -74,9 +74,11 @@ def main():
         # 1-2. Ingestion and the traversability update, at 0.05 m and 0.1 m, 30 m range.
         for res in ("0.05", "0.1"):
             r = {}
-            for engine in ("octomap", "ours", "exact", "ours+"):
-                cmd = [b("octotrav_bench_ingest"), "--engine", engine.rstrip("+"),
+            for engine in ("octomap", "ours", "ours5", "exact", "ours+"):
+                cmd = [b("octotrav_bench_ingest"), "--engine", engine.rstrip("+5"),
                        "--resolution", res, "--max-range", "30", "--scans", scans]
+                if engine == "ours5":  # the update once every 5 scans (2 Hz at 10 Hz scans)
+                    cmd += ["--refresh-every", "5"]
                 if engine == "ours+":  # the extras in a run of their own, off the clock above
                     cmd += ["--full-recompute", "--io", tmp, "--save",
                             os.path.join(tmp, f"map_{res}.ot")]
@@ -94,6 +96,19 @@ def main():
                       f"{m['scan_ms_p95']:.0f}", f"{m['scan_ms_p95'] / o['scan_ms_p95']:.2f}x",
                       "<= 100 ms" if res == "0.05" else "-",
                       yes(o["scan_ms_p95"] <= 100) if res == "0.05" else "-")
+            o5 = r["ours5"]
+            r5 = o5["points_per_s"] / m["points_per_s"]
+            table.add(f"ingestion {res} m, update every 5 scans, points/s", f"{o5['points_per_s']:.0f}",
+                      f"{m['points_per_s']:.0f}", f"{r5:.2f}x", ">= 4x", yes(r5 >= 4))
+            pr5 = m["process_s"] / o5["process_s"]
+            table.add(f"ingestion {res} m, update every 5 scans, whole process [s]",
+                      f"{o5['process_s']:.1f}", f"{m['process_s']:.1f}", f"{pr5:.2f}x", ">= 4x",
+                      yes(pr5 >= 4))
+            table.add(f"per-scan time {res} m, update every 5 scans, p95 [ms]",
+                      f"{o5['scan_ms_p95']:.0f}", f"{m['scan_ms_p95']:.0f}",
+                      f"{m['scan_ms_p95'] / o5['scan_ms_p95']:.2f}x", "-", "-")
+            table.add(f"traversability update {res} m, update every 5 scans, share",
+                      f"{100 * o5['trav_share']:.0f}%", "-", "-", "<= 20%", yes(o5["trav_share"] <= 0.2))
             table.add(f"exact per-ray insertion {res} m, points/s", f"{e['points_per_s']:.0f}",
                       f"{m['points_per_s']:.0f}", f"{e['points_per_s'] / m['points_per_s']:.2f}x",
                       "(reference)", "-")
