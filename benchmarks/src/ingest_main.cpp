@@ -29,7 +29,7 @@ double since(Clock::time_point t0) {
 
 const char* kUsage =
     "usage: octotrav_bench_ingest --engine ours|exact|octomap [--resolution M] [--max-range M]\n"
-    "                             (--scans FILE | --scene NAME [--max-scans N] [--speed V])\n"
+    "                             (--scans FILE | --scene NAME [--speed V]) [--max-scans N]\n"
     "                             [--robot CONFIG] [--threads N] [--full-recompute]\n"
     "                             [--io DIR] [--save MAP.ot]\n"
     "                             [--per-scan CSV]\n"
@@ -170,7 +170,7 @@ int main(int argc, char** argv) {
     map->setThreads(static_cast<unsigned>(std::max(1, threads)));
   }
 
-  std::vector<double> scan_s, trav_s;
+  std::vector<double> scan_s, trav_s, insert_s;
   double changed_sum = 0, recomputed_sum = 0;
   std::size_t points = 0;
   std::size_t index = 0;
@@ -182,7 +182,7 @@ int main(int argc, char** argv) {
       if (!sim->next(scan)) break;
       s = &scan;
     } else {
-      if (index >= recorded.size()) break;
+      if (index >= recorded.size() || (max_scans > 0 && index >= std::size_t(max_scans))) break;
       s = &recorded[index++];
     }
     points += s->points_sensor.size();
@@ -200,6 +200,7 @@ int main(int argc, char** argv) {
         return 2;
       }
       trav_s.push_back(r->seconds_traversability);
+      insert_s.push_back(r->seconds_insert);
       changed_sum += double(r->voxels_changed - r->voxels_unchanged);
       recomputed_sum += double(r->voxels_recomputed);
     }
@@ -208,6 +209,8 @@ int main(int argc, char** argv) {
   double total = 0, trav = 0;
   for (double v : scan_s) total += v;
   for (double v : trav_s) trav += v;
+  double insert = 0;
+  for (double v : insert_s) insert += v;
 
   std::string out = "{\"engine\":\"" + engine + "\",\"resolution\":" + num(params.resolution_m) +
                     ",\"max_range\":" + num(params.max_range_m) +
@@ -221,7 +224,8 @@ int main(int argc, char** argv) {
                     ",\"tenth10_median_ms\":" + num(1e3 * tenthMedian(scan_s, 9));
   if (map) {
     out += ",\"trav_share\":" + num(total > 0 ? trav / total : 0) +
-           ",\"trav_ms_p50\":" + num(1e3 * median(trav_s)) +
+           ",\"trav_ms_p50\":" + num(1e3 * median(trav_s)) + ",\"insert_s\":" + num(insert) +
+           ",\"insert_ms_p50\":" + num(1e3 * median(insert_s)) +
            ",\"changed_per_scan\":" + num(changed_sum / double(scan_s.size())) +
            ",\"recomputed_per_scan\":" + num(recomputed_sum / double(scan_s.size()));
     const auto c = map->counts();

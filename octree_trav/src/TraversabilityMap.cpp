@@ -492,11 +492,22 @@ void TraversabilityMap::insertRaysFast(const octomap::Pointcloud& cloud,
   std::sort(far_ends.begin(), far_ends.end());
 
   FreeSpaceCaster& caster = *caster_;
-  caster.begin(lo, hi);
-  const auto surface_z = [this](const octomap::OcTreeKey& k) {
-    const IndexedVoxel* v = index_.find(k);
-    return v && v->n > 0 ? v->z : std::numeric_limits<float>::quiet_NaN();
+  // The measured surfaces of a block of keys: its index cells' voxels in its kz range.
+  const SurfaceSource surfaces = [this](const octomap::OcTreeKey& b_lo,
+                                        const octomap::OcTreeKey& b_hi,
+                                        std::vector<SurfaceVoxel>& out) {
+    const int cb = VoxelIndex::kCellBits;
+    for (int cy = b_lo[1] >> cb; cy <= (b_hi[1] >> cb); ++cy) {
+      for (int cx = b_lo[0] >> cb; cx <= (b_hi[0] >> cb); ++cx) {
+        index_.forEachInCell(cx, cy, b_lo[2], b_hi[2], [&](const IndexedVoxel& v) {
+          if (v.n > 0 && v.kx >= b_lo[0] && v.kx <= b_hi[0] && v.ky >= b_lo[1] && v.ky <= b_hi[1]) {
+            out.push_back(SurfaceVoxel{v.key(), v.z});
+          }
+        });
+      }
+    }
   };
+  caster.begin(lo, hi, surfaces);
   std::vector<KeyUpdate> hit_updates;
   std::vector<float> heights;
   heights.reserve(hits.size());
@@ -512,13 +523,13 @@ void TraversabilityMap::insertRaysFast(const octomap::Pointcloud& cloud,
     u.sample_count = static_cast<uint32_t>(j - i);
     const octomap::point3d& p = cloud[hits[i].second];
     tree_->coordToKeyChecked(p, u.key);
-    caster.cast(origin, p, surface_z);
+    caster.cast(origin, p);
     hit_updates.push_back(u);
     i = j;
   }
   for (std::size_t i = 0; i < far_ends.size(); ++i) {
     if (i > 0 && far_ends[i].first == far_ends[i - 1].first) continue;
-    caster.cast(origin, truncated[far_ends[i].second], surface_z);
+    caster.cast(origin, truncated[far_ends[i].second]);
   }
   thread_local std::vector<KeyUpdate> misses;
   misses.clear();

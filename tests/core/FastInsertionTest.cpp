@@ -39,9 +39,6 @@ TEST(FreeSpaceCaster, VisitsTheVoxelsOctomapsRayCastingVisits) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-12.0, 12.0);
   FreeSpaceCaster caster(0.05);
-  const auto none = [](const octomap::OcTreeKey&) {
-    return std::numeric_limits<float>::quiet_NaN();
-  };
   std::size_t rays = 0, same = 0;
   for (int i = 0; i < 200; ++i) {
     const octomap::point3d o(float(u(rng) / 4), float(u(rng) / 4), float(u(rng) / 8));
@@ -51,7 +48,7 @@ TEST(FreeSpaceCaster, VisitsTheVoxelsOctomapsRayCastingVisits) {
     std::set<KeyTuple> expected;
     for (const auto& k : ray) expected.insert(tupleOf(k));
     caster.begin(octomap::OcTreeKey(0, 0, 0), octomap::OcTreeKey(65535, 65535, 65535));
-    caster.cast(o, e, none);
+    caster.cast(o, e);
     std::vector<KeyUpdate> got;
     caster.collect(got);
     std::set<KeyTuple> got_set;
@@ -75,12 +72,16 @@ TEST(FreeSpaceCaster, APassOverSurfaceIsFreedOnlyByARayBelowIt) {
   FreeSpaceCaster caster(0.1);
   const octomap::OcTreeKey surface_key = tree.coordToKey(2.05, 0.05, 0.05);
   // A measured surface at z = 0.08 in the voxel [0, 0.1] at x = 2.0..2.1.
-  const auto surface = [&](const octomap::OcTreeKey& k) {
-    return k == surface_key ? 0.08f : std::numeric_limits<float>::quiet_NaN();
+  const SurfaceSource surface = [&](const octomap::OcTreeKey& lo, const octomap::OcTreeKey& hi,
+                                    std::vector<SurfaceVoxel>& out) {
+    for (int i = 0; i < 3; ++i) {
+      if (surface_key[i] < lo[i] || surface_key[i] > hi[i]) return;
+    }
+    out.push_back(SurfaceVoxel{surface_key, 0.08f});
   };
   const auto freed = [&](const octomap::point3d& o, const octomap::point3d& e) {
-    caster.begin(octomap::OcTreeKey(0, 0, 0), octomap::OcTreeKey(65535, 65535, 65535));
-    caster.cast(o, e, surface);
+    caster.begin(octomap::OcTreeKey(0, 0, 0), octomap::OcTreeKey(65535, 65535, 65535), surface);
+    caster.cast(o, e);
     std::vector<KeyUpdate> got;
     caster.collect(got);
     return std::any_of(got.begin(), got.end(),
