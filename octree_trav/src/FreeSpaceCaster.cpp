@@ -3,16 +3,6 @@
 namespace octotrav {
 
 namespace {
-// Inverse of spreadBits16 for the low bits of an in-block Morton index.
-uint32_t compactBits(uint64_t x) {
-  x &= 0x249249249249ull;
-  x = (x | (x >> 2)) & 0x0C30C30C30C3ull;
-  x = (x | (x >> 4)) & 0x00F00F00F00Full;
-  x = (x | (x >> 8)) & 0x0000FF0000FFull;
-  x = (x | (x >> 16)) & 0xFFFFull;
-  return static_cast<uint32_t>(x);
-}
-
 // Blocks of the box table at most: the table is cleared per scan, so it must stay small.
 constexpr std::size_t kMaxTableEntries = std::size_t{1} << 21;
 }  // namespace
@@ -222,10 +212,7 @@ void FreeSpaceCaster::collect(std::vector<KeyUpdate>& out) const {
         const uint64_t local = (uint64_t{w} << 6) | bit;
         KeyUpdate u;
         u.morton = (block_code << s3) | local;
-        u.key =
-            octomap::OcTreeKey(static_cast<uint16_t>((b.bx << shift_) | compactBits(local)),
-                               static_cast<uint16_t>((b.by << shift_) | compactBits(local >> 1)),
-                               static_cast<uint16_t>((b.bz << shift_) | compactBits(local >> 2)));
+        u.key = keyOfMorton(u.morton);
         out.push_back(u);
       }
     }

@@ -9,7 +9,6 @@
 #include <unordered_set>
 
 #include "octree_trav/ChangedColumns.h"
-#include "octree_trav/FreeSpaceCaster.h"
 #include "octree_trav/MortonKey.h"
 #include "octree_trav/ParallelFor.h"
 
@@ -61,13 +60,13 @@ TraversabilityMap::TraversabilityMap(const RobotParams& params)
     : params_(params),
       tree_(makeTree(params)),
       estimator_(params, params.resolution_m),
-      caster_(std::make_unique<FreeSpaceCaster>(tree_->getResolution())) {}
+      scratch_(std::make_unique<FastInsertScratch>(tree_->getResolution())) {}
 
 TraversabilityMap::TraversabilityMap(const RobotParams& params, std::unique_ptr<TravOcTree> tree)
     : params_(withResolution(params, tree->getResolution())),
       tree_(std::move(tree)),
       estimator_(params_, params_.resolution_m),
-      caster_(std::make_unique<FreeSpaceCaster>(tree_->getResolution())) {
+      scratch_(std::make_unique<FastInsertScratch>(tree_->getResolution())) {
   configureTree(*tree_, params_);
   rebuildIndex();
 }
@@ -460,11 +459,15 @@ void TraversabilityMap::insertRaysFast(const octomap::Pointcloud& cloud,
                                        const octomap::point3d& origin,
                                        std::vector<octomap::OcTreeKey>& changed) {
   const double max_range = params_.max_range_m;
+  FastInsertScratch& s = *scratch_;
   // Endpoints by voxel (Morton order, then cloud order): each occupied voxel is hit once and
   // keeps every height sample, and one ray per voxel stands for the rays that end in it.
-  std::vector<std::pair<uint64_t, uint32_t>> hits, far_ends;
-  std::vector<octomap::point3d> truncated;
-  hits.reserve(cloud.size());
+  auto& hits = s.hits;
+  auto& far_ends = s.far_ends;
+  auto& truncated = s.truncated;
+  hits.clear();
+  far_ends.clear();
+  truncated.clear();
   octomap::OcTreeKey key, lo, hi;
   tree_->coordToKeyChecked(origin, key);
   lo = hi = key;
@@ -491,8 +494,43 @@ void TraversabilityMap::insertRaysFast(const octomap::Pointcloud& cloud,
   std::sort(hits.begin(), hits.end());
   std::sort(far_ends.begin(), far_ends.end());
 
-  FreeSpaceCaster& caster = *caster_;
-  // The measured surfaces of a block of keys: its index cells' voxels in its kz range.
+  // The rays to cast, with the running sum of their lengths to share them out.
+  auto& hit_updates = s.hit_updates;
+  auto& heights = s.heights;
+  auto& ray_ends = s.ray_ends;
+  auto& ray_cost = s.ray_cost;
+  hit_updates.clear();
+  heights.clear();
+  ray_ends.clear();
+  ray_cost.clear();
+  double cost = 0.0;
+  const auto addRay = [&](const octomap::point3d& end) {
+    ray_ends.push_back(end);
+    cost += (end - origin).norm();
+    ray_cost.push_back(cost);
+  };
+  for (std::size_t i = 0; i < hits.size();) {
+    std::size_t j = i;
+    KeyUpdate u;
+    u.morton = hits[i].first;
+    u.key = keyOfMorton(u.morton);
+    u.hit = true;
+    u.sample_begin = static_cast<uint32_t>(heights.size());
+    for (; j < hits.size() && hits[j].first == hits[i].first; ++j) {
+      heights.push_back(cloud[hits[j].second].z());
+    }
+    u.sample_count = static_cast<uint32_t>(j - i);
+    addRay(cloud[hits[i].second]);
+    hit_updates.push_back(u);
+    i = j;
+  }
+  for (std::size_t i = 0; i < far_ends.size(); ++i) {
+    if (i > 0 && far_ends[i].first == far_ends[i - 1].first) continue;
+    addRay(truncated[far_ends[i].second]);
+  }
+
+  // The measured surfaces of a block of keys: its index cells' voxels in its kz range. Read
+  // from the casting threads: the index is not written while they run.
   const SurfaceSource surfaces = [this](const octomap::OcTreeKey& b_lo,
                                         const octomap::OcTreeKey& b_hi,
                                         std::vector<SurfaceVoxel>& out) {
@@ -507,36 +545,37 @@ void TraversabilityMap::insertRaysFast(const octomap::Pointcloud& cloud,
       }
     }
   };
-  caster.begin(lo, hi, surfaces);
-  std::vector<KeyUpdate> hit_updates;
-  std::vector<float> heights;
-  heights.reserve(hits.size());
-  for (std::size_t i = 0; i < hits.size();) {
-    std::size_t j = i;
-    KeyUpdate u;
-    u.morton = hits[i].first;
-    u.hit = true;
-    u.sample_begin = static_cast<uint32_t>(heights.size());
-    for (; j < hits.size() && hits[j].first == hits[i].first; ++j) {
-      heights.push_back(cloud[hits[j].second].z());
-    }
-    u.sample_count = static_cast<uint32_t>(j - i);
-    const octomap::point3d& p = cloud[hits[i].second];
-    tree_->coordToKeyChecked(p, u.key);
-    caster.cast(origin, p);
-    hit_updates.push_back(u);
-    i = j;
+  // Rays in Morton order of their end, cut into shares of equal total length: each thread
+  // casts its share into a caster of its own; freeing is an OR, so the merged bitmap is the
+  // one a single caster would give.
+  constexpr std::size_t kMinRaysPerThread = 256;
+  const std::size_t n_threads = std::max<std::size_t>(
+      1, std::min<std::size_t>(threads_, ray_ends.size() / kMinRaysPerThread));
+  s.reserveCasters(n_threads);
+  std::vector<std::size_t> share(n_threads + 1, ray_ends.size());
+  share[0] = 0;
+  for (std::size_t t = 1; t < n_threads; ++t) {
+    const double target = cost * double(t) / double(n_threads);
+    share[t] = static_cast<std::size_t>(std::lower_bound(ray_cost.begin(), ray_cost.end(), target) -
+                                        ray_cost.begin());
   }
-  for (std::size_t i = 0; i < far_ends.size(); ++i) {
-    if (i > 0 && far_ends[i].first == far_ends[i - 1].first) continue;
-    caster.cast(origin, truncated[far_ends[i].second]);
-  }
-  thread_local std::vector<KeyUpdate> misses;
+  parallelFor(
+      n_threads, static_cast<unsigned>(n_threads),
+      [&](std::size_t t) {
+        FreeSpaceCaster& caster = *s.casters[t];
+        caster.begin(lo, hi, surfaces);
+        for (std::size_t i = share[t]; i < share[t + 1]; ++i) caster.cast(origin, ray_ends[i]);
+      },
+      1);
+  FreeSpaceCaster& caster = *s.casters[0];
+  for (std::size_t t = 1; t < n_threads; ++t) caster.mergeFrom(*s.casters[t]);
+  auto& misses = s.misses;
   misses.clear();
   caster.collect(misses);
 
   // One sorted batch: a voxel hit in this scan is not freed by it (occupied wins).
-  std::vector<KeyUpdate> batch;
+  auto& batch = s.batch;
+  batch.clear();
   batch.reserve(hit_updates.size() + misses.size());
   std::size_t h = 0;
   for (const KeyUpdate& m : misses) {

@@ -92,6 +92,86 @@ TEST(FreeSpaceCaster, APassOverSurfaceIsFreedOnlyByARayBelowIt) {
   EXPECT_TRUE(freed(octomap::point3d(0.05f, 0.05f, 0.02f), octomap::point3d(4.05f, 0.05f, 0.02f)));
 }
 
+// The rays of a scan split between two casters (as the insertion's threads do) and merged free
+// the same voxels as one caster casting them all, pass-over rule included.
+TEST(FreeSpaceCaster, SplitBetweenCastersAndMergedEqualsOneCaster) {
+  const double res = 0.1;
+  TravOcTree tree(res);
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-8.0, 8.0);
+  // A measured floor at z = 0.03 over a patch: rays pass over it or clear it.
+  const SurfaceSource floor = [&](const octomap::OcTreeKey& lo, const octomap::OcTreeKey& hi,
+                                  std::vector<SurfaceVoxel>& out) {
+    const octomap::OcTreeKey kz = tree.coordToKey(0.0, 0.0, 0.05);
+    if (kz[2] < lo[2] || kz[2] > hi[2]) return;
+    for (int x = lo[0]; x <= hi[0]; ++x)
+      for (int y = lo[1]; y <= hi[1]; ++y)
+        if ((x + y) % 3 != 0)
+          out.push_back(SurfaceVoxel{
+              octomap::OcTreeKey(static_cast<uint16_t>(x), static_cast<uint16_t>(y), kz[2]),
+              0.03f});
+  };
+  const octomap::point3d o(0.12f, -0.3f, 0.6f);
+  std::vector<octomap::point3d> ends;
+  for (int i = 0; i < 600; ++i) {
+    ends.emplace_back(float(u(rng)), float(u(rng)), float(u(rng) / 8 - 0.2));
+  }
+  const octomap::OcTreeKey lo = tree.coordToKey(-9.0, -9.0, -2.0),
+                           hi = tree.coordToKey(9.0, 9.0, 2.0);
+  FreeSpaceCaster one(res), a(res), b(res);
+  one.begin(lo, hi, floor);
+  a.begin(lo, hi, floor);
+  b.begin(lo, hi, floor);
+  for (std::size_t i = 0; i < ends.size(); ++i) {
+    one.cast(o, ends[i]);
+    (i < ends.size() / 3 ? a : b).cast(o, ends[i]);
+  }
+  a.mergeFrom(b);
+  std::vector<KeyUpdate> want, got;
+  one.collect(want);
+  a.collect(got);
+  ASSERT_GT(want.size(), 1000u);
+  ASSERT_EQ(got.size(), want.size());
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    ASSERT_EQ(got[i].morton, want[i].morton);
+    ASSERT_EQ(got[i].key, want[i].key);
+  }
+  EXPECT_EQ(a.crossings(), one.crossings());
+}
+
+// The fast insertion on one and on two threads: the same tree, leaf by leaf.
+TEST(FastInsertion, TheThreadCountDoesNotChangeTheMap) {
+  RobotParams p = test::testParams(0.1);
+  p.max_range_m = 12.0;
+  TraversabilityMap one(p), two(p);
+  one.setThreads(1);
+  two.setThreads(2);
+  for (int scan = 0; scan < 2; ++scan) {
+    octomap::Pointcloud pc;
+    const octomap::point3d o(0.1f + 0.4f * float(scan), 0.2f, 0.5f);
+    for (int ring = 0; ring < 16; ++ring) {
+      const double el = (-15.0 + 2.0 * ring) * M_PI / 180.0;
+      for (int az = 0; az < 600; ++az) {
+        const double a = az * 0.6 * M_PI / 180.0;
+        const double dx = std::cos(el) * std::cos(a), dy = std::cos(el) * std::sin(a),
+                     dz = std::sin(el);
+        const double t = dz < -1e-6 ? std::min(-o.z() / dz, 15.0) : 15.0;  // floor, else far
+        pc.push_back(o + octomap::point3d(float(dx * t), float(dy * t), float(dz * t)));
+      }
+    }
+    ASSERT_TRUE(one.insertScanWorld(pc, o).isOk());
+    ASSERT_TRUE(two.insertScanWorld(pc, o).isOk());
+  }
+  std::vector<std::tuple<KeyTuple, unsigned, float>> la, lb;
+  for (auto it = one.tree().begin_leafs(); it != one.tree().end_leafs(); ++it)
+    la.emplace_back(tupleOf(it.getKey()), it.getDepth(), it->getLogOdds());
+  for (auto it = two.tree().begin_leafs(); it != two.tree().end_leafs(); ++it)
+    lb.emplace_back(tupleOf(it.getKey()), it.getDepth(), it->getLogOdds());
+  ASSERT_GT(la.size(), 500u);
+  EXPECT_EQ(la, lb);
+  EXPECT_EQ(one.counts().surface_voxels, two.counts().surface_voxels);
+}
+
 // Random hits and misses, batched and one key at a time: the same leaves.
 TEST(TravOcTreeBatch, EqualsUpdatingOneKeyAtATime) {
   TravOcTree batch_tree(0.1), seq_tree(0.1);

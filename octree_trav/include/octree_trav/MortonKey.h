@@ -27,6 +27,23 @@ inline uint64_t mortonOf(uint32_t kx, uint32_t ky, uint32_t kz) {
 
 inline uint64_t mortonOf(const octomap::OcTreeKey& k) { return mortonOf(k[0], k[1], k[2]); }
 
+/// Inverse of spreadBits16: every third bit of x, from bit 0, packed.
+inline uint32_t compactBits16(uint64_t x) {
+  x &= 0x249249249249ull;
+  x = (x | (x >> 2)) & 0x0C30C30C30C3ull;
+  x = (x | (x >> 4)) & 0x00F00F00F00Full;
+  x = (x | (x >> 8)) & 0x0000FF0000FFull;
+  x = (x | (x >> 16)) & 0xFFFFull;
+  return static_cast<uint32_t>(x);
+}
+
+/// The key with this Morton code.
+inline octomap::OcTreeKey keyOfMorton(uint64_t code) {
+  return octomap::OcTreeKey(static_cast<uint16_t>(compactBits16(code)),
+                            static_cast<uint16_t>(compactBits16(code >> 1)),
+                            static_cast<uint16_t>(compactBits16(code >> 2)));
+}
+
 /// The child index at tree depth `depth` (0: the root's children) of a key with this code.
 inline unsigned mortonChildAt(uint64_t code, unsigned depth, unsigned tree_depth = 16) {
   return static_cast<unsigned>((code >> (3 * (tree_depth - 1 - depth))) & 7u);

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "octree_trav/FreeSpaceCaster.h"
+#include "octree_trav/FastInsertScratch.h"
 #include "octree_trav/Grid2D.h"
 #include "octree_trav/InsertionMode.h"
 #include "octree_trav/RobotParams.h"
@@ -92,7 +92,7 @@ class TraversabilityMap {
   /// Fast (the default) or exact per-ray insertion (InsertionMode.h).
   void setInsertionMode(InsertionMode mode) { mode_ = mode; }
   InsertionMode insertionMode() const { return mode_; }
-  /// Threads of the traversability update (estimates are independent: the result does not
+  /// Threads of the free-space casting and of the traversability update (the result does not
   /// depend on the count). Default 2.
   void setThreads(unsigned threads) { threads_ = std::max(1u, threads); }
   unsigned threads() const { return threads_; }
@@ -159,7 +159,7 @@ class TraversabilityMap {
   std::size_t last_unchanged_ = 0;  // voxels the last refreshKeys found unchanged
   InsertionMode mode_ = InsertionMode::kFast;
   unsigned threads_ = 2;
-  std::unique_ptr<FreeSpaceCaster> caster_;  // per-scan scratch of the fast insertion
+  std::unique_ptr<FastInsertScratch> scratch_;  // kept from scan to scan by the fast insertion
 };
 
 }  // namespace octotrav

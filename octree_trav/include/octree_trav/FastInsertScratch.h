@@ -1,0 +1,36 @@
+#pragma once
+
+#include <octomap/octomap_types.h>
+
+#include <cstdint>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "octree_trav/FreeSpaceCaster.h"
+#include "octree_trav/KeyUpdate.h"
+
+namespace octotrav {
+
+/// What the fast insertion keeps from scan to scan: one FreeSpaceCaster per casting thread and
+/// the per-scan buffers, so that a scan allocates nothing once they have grown to its size.
+struct FastInsertScratch {
+  explicit FastInsertScratch(double res) : resolution(res) {}
+
+  /// Makes sure there are at least n casters (before threads use them).
+  void reserveCasters(std::size_t n) {
+    while (casters.size() < n) casters.push_back(std::make_unique<FreeSpaceCaster>(resolution));
+  }
+
+  double resolution;
+  std::vector<std::unique_ptr<FreeSpaceCaster>> casters;
+  std::vector<std::pair<uint64_t, uint32_t>> hits;      // (Morton code, point index)
+  std::vector<std::pair<uint64_t, uint32_t>> far_ends;  // (Morton code, truncated index)
+  std::vector<octomap::point3d> truncated;              // rays cut at max range
+  std::vector<octomap::point3d> ray_ends;               // the rays cast, one per voxel
+  std::vector<double> ray_cost;                         // running sum of their lengths
+  std::vector<KeyUpdate> hit_updates, misses, batch;
+  std::vector<float> heights;
+};
+
+}  // namespace octotrav
