@@ -1,3 +1,5 @@
+#include <algorithm>
+
 #include "octree_trav/MortonKey.h"
 #include "octree_trav/TravOcTree.h"
 
@@ -54,11 +56,18 @@ void TravOcTree::applyKeyUpdatesRecurs(TravOcTreeNode* node, bool just_created, 
     if (all_noop_misses) return;
     expandNode(node);
   }
+  // The updates of one child share the code's bits above this depth's: a sorted run, found by
+  // a binary search (most nodes near the root have one child in the batch: one comparison).
+  const unsigned shift = 3 * (tree_depth - 1 - depth);
   const KeyUpdate* run = begin;
   while (run != end) {
     const unsigned child = mortonChildAt(run->morton, depth, tree_depth);
-    const KeyUpdate* run_end = run + 1;
-    while (run_end != end && mortonChildAt(run_end->morton, depth, tree_depth) == child) ++run_end;
+    const uint64_t prefix = run->morton >> shift;
+    const KeyUpdate* run_end = ((end - 1)->morton >> shift) == prefix
+                                   ? end
+                                   : std::partition_point(run + 1, end, [&](const KeyUpdate& u) {
+                                       return (u.morton >> shift) == prefix;
+                                     });
     bool created = false;
     if (!nodeChildExists(node, child)) {
       createNodeChild(node, child);

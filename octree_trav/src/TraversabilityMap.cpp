@@ -10,6 +10,7 @@
 
 #include "octree_trav/ChangedColumns.h"
 #include "octree_trav/MortonKey.h"
+#include "octree_trav/MortonSort.h"
 #include "octree_trav/ParallelFor.h"
 
 namespace octotrav {
@@ -491,8 +492,8 @@ void TraversabilityMap::insertRaysFast(const octomap::Pointcloud& cloud,
     }
     grow(key);
   }
-  std::sort(hits.begin(), hits.end());
-  std::sort(far_ends.begin(), far_ends.end());
+  sortByMorton(hits, s.sort_tmp);
+  sortByMorton(far_ends, s.sort_tmp);
 
   // The rays to cast, with the running sum of their lengths to share them out.
   auto& hit_updates = s.hit_updates;

@@ -11,6 +11,7 @@
 #include "MapTestUtils.h"
 #include "octree_trav/FreeSpaceCaster.h"
 #include "octree_trav/MortonKey.h"
+#include "octree_trav/MortonSort.h"
 #include "octree_trav/TravOcTree.h"
 #include "octree_trav/TraversabilityMap.h"
 
@@ -32,6 +33,28 @@ TEST(MortonKey, OrdersKeysAsTheTreeVisitsTheirChildren) {
       ASSERT_EQ(mortonChildAt(code, depth), octomap::computeChildIdx(k, 15 - depth));
     }
   }
+}
+
+TEST(MortonSort, OrdersAsSortingThePairs) {
+  std::mt19937 rng(7);
+  for (int round = 0; round < 20; ++round) {
+    // Keys around a point, as a scan's: most high bits shared, many codes repeated.
+    std::uniform_int_distribution<int> u(-60 * (round + 1), 60 * (round + 1));
+    std::vector<std::pair<uint64_t, uint32_t>> v, tmp;
+    for (uint32_t i = 0; i < 3000; ++i) {
+      const octomap::OcTreeKey k(static_cast<uint16_t>(32768 + u(rng) / 4),
+                                 static_cast<uint16_t>(32768 + u(rng) / 4),
+                                 static_cast<uint16_t>(32768 + u(rng) / 64));
+      v.emplace_back(mortonOf(k), i);
+    }
+    auto want = v;
+    std::sort(want.begin(), want.end());
+    sortByMorton(v, tmp);
+    ASSERT_EQ(v, want);
+  }
+  std::vector<std::pair<uint64_t, uint32_t>> one{{5, 0}}, tmp;
+  sortByMorton(one, tmp);
+  EXPECT_EQ(one.size(), 1u);
 }
 
 TEST(FreeSpaceCaster, VisitsTheVoxelsOctomapsRayCastingVisits) {

@@ -26,9 +26,10 @@ struct FastInsertScratch {
   std::vector<std::unique_ptr<FreeSpaceCaster>> casters;
   std::vector<std::pair<uint64_t, uint32_t>> hits;      // (Morton code, point index)
   std::vector<std::pair<uint64_t, uint32_t>> far_ends;  // (Morton code, truncated index)
-  std::vector<octomap::point3d> truncated;              // rays cut at max range
-  std::vector<octomap::point3d> ray_ends;               // the rays cast, one per voxel
-  std::vector<double> ray_cost;                         // running sum of their lengths
+  std::vector<std::pair<uint64_t, uint32_t>> sort_tmp;
+  std::vector<octomap::point3d> truncated;  // rays cut at max range
+  std::vector<octomap::point3d> ray_ends;   // the rays cast, one per voxel
+  std::vector<double> ray_cost;             // running sum of their lengths
   std::vector<KeyUpdate> hit_updates, misses, batch;
   std::vector<float> heights;
 };
