@@ -258,12 +258,18 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
 }
 
 std::size_t TraversabilityMap::refreshKeys(const std::vector<octomap::OcTreeKey>& keys) {
+  // The insertion hands its keys over in strictly increasing Morton order: each once, no set
+  // needed to drop repeats. Other callers' keys may repeat.
+  bool unique = true;
+  for (std::size_t i = 1; i < keys.size() && unique; ++i) {
+    unique = mortonOf(keys[i - 1]) < mortonOf(keys[i]);
+  }
   std::unordered_set<uint64_t> seen;
   last_unchanged_ = 0;
   std::vector<octomap::OcTreeKey> changed;
   changed.reserve(keys.size());
   for (const auto& k : keys) {
-    if (!seen.insert(packKey(k)).second) continue;
+    if (!unique && !seen.insert(packKey(k)).second) continue;
     changed.push_back(k);
     const TravOcTreeNode* node = tree_->search(k);
     if (node && tree_->isNodeOccupied(node)) {
@@ -325,6 +331,12 @@ Result<ScanInsertStats> TraversabilityMap::insertScan(const octomap::Pointcloud&
   octomap::Pointcloud world;
   world.reserve(points_sensor.size());
   ScanInsertStats pre;
+  // The rotation as a matrix, once: a fraction of a quaternion product per point (normalised:
+  // a rigid rotation even for a quaternion a little off unit norm).
+  const double w = q.u() / qn, x = q.x() / qn, y = q.y() / qn, z = q.z() / qn;
+  const double R[3][3] = {{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
+                          {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
+                          {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}};
   for (std::size_t i = 0; i < points_sensor.size(); ++i) {
     const octomap::point3d& p = points_sensor[i];
     if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z())) {
@@ -335,7 +347,11 @@ Result<ScanInsertStats> TraversabilityMap::insertScan(const octomap::Pointcloud&
       ++pre.dropped_no_return;
       continue;
     }
-    world.push_back(T_W_S.transform(p));
+    const double px = p.x(), py = p.y(), pz = p.z();
+    world.push_back(
+        octomap::point3d(static_cast<float>(R[0][0] * px + R[0][1] * py + R[0][2] * pz + tr.x()),
+                         static_cast<float>(R[1][0] * px + R[1][1] * py + R[1][2] * pz + tr.y()),
+                         static_cast<float>(R[2][0] * px + R[2][1] * py + R[2][2] * pz + tr.z())));
   }
   auto r = insertScanWorld(world, tr);
   if (!r) return r;
@@ -361,6 +377,11 @@ Result<ScanInsertStats> TraversabilityMap::insertScanWorld(const octomap::Pointc
   const double max_range = params_.max_range_m;
   octomap::Pointcloud cloud;
   cloud.reserve(points_world.size());
+  // Each point's key and whether it is within range, kept for the fast insertion.
+  auto& point_keys = scratch_->point_keys;
+  auto& point_in_range = scratch_->point_in_range;
+  point_keys.clear();
+  point_in_range.clear();
   octomap::OcTreeKey k;
   for (std::size_t i = 0; i < points_world.size(); ++i) {
     const octomap::point3d& p = points_world[i];
@@ -376,8 +397,11 @@ Result<ScanInsertStats> TraversabilityMap::insertScanWorld(const octomap::Pointc
       ++st.refused_out_of_range;
       continue;
     }
-    if ((p - origin).norm() > max_range) ++st.beyond_max_range;
+    const bool in_range = (p - origin).norm() <= max_range;
+    if (!in_range) ++st.beyond_max_range;
     cloud.push_back(p);
+    point_keys.push_back(k);
+    point_in_range.push_back(in_range);
   }
   st.points_used = cloud.size();
 
@@ -478,10 +502,11 @@ void TraversabilityMap::insertRaysFast(const octomap::Pointcloud& cloud,
       hi[i] = std::max(hi[i], k[i]);
     }
   };
+  // The points' keys and ranges as insertScanWorld found them.
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     const octomap::point3d& p = cloud[i];
-    if ((p - origin).norm() <= max_range) {
-      if (!tree_->coordToKeyChecked(p, key)) continue;
+    if (s.point_in_range[i]) {
+      key = s.point_keys[i];
       hits.emplace_back(mortonOf(key), static_cast<uint32_t>(i));
     } else {
       const octomap::point3d end =

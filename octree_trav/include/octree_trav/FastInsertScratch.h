@@ -24,6 +24,8 @@ struct FastInsertScratch {
 
   double resolution;
   std::vector<std::unique_ptr<FreeSpaceCaster>> casters;
+  std::vector<octomap::OcTreeKey> point_keys;           // per point of the scan: its key
+  std::vector<uint8_t> point_in_range;                  // and whether it lies within max range
   std::vector<std::pair<uint64_t, uint32_t>> hits;      // (Morton code, point index)
   std::vector<std::pair<uint64_t, uint32_t>> far_ends;  // (Morton code, truncated index)
   std::vector<std::pair<uint64_t, uint32_t>> sort_tmp;
