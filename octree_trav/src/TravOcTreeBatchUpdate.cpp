@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <thread>
 
 #include "octree_trav/MortonKey.h"
 #include "octree_trav/TravOcTree.h"
@@ -9,14 +10,25 @@ struct TravOcTree::BatchContext {
   const std::vector<float>& heights;
   std::vector<octomap::OcTreeKey>& changed;
   float hit_log, miss_log, clamp_min, clamp_max;
+  unsigned threads;  // 2: may split a subtree between two threads; 1: inside such a split
 };
+
+namespace {
+// Fewer updates than this under a node are not worth a thread.
+constexpr std::ptrdiff_t kMinUpdatesPerThread = 2048;
+}  // namespace
 
 void TravOcTree::applyKeyUpdates(const std::vector<KeyUpdate>& updates,
                                  const std::vector<float>& heights,
-                                 std::vector<octomap::OcTreeKey>& changed) {
+                                 std::vector<octomap::OcTreeKey>& changed, unsigned threads) {
   if (updates.empty()) return;
-  BatchContext ctx{heights,           changed, prob_hit_log, prob_miss_log, clamping_thres_min,
-                   clamping_thres_max};
+  BatchContext ctx{heights,
+                   changed,
+                   prob_hit_log,
+                   prob_miss_log,
+                   clamping_thres_min,
+                   clamping_thres_max,
+                   std::min(threads, 2u)};
   bool created_root = false;
   if (root == nullptr) {
     root = new TravOcTreeNode();
@@ -59,22 +71,74 @@ void TravOcTree::applyKeyUpdatesRecurs(TravOcTreeNode* node, bool just_created, 
   // The updates of one child share the code's bits above this depth's: a sorted run, found by
   // a binary search (most nodes near the root have one child in the batch: one comparison).
   const unsigned shift = 3 * (tree_depth - 1 - depth);
-  const KeyUpdate* run = begin;
-  while (run != end) {
-    const unsigned child = mortonChildAt(run->morton, depth, tree_depth);
+  struct Run {
+    unsigned child;
+    const KeyUpdate *begin, *end;
+  };
+  Run runs[8];
+  unsigned n_runs = 0;
+  for (const KeyUpdate* run = begin; run != end;) {
     const uint64_t prefix = run->morton >> shift;
     const KeyUpdate* run_end = ((end - 1)->morton >> shift) == prefix
                                    ? end
                                    : std::partition_point(run + 1, end, [&](const KeyUpdate& u) {
                                        return (u.morton >> shift) == prefix;
                                      });
-    bool created = false;
-    if (!nodeChildExists(node, child)) {
-      createNodeChild(node, child);
-      created = true;
-    }
-    applyKeyUpdatesRecurs(getNodeChild(node, child), created, depth + 1, run, run_end, ctx);
+    runs[n_runs++] = Run{mortonChildAt(run->morton, depth, tree_depth), run, run_end};
     run = run_end;
+  }
+  const auto child = [&](const Run& r, bool& created) {
+    created = !nodeChildExists(node, r.child);
+    if (created) createNodeChild(node, r.child);
+    return getNodeChild(node, r.child);
+  };
+  // Two threads at the first node whose runs split into two shares of a similar size (a run
+  // holding most of the updates is descended into instead).
+  std::size_t split = n_runs;
+  const std::ptrdiff_t total = end - begin;
+  if (ctx.threads > 1 && n_runs > 1 && total >= 2 * kMinUpdatesPerThread) {
+    std::ptrdiff_t largest = 0;
+    for (unsigned i = 0; i < n_runs; ++i) largest = std::max(largest, runs[i].end - runs[i].begin);
+    if (largest * 10 <= total * 7) {
+      for (split = 1; split + 1 < n_runs && (runs[split].end - begin) * 2 <= total; ++split) {
+      }
+    }
+  }
+  if (split == n_runs) {
+    for (unsigned i = 0; i < n_runs; ++i) {
+      bool created = false;
+      TravOcTreeNode* c = child(runs[i], created);
+      applyKeyUpdatesRecurs(c, created, depth + 1, runs[i].begin, runs[i].end, ctx);
+    }
+  } else {
+    // The runs from `split` on go to a second thread. The children are made here first (the
+    // node's child array is shared), and the second thread's node counts go to a tree of its
+    // own, added to this one's afterwards: nothing is written by both threads.
+    TravOcTreeNode* children[8];
+    bool created[8];
+    for (unsigned i = 0; i < n_runs; ++i) children[i] = child(runs[i], created[i]);
+    TravOcTree counter(resolution);
+    counter.setClampingThresMin(getClampingThresMin());
+    counter.setClampingThresMax(getClampingThresMax());
+    counter.setOccupancyThres(getOccupancyThres());
+    std::vector<octomap::OcTreeKey> changed_second;
+    BatchContext first = ctx, second{ctx.heights,   changed_second, ctx.hit_log, ctx.miss_log,
+                                     ctx.clamp_min, ctx.clamp_max,  1u};
+    first.threads = 1;
+    std::thread worker([&] {
+      for (std::size_t i = split; i < n_runs; ++i) {
+        counter.applyKeyUpdatesRecurs(children[i], created[i], depth + 1, runs[i].begin,
+                                      runs[i].end, second);
+      }
+    });
+    for (std::size_t i = 0; i < split; ++i) {
+      applyKeyUpdatesRecurs(children[i], created[i], depth + 1, runs[i].begin, runs[i].end, first);
+    }
+    worker.join();
+    tree_size += counter.tree_size;  // modulo 2^64: a net loss of nodes adds up right
+    counter.tree_size = 0;
+    if (counter.size_changed) size_changed = true;
+    ctx.changed.insert(ctx.changed.end(), changed_second.begin(), changed_second.end());
   }
   if (!pruneNode(node)) node->updateOccupancyChildren();
 }

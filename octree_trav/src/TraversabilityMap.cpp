@@ -612,7 +612,7 @@ void TraversabilityMap::insertRaysFast(const octomap::Pointcloud& cloud,
     batch.push_back(m);
   }
   while (h < hit_updates.size()) batch.push_back(hit_updates[h++]);
-  tree_->applyKeyUpdates(batch, heights, changed);
+  tree_->applyKeyUpdates(batch, heights, changed, threads_);
 }
 
 Result<TouchStats> TraversabilityMap::applyTouches(const std::vector<TouchObservation>& contacts) {

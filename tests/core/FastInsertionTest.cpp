@@ -195,8 +195,12 @@ TEST(FastInsertion, TheThreadCountDoesNotChangeTheMap) {
   EXPECT_EQ(one.counts().surface_voxels, two.counts().surface_voxels);
 }
 
-// Random hits and misses, batched and one key at a time: the same leaves.
-TEST(TravOcTreeBatch, EqualsUpdatingOneKeyAtATime) {
+// Random hits and misses, batched (on one thread, and split between two) and one key at a
+// time: the same leaves, the same node count.
+class TravOcTreeBatch : public ::testing::TestWithParam<unsigned> {};
+
+TEST_P(TravOcTreeBatch, EqualsUpdatingOneKeyAtATime) {
+  const unsigned threads = GetParam();
   TravOcTree batch_tree(0.1), seq_tree(0.1);
   std::mt19937 rng(5);
   std::uniform_int_distribution<int> u(-40, 40);
@@ -206,7 +210,7 @@ TEST(TravOcTreeBatch, EqualsUpdatingOneKeyAtATime) {
     std::vector<KeyUpdate> ups;
     std::vector<float> heights;
     std::set<uint64_t> seen;
-    for (int i = 0; i < 3000; ++i) {
+    for (int i = 0; i < 9000; ++i) {
       const octomap::OcTreeKey k(static_cast<uint16_t>(32768 + u(rng)),
                                  static_cast<uint16_t>(32768 + u(rng)),
                                  static_cast<uint16_t>(32768 + u(rng) / 8));
@@ -226,7 +230,7 @@ TEST(TravOcTreeBatch, EqualsUpdatingOneKeyAtATime) {
     std::sort(ups.begin(), ups.end(),
               [](const KeyUpdate& a, const KeyUpdate& b) { return a.morton < b.morton; });
     std::vector<octomap::OcTreeKey> changed;
-    batch_tree.applyKeyUpdates(ups, heights, changed);
+    batch_tree.applyKeyUpdates(ups, heights, changed, threads);
     for (const KeyUpdate& up : ups) {
       seq_tree.updateNode(up.key, up.hit);
       if (up.hit) seq_tree.search(up.key)->addHeightSample(heights[up.sample_begin]);
@@ -234,7 +238,13 @@ TEST(TravOcTreeBatch, EqualsUpdatingOneKeyAtATime) {
     const auto hits = static_cast<std::size_t>(
         std::count_if(ups.begin(), ups.end(), [](const KeyUpdate& x) { return x.hit; }));
     EXPECT_GE(changed.size(), hits);
+    // Changes come in batch order.
+    for (std::size_t i = 1; i < changed.size(); ++i) {
+      ASSERT_LT(mortonOf(changed[i - 1]), mortonOf(changed[i]));
+    }
   }
+  EXPECT_EQ(batch_tree.size(), batch_tree.calcNumNodes());
+  EXPECT_EQ(batch_tree.size(), seq_tree.size());
   for (const auto& [x, y, z] : all) {
     const octomap::OcTreeKey k(static_cast<uint16_t>(x), static_cast<uint16_t>(y),
                                static_cast<uint16_t>(z));
@@ -247,6 +257,8 @@ TEST(TravOcTreeBatch, EqualsUpdatingOneKeyAtATime) {
   }
   EXPECT_FLOAT_EQ(batch_tree.getRoot()->getLogOdds(), seq_tree.getRoot()->getLogOdds());
 }
+
+INSTANTIATE_TEST_SUITE_P(Threads, TravOcTreeBatch, ::testing::Values(1u, 2u));
 
 // One scan both ways: the same occupied voxels, nearly the same free space.
 TEST(FastInsertion, MatchesExactInsertionOnAScan) {

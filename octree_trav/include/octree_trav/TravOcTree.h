@@ -42,9 +42,10 @@ class TravOcTree : public octomap::OccupancyOcTreeBase<TravOcTreeNode> {
   /// once; a hit adds prob_hit and its endpoint heights (`heights`), a miss prob_miss. The
   /// leaves end as OctoMap's updateNode would leave them one key at a time (same clamping,
   /// same pruning), but each inner node on the way is visited, pruned and refreshed once.
-  /// Appends to `changed` the hits and the misses that turned an occupied voxel free.
+  /// Appends to `changed` the hits and the misses that turned an occupied voxel free, in batch
+  /// order. With threads = 2, disjoint subtrees are updated on two threads (same result).
   void applyKeyUpdates(const std::vector<KeyUpdate>& updates, const std::vector<float>& heights,
-                       std::vector<octomap::OcTreeKey>& changed);
+                       std::vector<octomap::OcTreeKey>& changed, unsigned threads = 1);
 
   /// Reads the node data after the header, refusing what OctoMap's reader silently accepts:
   /// a stream that ends early, a node deeper than the tree, more nodes than expectedNodes()
