@@ -122,7 +122,13 @@ void FreeSpaceCaster::cast(const octomap::point3d& origin, const octomap::point3
   const double pass_margin = 0.25 * res_;
   const unsigned mask = (1u << shift_) - 1u;
   const uint32_t* spread = spread_.data();
-  uint32_t cached[3] = {~0u, ~0u, ~0u};
+  // A step enters another block only when the stepped coordinate wraps within its block.
+  int wrap[3];
+  for (int i = 0; i < 3; ++i) wrap[i] = step[i] > 0 ? 0 : static_cast<int>(mask);
+  bool new_block = true;
+  // The end key is reached after exactly this many steps, or never (an axis overshot it).
+  long to_end =
+      std::abs(end_key[0] - key[0]) + std::abs(end_key[1] - key[1]) + std::abs(end_key[2] - key[2]);
   uint64_t* cand = nullptr;
   uint64_t* freed = nullptr;
   const uint32_t* rank = nullptr;
@@ -133,9 +139,9 @@ void FreeSpaceCaster::cast(const octomap::point3d& origin, const octomap::point3
     ++visits;
     const uint32_t k0 = static_cast<uint32_t>(key[0]), k1 = static_cast<uint32_t>(key[1]),
                    k2 = static_cast<uint32_t>(key[2]);
-    const uint32_t b0 = k0 >> shift_, b1 = k1 >> shift_, b2 = k2 >> shift_;
-    if (b0 != cached[0] || b1 != cached[1] || b2 != cached[2]) {
-      const uint32_t slot = blockSlot(b0, b1, b2, true);
+    if (new_block) {
+      new_block = false;
+      const uint32_t slot = blockSlot(k0 >> shift_, k1 >> shift_, k2 >> shift_, true);
       if (slot != 0) {
         const Block& b = blocks_[slot - 1];
         cand = words_.data() + b.offset;
@@ -145,9 +151,6 @@ void FreeSpaceCaster::cast(const octomap::point3d& origin, const octomap::point3
       } else {
         cand = nullptr;
       }
-      cached[0] = b0;
-      cached[1] = b1;
-      cached[2] = b2;
     }
     if (cand) {
       const uint32_t bit = spread[k0 & mask] | (spread[k1 & mask] << 1) | (spread[k2 & mask] << 2);
@@ -173,7 +176,10 @@ void FreeSpaceCaster::cast(const octomap::point3d& origin, const octomap::point3
     if (t_max[2] < t_max[dim]) dim = 2;
     key[dim] += step[dim];
     t_max[dim] += t_delta[dim];
-    if (key[0] == end_key[0] && key[1] == end_key[1] && key[2] == end_key[2]) break;
+    new_block = (key[dim] & static_cast<int>(mask)) == wrap[dim];
+    if (--to_end == 0 && key[0] == end_key[0] && key[1] == end_key[1] && key[2] == end_key[2]) {
+      break;
+    }
     if (std::min(std::min(t_max[0], t_max[1]), t_max[2]) > length) break;
   }
   crossings_ += visits;

@@ -70,7 +70,14 @@ TEST(FreeSpaceCaster, VisitsTheVoxelsOctomapsRayCastingVisits) {
     ASSERT_TRUE(tree.computeRayKeys(o, e, ray));
     std::set<KeyTuple> expected;
     for (const auto& k : ray) expected.insert(tupleOf(k));
-    caster.begin(octomap::OcTreeKey(0, 0, 0), octomap::OcTreeKey(65535, 65535, 65535));
+    // The box of the ray's keys, as the insertion gives it.
+    const octomap::OcTreeKey ko = tree.coordToKey(o), ke = tree.coordToKey(e);
+    octomap::OcTreeKey lo, hi;
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(ko[a], ke[a]);
+      hi[a] = std::max(ko[a], ke[a]);
+    }
+    caster.begin(lo, hi);
     caster.cast(o, e);
     std::vector<KeyUpdate> got;
     caster.collect(got);
@@ -103,7 +110,7 @@ TEST(FreeSpaceCaster, APassOverSurfaceIsFreedOnlyByARayBelowIt) {
     out.push_back(SurfaceVoxel{surface_key, 0.08f});
   };
   const auto freed = [&](const octomap::point3d& o, const octomap::point3d& e) {
-    caster.begin(octomap::OcTreeKey(0, 0, 0), octomap::OcTreeKey(65535, 65535, 65535), surface);
+    caster.begin(tree.coordToKey(-1.0, -1.0, -1.0), tree.coordToKey(5.0, 1.0, 1.0), surface);
     caster.cast(o, e);
     std::vector<KeyUpdate> got;
     caster.collect(got);
