@@ -12,6 +12,7 @@
 #include "octree_trav/ColumnInference.h"
 #include "octree_trav/FreeSpaceCaster.h"
 #include "octree_trav/MortonKey.h"
+#include "octree_trav/MortonSort.h"
 #include "octree_trav/ParallelFor.h"
 
 namespace octotrav {
@@ -62,13 +63,13 @@ TraversabilityMap::TraversabilityMap(const RobotParams& params)
     : params_(params),
       tree_(makeTree(params)),
       estimator_(params, params.resolution_m),
-      caster_(std::make_unique<FreeSpaceCaster>(tree_->getResolution())) {}
+      scratch_(std::make_unique<FastInsertScratch>(tree_->getResolution())) {}
 
 TraversabilityMap::TraversabilityMap(const RobotParams& params, std::unique_ptr<TravOcTree> tree)
     : params_(withResolution(params, tree->getResolution())),
       tree_(std::move(tree)),
       estimator_(params_, params_.resolution_m),
-      caster_(std::make_unique<FreeSpaceCaster>(tree_->getResolution())) {
+      scratch_(std::make_unique<FastInsertScratch>(tree_->getResolution())) {
   configureTree(*tree_, params_);
   rebuildIndex();
 }
@@ -289,12 +290,18 @@ std::size_t TraversabilityMap::refreshTraversability() {
 }
 
 void TraversabilityMap::indexChanges(const std::vector<octomap::OcTreeKey>& keys) {
+  // The insertion hands its keys over in strictly increasing Morton order: each once, no set
+  // needed to drop repeats. Other callers' keys may repeat.
+  bool unique = true;
+  for (std::size_t i = 1; i < keys.size() && unique; ++i) {
+    unique = mortonOf(keys[i - 1]) < mortonOf(keys[i]);
+  }
   std::unordered_set<uint64_t> seen;
   last_unchanged_ = 0;
   std::vector<octomap::OcTreeKey> changed;
   changed.reserve(keys.size());
   for (const auto& k : keys) {
-    if (!seen.insert(packKey(k)).second) continue;
+    if (!unique && !seen.insert(packKey(k)).second) continue;
     changed.push_back(k);
     const TravOcTreeNode* node = tree_->search(k);
     if (node && tree_->isNodeOccupied(node)) {
@@ -358,6 +365,12 @@ Result<ScanInsertStats> TraversabilityMap::insertScan(const octomap::Pointcloud&
   octomap::Pointcloud world;
   world.reserve(points_sensor.size());
   ScanInsertStats pre;
+  // The rotation as a matrix, once: a fraction of a quaternion product per point (normalised:
+  // a rigid rotation even for a quaternion a little off unit norm).
+  const double w = q.u() / qn, x = q.x() / qn, y = q.y() / qn, z = q.z() / qn;
+  const double R[3][3] = {{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
+                          {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
+                          {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}};
   for (std::size_t i = 0; i < points_sensor.size(); ++i) {
     const octomap::point3d& p = points_sensor[i];
     if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z())) {
@@ -368,7 +381,11 @@ Result<ScanInsertStats> TraversabilityMap::insertScan(const octomap::Pointcloud&
       ++pre.dropped_no_return;
       continue;
     }
-    world.push_back(T_W_S.transform(p));
+    const double px = p.x(), py = p.y(), pz = p.z();
+    world.push_back(
+        octomap::point3d(static_cast<float>(R[0][0] * px + R[0][1] * py + R[0][2] * pz + tr.x()),
+                         static_cast<float>(R[1][0] * px + R[1][1] * py + R[1][2] * pz + tr.y()),
+                         static_cast<float>(R[2][0] * px + R[2][1] * py + R[2][2] * pz + tr.z())));
   }
   auto r = insertScanWorld(world, tr);
   if (!r) return r;
@@ -394,6 +411,11 @@ Result<ScanInsertStats> TraversabilityMap::insertScanWorld(const octomap::Pointc
   const double max_range = params_.max_range_m;
   octomap::Pointcloud cloud;
   cloud.reserve(points_world.size());
+  // Each point's key and whether it is within range, kept for the fast insertion.
+  auto& point_keys = scratch_->point_keys;
+  auto& point_in_range = scratch_->point_in_range;
+  point_keys.clear();
+  point_in_range.clear();
   octomap::OcTreeKey k;
   for (std::size_t i = 0; i < points_world.size(); ++i) {
     const octomap::point3d& p = points_world[i];
@@ -409,8 +431,11 @@ Result<ScanInsertStats> TraversabilityMap::insertScanWorld(const octomap::Pointc
       ++st.refused_out_of_range;
       continue;
     }
-    if ((p - origin).norm() > max_range) ++st.beyond_max_range;
+    const bool in_range = (p - origin).norm() <= max_range;
+    if (!in_range) ++st.beyond_max_range;
     cloud.push_back(p);
+    point_keys.push_back(k);
+    point_in_range.push_back(in_range);
   }
   st.points_used = cloud.size();
 
@@ -499,11 +524,15 @@ void TraversabilityMap::insertRaysFast(const octomap::Pointcloud& cloud,
                                        const octomap::point3d& origin,
                                        std::vector<octomap::OcTreeKey>& changed) {
   const double max_range = params_.max_range_m;
+  FastInsertScratch& s = *scratch_;
   // Endpoints by voxel (Morton order, then cloud order): each occupied voxel is hit once and
   // keeps every height sample, and one ray per voxel stands for the rays that end in it.
-  std::vector<std::pair<uint64_t, uint32_t>> hits, far_ends;
-  std::vector<octomap::point3d> truncated;
-  hits.reserve(cloud.size());
+  auto& hits = s.hits;
+  auto& far_ends = s.far_ends;
+  auto& truncated = s.truncated;
+  hits.clear();
+  far_ends.clear();
+  truncated.clear();
   octomap::OcTreeKey key, lo, hi;
   tree_->coordToKeyChecked(origin, key);
   lo = hi = key;
@@ -513,10 +542,11 @@ void TraversabilityMap::insertRaysFast(const octomap::Pointcloud& cloud,
       hi[i] = std::max(hi[i], k[i]);
     }
   };
+  // The points' keys and ranges as insertScanWorld found them.
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     const octomap::point3d& p = cloud[i];
-    if ((p - origin).norm() <= max_range) {
-      if (!tree_->coordToKeyChecked(p, key)) continue;
+    if (s.point_in_range[i]) {
+      key = s.point_keys[i];
       hits.emplace_back(mortonOf(key), static_cast<uint32_t>(i));
     } else {
       const octomap::point3d end =
@@ -527,44 +557,91 @@ void TraversabilityMap::insertRaysFast(const octomap::Pointcloud& cloud,
     }
     grow(key);
   }
-  std::sort(hits.begin(), hits.end());
-  std::sort(far_ends.begin(), far_ends.end());
+  sortByMorton(hits, s.sort_tmp);
+  sortByMorton(far_ends, s.sort_tmp);
 
-  FreeSpaceCaster& caster = *caster_;
-  caster.begin(lo, hi);
-  const auto surface_z = [this](const octomap::OcTreeKey& k) {
-    const IndexedVoxel* v = index_.find(k);
-    return v && v->n > 0 ? v->z : std::numeric_limits<float>::quiet_NaN();
+  // The rays to cast, with the running sum of their lengths to share them out.
+  auto& hit_updates = s.hit_updates;
+  auto& heights = s.heights;
+  auto& ray_ends = s.ray_ends;
+  auto& ray_cost = s.ray_cost;
+  hit_updates.clear();
+  heights.clear();
+  ray_ends.clear();
+  ray_cost.clear();
+  double cost = 0.0;
+  const auto addRay = [&](const octomap::point3d& end) {
+    ray_ends.push_back(end);
+    cost += (end - origin).norm();
+    ray_cost.push_back(cost);
   };
-  std::vector<KeyUpdate> hit_updates;
-  std::vector<float> heights;
-  heights.reserve(hits.size());
   for (std::size_t i = 0; i < hits.size();) {
     std::size_t j = i;
     KeyUpdate u;
     u.morton = hits[i].first;
+    u.key = keyOfMorton(u.morton);
     u.hit = true;
     u.sample_begin = static_cast<uint32_t>(heights.size());
     for (; j < hits.size() && hits[j].first == hits[i].first; ++j) {
       heights.push_back(cloud[hits[j].second].z());
     }
     u.sample_count = static_cast<uint32_t>(j - i);
-    const octomap::point3d& p = cloud[hits[i].second];
-    tree_->coordToKeyChecked(p, u.key);
-    caster.cast(origin, p, surface_z);
+    addRay(cloud[hits[i].second]);
     hit_updates.push_back(u);
     i = j;
   }
   for (std::size_t i = 0; i < far_ends.size(); ++i) {
     if (i > 0 && far_ends[i].first == far_ends[i - 1].first) continue;
-    caster.cast(origin, truncated[far_ends[i].second], surface_z);
+    addRay(truncated[far_ends[i].second]);
   }
-  thread_local std::vector<KeyUpdate> misses;
+
+  // The measured surfaces of a block of keys: its index cells' voxels in its kz range. Read
+  // from the casting threads: the index is not written while they run.
+  const SurfaceSource surfaces = [this](const octomap::OcTreeKey& b_lo,
+                                        const octomap::OcTreeKey& b_hi,
+                                        std::vector<SurfaceVoxel>& out) {
+    const int cb = VoxelIndex::kCellBits;
+    for (int cy = b_lo[1] >> cb; cy <= (b_hi[1] >> cb); ++cy) {
+      for (int cx = b_lo[0] >> cb; cx <= (b_hi[0] >> cb); ++cx) {
+        index_.forEachInCell(cx, cy, b_lo[2], b_hi[2], [&](const IndexedVoxel& v) {
+          if (v.n > 0 && v.kx >= b_lo[0] && v.kx <= b_hi[0] && v.ky >= b_lo[1] && v.ky <= b_hi[1]) {
+            out.push_back(SurfaceVoxel{v.key(), v.z});
+          }
+        });
+      }
+    }
+  };
+  // Rays in Morton order of their end, cut into shares of equal total length: each thread
+  // casts its share into a caster of its own; freeing is an OR, so the merged bitmap is the
+  // one a single caster would give.
+  constexpr std::size_t kMinRaysPerThread = 256;
+  const std::size_t n_threads = std::max<std::size_t>(
+      1, std::min<std::size_t>(threads_, ray_ends.size() / kMinRaysPerThread));
+  s.reserveCasters(n_threads);
+  std::vector<std::size_t> share(n_threads + 1, ray_ends.size());
+  share[0] = 0;
+  for (std::size_t t = 1; t < n_threads; ++t) {
+    const double target = cost * double(t) / double(n_threads);
+    share[t] = static_cast<std::size_t>(std::lower_bound(ray_cost.begin(), ray_cost.end(), target) -
+                                        ray_cost.begin());
+  }
+  parallelFor(
+      n_threads, static_cast<unsigned>(n_threads),
+      [&](std::size_t t) {
+        FreeSpaceCaster& caster = *s.casters[t];
+        caster.begin(lo, hi, surfaces);
+        for (std::size_t i = share[t]; i < share[t + 1]; ++i) caster.cast(origin, ray_ends[i]);
+      },
+      1);
+  FreeSpaceCaster& caster = *s.casters[0];
+  for (std::size_t t = 1; t < n_threads; ++t) caster.mergeFrom(*s.casters[t]);
+  auto& misses = s.misses;
   misses.clear();
   caster.collect(misses);
 
   // One sorted batch: a voxel hit in this scan is not freed by it (occupied wins).
-  std::vector<KeyUpdate> batch;
+  auto& batch = s.batch;
+  batch.clear();
   batch.reserve(hit_updates.size() + misses.size());
   std::size_t h = 0;
   for (const KeyUpdate& m : misses) {
@@ -575,7 +652,7 @@ void TraversabilityMap::insertRaysFast(const octomap::Pointcloud& cloud,
     batch.push_back(m);
   }
   while (h < hit_updates.size()) batch.push_back(hit_updates[h++]);
-  tree_->applyKeyUpdates(batch, heights, changed);
+  tree_->applyKeyUpdates(batch, heights, changed, threads_);
 }
 
 Result<TouchStats> TraversabilityMap::applyTouches(const std::vector<TouchObservation>& contacts) {

@@ -11,6 +11,7 @@
 #include "MapTestUtils.h"
 #include "octree_trav/FreeSpaceCaster.h"
 #include "octree_trav/MortonKey.h"
+#include "octree_trav/MortonSort.h"
 #include "octree_trav/TravOcTree.h"
 #include "octree_trav/TraversabilityMap.h"
 
@@ -34,14 +35,33 @@ TEST(MortonKey, OrdersKeysAsTheTreeVisitsTheirChildren) {
   }
 }
 
+TEST(MortonSort, OrdersAsSortingThePairs) {
+  std::mt19937 rng(7);
+  for (int round = 0; round < 20; ++round) {
+    // Keys around a point, as a scan's: most high bits shared, many codes repeated.
+    std::uniform_int_distribution<int> u(-60 * (round + 1), 60 * (round + 1));
+    std::vector<std::pair<uint64_t, uint32_t>> v, tmp;
+    for (uint32_t i = 0; i < 3000; ++i) {
+      const octomap::OcTreeKey k(static_cast<uint16_t>(32768 + u(rng) / 4),
+                                 static_cast<uint16_t>(32768 + u(rng) / 4),
+                                 static_cast<uint16_t>(32768 + u(rng) / 64));
+      v.emplace_back(mortonOf(k), i);
+    }
+    auto want = v;
+    std::sort(want.begin(), want.end());
+    sortByMorton(v, tmp);
+    ASSERT_EQ(v, want);
+  }
+  std::vector<std::pair<uint64_t, uint32_t>> one{{5, 0}}, tmp;
+  sortByMorton(one, tmp);
+  EXPECT_EQ(one.size(), 1u);
+}
+
 TEST(FreeSpaceCaster, VisitsTheVoxelsOctomapsRayCastingVisits) {
   TravOcTree tree(0.05);
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-12.0, 12.0);
   FreeSpaceCaster caster(0.05);
-  const auto none = [](const octomap::OcTreeKey&) {
-    return std::numeric_limits<float>::quiet_NaN();
-  };
   std::size_t rays = 0, same = 0;
   for (int i = 0; i < 200; ++i) {
     const octomap::point3d o(float(u(rng) / 4), float(u(rng) / 4), float(u(rng) / 8));
@@ -50,8 +70,15 @@ TEST(FreeSpaceCaster, VisitsTheVoxelsOctomapsRayCastingVisits) {
     ASSERT_TRUE(tree.computeRayKeys(o, e, ray));
     std::set<KeyTuple> expected;
     for (const auto& k : ray) expected.insert(tupleOf(k));
-    caster.begin(octomap::OcTreeKey(0, 0, 0), octomap::OcTreeKey(65535, 65535, 65535));
-    caster.cast(o, e, none);
+    // The box of the ray's keys, as the insertion gives it.
+    const octomap::OcTreeKey ko = tree.coordToKey(o), ke = tree.coordToKey(e);
+    octomap::OcTreeKey lo, hi;
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(ko[a], ke[a]);
+      hi[a] = std::max(ko[a], ke[a]);
+    }
+    caster.begin(lo, hi);
+    caster.cast(o, e);
     std::vector<KeyUpdate> got;
     caster.collect(got);
     std::set<KeyTuple> got_set;
@@ -75,12 +102,16 @@ TEST(FreeSpaceCaster, APassOverSurfaceIsFreedOnlyByARayBelowIt) {
   FreeSpaceCaster caster(0.1);
   const octomap::OcTreeKey surface_key = tree.coordToKey(2.05, 0.05, 0.05);
   // A measured surface at z = 0.08 in the voxel [0, 0.1] at x = 2.0..2.1.
-  const auto surface = [&](const octomap::OcTreeKey& k) {
-    return k == surface_key ? 0.08f : std::numeric_limits<float>::quiet_NaN();
+  const SurfaceSource surface = [&](const octomap::OcTreeKey& lo, const octomap::OcTreeKey& hi,
+                                    std::vector<SurfaceVoxel>& out) {
+    for (int i = 0; i < 3; ++i) {
+      if (surface_key[i] < lo[i] || surface_key[i] > hi[i]) return;
+    }
+    out.push_back(SurfaceVoxel{surface_key, 0.08f});
   };
   const auto freed = [&](const octomap::point3d& o, const octomap::point3d& e) {
-    caster.begin(octomap::OcTreeKey(0, 0, 0), octomap::OcTreeKey(65535, 65535, 65535));
-    caster.cast(o, e, surface);
+    caster.begin(tree.coordToKey(-1.0, -1.0, -1.0), tree.coordToKey(5.0, 1.0, 1.0), surface);
+    caster.cast(o, e);
     std::vector<KeyUpdate> got;
     caster.collect(got);
     return std::any_of(got.begin(), got.end(),
@@ -91,8 +122,92 @@ TEST(FreeSpaceCaster, APassOverSurfaceIsFreedOnlyByARayBelowIt) {
   EXPECT_TRUE(freed(octomap::point3d(0.05f, 0.05f, 0.02f), octomap::point3d(4.05f, 0.05f, 0.02f)));
 }
 
-// Random hits and misses, batched and one key at a time: the same leaves.
-TEST(TravOcTreeBatch, EqualsUpdatingOneKeyAtATime) {
+// The rays of a scan split between two casters (as the insertion's threads do) and merged free
+// the same voxels as one caster casting them all, pass-over rule included.
+TEST(FreeSpaceCaster, SplitBetweenCastersAndMergedEqualsOneCaster) {
+  const double res = 0.1;
+  TravOcTree tree(res);
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-8.0, 8.0);
+  // A measured floor at z = 0.03 over a patch: rays pass over it or clear it.
+  const SurfaceSource floor = [&](const octomap::OcTreeKey& lo, const octomap::OcTreeKey& hi,
+                                  std::vector<SurfaceVoxel>& out) {
+    const octomap::OcTreeKey kz = tree.coordToKey(0.0, 0.0, 0.05);
+    if (kz[2] < lo[2] || kz[2] > hi[2]) return;
+    for (int x = lo[0]; x <= hi[0]; ++x)
+      for (int y = lo[1]; y <= hi[1]; ++y)
+        if ((x + y) % 3 != 0)
+          out.push_back(SurfaceVoxel{
+              octomap::OcTreeKey(static_cast<uint16_t>(x), static_cast<uint16_t>(y), kz[2]),
+              0.03f});
+  };
+  const octomap::point3d o(0.12f, -0.3f, 0.6f);
+  std::vector<octomap::point3d> ends;
+  for (int i = 0; i < 600; ++i) {
+    ends.emplace_back(float(u(rng)), float(u(rng)), float(u(rng) / 8 - 0.2));
+  }
+  const octomap::OcTreeKey lo = tree.coordToKey(-9.0, -9.0, -2.0),
+                           hi = tree.coordToKey(9.0, 9.0, 2.0);
+  FreeSpaceCaster one(res), a(res), b(res);
+  one.begin(lo, hi, floor);
+  a.begin(lo, hi, floor);
+  b.begin(lo, hi, floor);
+  for (std::size_t i = 0; i < ends.size(); ++i) {
+    one.cast(o, ends[i]);
+    (i < ends.size() / 3 ? a : b).cast(o, ends[i]);
+  }
+  a.mergeFrom(b);
+  std::vector<KeyUpdate> want, got;
+  one.collect(want);
+  a.collect(got);
+  ASSERT_GT(want.size(), 1000u);
+  ASSERT_EQ(got.size(), want.size());
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    ASSERT_EQ(got[i].morton, want[i].morton);
+    ASSERT_EQ(got[i].key, want[i].key);
+  }
+  EXPECT_EQ(a.crossings(), one.crossings());
+}
+
+// The fast insertion on one and on two threads: the same tree, leaf by leaf.
+TEST(FastInsertion, TheThreadCountDoesNotChangeTheMap) {
+  RobotParams p = test::testParams(0.1);
+  p.max_range_m = 12.0;
+  TraversabilityMap one(p), two(p);
+  one.setThreads(1);
+  two.setThreads(2);
+  for (int scan = 0; scan < 2; ++scan) {
+    octomap::Pointcloud pc;
+    const octomap::point3d o(0.1f + 0.4f * float(scan), 0.2f, 0.5f);
+    for (int ring = 0; ring < 16; ++ring) {
+      const double el = (-15.0 + 2.0 * ring) * M_PI / 180.0;
+      for (int az = 0; az < 600; ++az) {
+        const double a = az * 0.6 * M_PI / 180.0;
+        const double dx = std::cos(el) * std::cos(a), dy = std::cos(el) * std::sin(a),
+                     dz = std::sin(el);
+        const double t = dz < -1e-6 ? std::min(-o.z() / dz, 15.0) : 15.0;  // floor, else far
+        pc.push_back(o + octomap::point3d(float(dx * t), float(dy * t), float(dz * t)));
+      }
+    }
+    ASSERT_TRUE(one.insertScanWorld(pc, o).isOk());
+    ASSERT_TRUE(two.insertScanWorld(pc, o).isOk());
+  }
+  std::vector<std::tuple<KeyTuple, unsigned, float>> la, lb;
+  for (auto it = one.tree().begin_leafs(); it != one.tree().end_leafs(); ++it)
+    la.emplace_back(tupleOf(it.getKey()), it.getDepth(), it->getLogOdds());
+  for (auto it = two.tree().begin_leafs(); it != two.tree().end_leafs(); ++it)
+    lb.emplace_back(tupleOf(it.getKey()), it.getDepth(), it->getLogOdds());
+  ASSERT_GT(la.size(), 500u);
+  EXPECT_EQ(la, lb);
+  EXPECT_EQ(one.counts().surface_voxels, two.counts().surface_voxels);
+}
+
+// Random hits and misses, batched (on one thread, and split between two) and one key at a
+// time: the same leaves, the same node count.
+class TravOcTreeBatch : public ::testing::TestWithParam<unsigned> {};
+
+TEST_P(TravOcTreeBatch, EqualsUpdatingOneKeyAtATime) {
+  const unsigned threads = GetParam();
   TravOcTree batch_tree(0.1), seq_tree(0.1);
   std::mt19937 rng(5);
   std::uniform_int_distribution<int> u(-40, 40);
@@ -102,7 +217,7 @@ TEST(TravOcTreeBatch, EqualsUpdatingOneKeyAtATime) {
     std::vector<KeyUpdate> ups;
     std::vector<float> heights;
     std::set<uint64_t> seen;
-    for (int i = 0; i < 3000; ++i) {
+    for (int i = 0; i < 9000; ++i) {
       const octomap::OcTreeKey k(static_cast<uint16_t>(32768 + u(rng)),
                                  static_cast<uint16_t>(32768 + u(rng)),
                                  static_cast<uint16_t>(32768 + u(rng) / 8));
@@ -122,7 +237,7 @@ TEST(TravOcTreeBatch, EqualsUpdatingOneKeyAtATime) {
     std::sort(ups.begin(), ups.end(),
               [](const KeyUpdate& a, const KeyUpdate& b) { return a.morton < b.morton; });
     std::vector<octomap::OcTreeKey> changed;
-    batch_tree.applyKeyUpdates(ups, heights, changed);
+    batch_tree.applyKeyUpdates(ups, heights, changed, threads);
     for (const KeyUpdate& up : ups) {
       seq_tree.updateNode(up.key, up.hit);
       if (up.hit) seq_tree.search(up.key)->addHeightSample(heights[up.sample_begin]);
@@ -130,7 +245,13 @@ TEST(TravOcTreeBatch, EqualsUpdatingOneKeyAtATime) {
     const auto hits = static_cast<std::size_t>(
         std::count_if(ups.begin(), ups.end(), [](const KeyUpdate& x) { return x.hit; }));
     EXPECT_GE(changed.size(), hits);
+    // Changes come in batch order.
+    for (std::size_t i = 1; i < changed.size(); ++i) {
+      ASSERT_LT(mortonOf(changed[i - 1]), mortonOf(changed[i]));
+    }
   }
+  EXPECT_EQ(batch_tree.size(), batch_tree.calcNumNodes());
+  EXPECT_EQ(batch_tree.size(), seq_tree.size());
   for (const auto& [x, y, z] : all) {
     const octomap::OcTreeKey k(static_cast<uint16_t>(x), static_cast<uint16_t>(y),
                                static_cast<uint16_t>(z));
@@ -143,6 +264,8 @@ TEST(TravOcTreeBatch, EqualsUpdatingOneKeyAtATime) {
   }
   EXPECT_FLOAT_EQ(batch_tree.getRoot()->getLogOdds(), seq_tree.getRoot()->getLogOdds());
 }
+
+INSTANTIATE_TEST_SUITE_P(Threads, TravOcTreeBatch, ::testing::Values(1u, 2u));
 
 // One scan both ways: the same occupied voxels, nearly the same free space.
 TEST(FastInsertion, MatchesExactInsertionOnAScan) {
