@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace octotrav {
 
@@ -142,6 +143,30 @@ Status parseHeader(std::istream& s, const std::string& name, std::string& id, st
   return Status::badFile("TravOcTree::read: '" + name + "' has no 'data' line in its header");
 }
 
+// The rest of the stream. A seekable stream (a file) is read in one call into a buffer of its
+// exact size: growing a buffer chunk by chunk copied the data over and over and faulted in fresh
+// pages each time, which cost more than parsing it.
+std::vector<char> readRest(std::istream& s) {
+  std::vector<char> data;
+  const std::streampos pos = s.tellg();
+  if (pos != std::streampos(-1) && s.seekg(0, std::ios::end)) {
+    const std::streampos end = s.tellg();
+    s.seekg(pos);
+    if (end != std::streampos(-1) && end >= pos && s) {
+      data.resize(static_cast<std::size_t>(end - pos));
+      s.read(data.data(), static_cast<std::streamsize>(data.size()));
+      data.resize(static_cast<std::size_t>(s.gcount()));
+      return data;
+    }
+  }
+  s.clear();
+  char chunk[1 << 16];
+  while (s.read(chunk, sizeof(chunk)) || s.gcount() > 0) {
+    data.insert(data.end(), chunk, chunk + s.gcount());
+  }
+  return data;
+}
+
 }  // namespace
 
 Result<std::unique_ptr<TravOcTree>> TravOcTree::readStream(std::istream& s,
@@ -158,17 +183,13 @@ Result<std::unique_ptr<TravOcTree>> TravOcTree::readStream(std::istream& s,
   }
   auto tree = std::make_unique<TravOcTree>(res);
   // The node data at once, parsed in memory (a stream call per field costs more than the disk).
-  std::string data;
-  {
-    char chunk[1 << 16];
-    while (s.read(chunk, sizeof(chunk)) || s.gcount() > 0) {
-      data.append(chunk, static_cast<std::size_t>(s.gcount()));
-    }
-  }
-  const char* rest = data.data();
+  const std::vector<char> data = readRest(s);
+  const char* begin = data.data();
+  const char* end = begin + data.size();
+  const char* rest = begin;
   if (size > 0) {
     tree->setExpectedNodes(size);
-    tree->readDataFrom(data.data(), data.data() + data.size(), rest);
+    tree->readDataFrom(begin, end, rest);
     if (!tree->lastReadError().empty()) {
       return Status::badFile("TravOcTree::read: '" + name + "': " + tree->lastReadError() +
                              "; the header says " + std::to_string(size) + " nodes");
@@ -179,7 +200,7 @@ Result<std::unique_ptr<TravOcTree>> TravOcTree::readStream(std::istream& s,
                              std::to_string(size) + " (file truncated or corrupted)");
     }
   }
-  if (rest != data.data() + data.size()) {
+  if (rest != end) {
     return Status::badFile("TravOcTree::read: '" + name + "' has trailing bytes after its " +
                            std::to_string(size) + " nodes (file corrupted)");
   }
