@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -42,27 +43,80 @@ bool TravOcTree::isNodeCollapsible(const TravOcTreeNode* node) const {
   return true;
 }
 
-bool TravOcTree::readNodeRecurs(TravOcTreeNode* node, std::istream& s, unsigned depth) {
-  node->readData(s);
-  char children_char = 0;
-  s.read(&children_char, 1);
-  if (!s) {
+TravOcTreeNode* TravOcTree::searchWithDepth(const octomap::OcTreeKey& key, unsigned& depth) const {
+  TravOcTreeNode* node = root;
+  depth = 0;
+  if (!node) return nullptr;
+  while (depth < tree_depth && nodeHasChildren(node)) {
+    const unsigned pos = octomap::computeChildIdx(key, static_cast<int>(tree_depth - 1 - depth));
+    if (!nodeChildExists(node, pos)) return nullptr;
+    node = getNodeChild(node, pos);
+    ++depth;
+  }
+  return node;
+}
+
+TravOcTreeNode* TravOcTree::touch(const octomap::OcTreeKey& key, double stamp_s) {
+  unsigned depth = 0;
+  TravOcTreeNode* node = searchWithDepth(key, depth);
+  if (!node) return nullptr;
+  const uint32_t s = static_cast<uint32_t>(std::clamp(stamp_s, 0.0, 4294967295.0));
+  octomap::OcTreeKey k;
+  for (unsigned i = 0; i < 3; ++i) k[i] = adjustKeyAtDepth(key[i], depth);
+  uint32_t& last = last_touch_[touchKey(k, depth)];
+  // A node never touched may find an entry left by a node deleted before it: start afresh.
+  last = node->touchCount() == 0 ? s : std::max(last, s);
+  node->addTouch();
+  return node;
+}
+
+uint32_t TravOcTree::lastTouchSeconds(const octomap::OcTreeKey& key) const {
+  unsigned depth = 0;
+  const TravOcTreeNode* node = searchWithDepth(key, depth);
+  if (!node || node->touchCount() == 0) return 0;
+  octomap::OcTreeKey k;
+  for (unsigned i = 0; i < 3; ++i) k[i] = adjustKeyAtDepth(key[i], depth);
+  const auto it = last_touch_.find(touchKey(k, depth));
+  return it == last_touch_.end() ? 0 : it->second;
+}
+
+void TravOcTree::restoreLastTouch(const TravOcTreeNode* node, const octomap::OcTreeKey& key,
+                                  unsigned depth, uint32_t last_touch_s) {
+  if (node->touchCount() > 0) last_touch_[touchKey(key, depth)] = last_touch_s;
+}
+
+std::size_t TravOcTree::sideTableMemoryUsage() const {
+  // An entry is one allocation: the next pointer and the pair, plus malloc's 8-byte header,
+  // rounded up to malloc's 16-byte granule.
+  constexpr std::size_t entry =
+      (sizeof(void*) + sizeof(std::pair<const uint64_t, uint32_t>) + 8 + 15) / 16 * 16;
+  return last_touch_.bucket_count() * sizeof(void*) + last_touch_.size() * entry;
+}
+
+std::size_t TravOcTree::memoryUsage() const {
+  return octomap::OccupancyOcTreeBase<TravOcTreeNode>::memoryUsage() + sideTableMemoryUsage();
+}
+
+void TravOcTree::clear() {
+  octomap::OccupancyOcTreeBase<TravOcTreeNode>::clear();
+  last_touch_.clear();
+}
+
+bool TravOcTree::readNodeRecurs(TravOcTreeNode* node, std::istream& s,
+                                const octomap::OcTreeKey& key, unsigned depth) {
+  char buf[kNodeFileBytes];
+  unsigned char children = 0;
+  if (!s.read(buf, sizeof(buf))) {
     read_error_ = "data ends after " + std::to_string(nodes_read_) + " nodes (file truncated)";
     return false;
   }
-  ++nodes_read_;
-  if (expected_nodes_ > 0 && nodes_read_ > expected_nodes_) {
-    read_error_ = "more nodes than the header's size " + std::to_string(expected_nodes_);
-    return false;
-  }
-  const auto children = static_cast<unsigned char>(children_char);
-  if (children != 0 && depth >= tree_depth) {
-    read_error_ = "a node at the deepest level " + std::to_string(depth) + " has children";
-    return false;
-  }
+  if (!readNode(node, buf, key, depth, children)) return false;
+  const octomap::key_type offset = static_cast<octomap::key_type>(tree_max_val >> (depth + 1));
+  octomap::OcTreeKey child_key;
   for (unsigned i = 0; i < 8; ++i) {
     if (children & (1u << i)) {
-      if (!readNodeRecurs(createNodeChild(node, i), s, depth + 1)) return false;
+      octomap::computeChildKey(i, offset, key, child_key);
+      if (!readNodeRecurs(createNodeChild(node, i), s, child_key, depth + 1)) return false;
     }
   }
   return true;
@@ -79,7 +133,8 @@ std::istream& TravOcTree::readData(std::istream& s) {
   root = new TravOcTreeNode();
   tree_size = 0;
   size_changed = true;
-  const bool ok = readNodeRecurs(root, s, 0);
+  last_touch_.clear();
+  const bool ok = readNodeRecurs(root, s, rootKey(), 0);
   if (!ok) {
     clear();
     s.setstate(std::ios::failbit);

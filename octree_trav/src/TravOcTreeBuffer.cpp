@@ -1,32 +1,41 @@
 // .ot node data through memory: one pass of memcpy per node instead of a stream call per field,
-// with the same bytes and the same checks as the stream reader.
+// with the same bytes and the same checks as the stream reader. The recursions carry each
+// node's key (as OctoMap's iterators compute it) for the last-touch side table.
 #include <sstream>
 
 #include "octree_trav/TravOcTree.h"
 
 namespace octotrav {
 
-namespace {
-constexpr std::size_t kNodeBytes = TravOcTreeNode::kSerializedBytes + 1;  // + child bits
-}
-
-void TravOcTree::writeNodeRecurs(const TravOcTreeNode* node, char*& p) const {
-  p = node->writeTo(p);
+void TravOcTree::writeNodeRecurs(const TravOcTreeNode* node, char*& p,
+                                 const octomap::OcTreeKey& key, unsigned depth) const {
+  uint32_t last_touch = 0;
+  if (node->touchCount() > 0) {
+    const auto it = last_touch_.find(touchKey(key, depth));
+    if (it != last_touch_.end()) last_touch = it->second;
+  }
+  p = node->writeTo(p, last_touch);
   unsigned char children = 0;
   for (unsigned i = 0; i < 8; ++i) {
     if (nodeChildExists(node, i)) children = static_cast<unsigned char>(children | (1u << i));
   }
   *p++ = static_cast<char>(children);
+  if (!children) return;
+  const octomap::key_type offset = static_cast<octomap::key_type>(tree_max_val >> (depth + 1));
+  octomap::OcTreeKey child_key;
   for (unsigned i = 0; i < 8; ++i) {
-    if (children & (1u << i)) writeNodeRecurs(getNodeChild(node, i), p);
+    if (children & (1u << i)) {
+      octomap::computeChildKey(i, offset, key, child_key);
+      writeNodeRecurs(getNodeChild(node, i), p, child_key, depth + 1);
+    }
   }
 }
 
 std::ostream& TravOcTree::writeData(std::ostream& s) const {
   if (!root) return s;
-  std::string buf(size() * kNodeBytes, '\0');
+  std::string buf(size() * kNodeFileBytes, '\0');
   char* p = buf.data();
-  writeNodeRecurs(root, p);
+  writeNodeRecurs(root, p, rootKey(), 0);
   s.write(buf.data(), p - buf.data());
   return s;
 }
@@ -42,21 +51,18 @@ std::string TravOcTree::serialize() const {
   head << "data\n";
   std::string out = head.str();
   const std::size_t header = out.size();
-  out.resize(header + size() * kNodeBytes);
+  out.resize(header + size() * kNodeFileBytes);
   char* p = out.data() + header;
-  if (root) writeNodeRecurs(root, p);
+  if (root) writeNodeRecurs(root, p, rootKey(), 0);
   out.resize(static_cast<std::size_t>(p - out.data()));
   return out;
 }
 
-bool TravOcTree::readNodeRecurs(TravOcTreeNode* node, const char*& p, const char* end,
-                                unsigned depth) {
-  if (static_cast<std::size_t>(end - p) < kNodeBytes) {
-    read_error_ = "data ends after " + std::to_string(nodes_read_) + " nodes (file truncated)";
-    return false;
-  }
-  p = node->readFrom(p);
-  const auto children = static_cast<unsigned char>(*p++);
+bool TravOcTree::readNode(TravOcTreeNode* node, const char* p, const octomap::OcTreeKey& key,
+                          unsigned depth, unsigned char& children) {
+  uint32_t last_touch = 0;
+  p = node->readFrom(p, last_touch);
+  children = static_cast<unsigned char>(*p);
   ++nodes_read_;
   if (expected_nodes_ > 0 && nodes_read_ > expected_nodes_) {
     read_error_ = "more nodes than the header's size " + std::to_string(expected_nodes_);
@@ -66,9 +72,26 @@ bool TravOcTree::readNodeRecurs(TravOcTreeNode* node, const char*& p, const char
     read_error_ = "a node at the deepest level " + std::to_string(depth) + " has children";
     return false;
   }
+  if (last_touch != 0) restoreLastTouch(node, key, depth, last_touch);
+  return true;
+}
+
+bool TravOcTree::readNodeRecurs(TravOcTreeNode* node, const char*& p, const char* end,
+                                const octomap::OcTreeKey& key, unsigned depth) {
+  if (static_cast<std::size_t>(end - p) < kNodeFileBytes) {
+    read_error_ = "data ends after " + std::to_string(nodes_read_) + " nodes (file truncated)";
+    return false;
+  }
+  unsigned char children = 0;
+  if (!readNode(node, p, key, depth, children)) return false;
+  p += kNodeFileBytes;
+  if (!children) return true;
+  const octomap::key_type offset = static_cast<octomap::key_type>(tree_max_val >> (depth + 1));
+  octomap::OcTreeKey child_key;
   for (unsigned i = 0; i < 8; ++i) {
     if (children & (1u << i)) {
-      if (!readNodeRecurs(createNodeChild(node, i), p, end, depth + 1)) return false;
+      octomap::computeChildKey(i, offset, key, child_key);
+      if (!readNodeRecurs(createNodeChild(node, i), p, end, child_key, depth + 1)) return false;
     }
   }
   return true;
@@ -82,11 +105,12 @@ bool TravOcTree::readDataFrom(const char* begin, const char* end, const char*& r
     read_error_ = "reading into a tree that is not empty";
     return false;
   }
+  last_touch_.clear();
   root = new TravOcTreeNode();
   tree_size = 0;
   size_changed = true;
   const char* p = begin;
-  if (!readNodeRecurs(root, p, end, 0)) {
+  if (!readNodeRecurs(root, p, end, rootKey(), 0)) {
     clear();
     return false;
   }

@@ -566,9 +566,7 @@ Result<TouchStats> TraversabilityMap::applyTouches(const std::vector<TouchObserv
                            });
     if (best) {
       const octomap::OcTreeKey bk = best->key();
-      TravOcTreeNode* node = tree_->search(bk);
-      if (!node) continue;
-      node->addTouch(c.stamp_s);
+      if (!tree_->touch(bk, c.stamp_s)) continue;
       ++st.touched;
       changed.push_back(bk);
       continue;
@@ -576,8 +574,7 @@ Result<TouchStats> TraversabilityMap::applyTouches(const std::vector<TouchObserv
     const TravOcTreeNode* existing = tree_->search(key);
     if (existing && tree_->isNodeOccupied(existing)) {
       // Occupied but not a surface (something directly on it): touch it all the same.
-      TravOcTreeNode* node = tree_->search(key);
-      node->addTouch(c.stamp_s);
+      tree_->touch(key, c.stamp_s);
       ++st.touched;
       changed.push_back(key);
       continue;
@@ -589,7 +586,7 @@ Result<TouchStats> TraversabilityMap::applyTouches(const std::vector<TouchObserv
     }
     node->setHeightStats(static_cast<float>(c.z), 0);
     node->setFlags(static_cast<uint8_t>(node->flags() | kFlagFilled));
-    node->addTouch(c.stamp_s);
+    tree_->touch(key, c.stamp_s);
     ++st.filled;
     ++st.touched;
     changed.push_back(key);

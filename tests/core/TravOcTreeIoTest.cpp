@@ -33,7 +33,7 @@ std::unique_ptr<TravOcTree> makeTree() {
       n->setScore(std::fabs(u(rng)) / 2.f);
       n->setSigma2(0.001f * (i % 17));
       n->setFlags(kFlagSurface);
-      if (i % 5 == 0) n->addTouch(1000.0 + i);
+      if (i % 5 == 0) tree->touch(tree->coordToKey(p), 1000.0 + i);
     }
   }
   return tree;
@@ -62,6 +62,9 @@ TEST(TravOcTreeIo, RoundTripKeepsEveryFieldOfEveryNode) {
     const TravOcTreeNode* other = b.search(it.getKey(), it.getDepth());
     ASSERT_NE(other, nullptr);
     EXPECT_TRUE(*other == *it) << "node differs at depth " << it.getDepth();
+    if (it.getDepth() == tree->getTreeDepth()) {
+      EXPECT_EQ(b.lastTouchSeconds(it.getKey()), tree->lastTouchSeconds(it.getKey()));
+    }
     ++compared;
   }
   EXPECT_EQ(compared, tree->size());

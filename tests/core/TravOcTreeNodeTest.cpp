@@ -3,7 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-
+#include <cstring>
+#include <limits>
 #include <sstream>
 
 namespace octotrav {
@@ -28,7 +29,7 @@ TEST(TravOcTreeNodeHeight, FollowsTheMeanEarlyThenOnlyBeyondTheTolerance) {
 }
 
 TEST(TravOcTreeNode, IsSmallAndSerialisesEveryField) {
-  EXPECT_LE(sizeof(TravOcTreeNode), 32u);
+  EXPECT_EQ(sizeof(TravOcTreeNode), 24u);
   TravOcTreeNode a;
   a.setLogOdds(1.25f);
   a.addHeightSample(0.51f);
@@ -36,20 +37,105 @@ TEST(TravOcTreeNode, IsSmallAndSerialisesEveryField) {
   a.setScore(0.3f);
   a.setSigma2(0.0125f);
   a.setFlags(kFlagSurface);
-  a.addTouch(1700000000.7);
-  std::stringstream s;
-  a.writeData(s);
-  EXPECT_EQ(s.str().size(), TravOcTreeNode::kSerializedBytes);
+  a.addTouch();
+  char buf[TravOcTreeNode::kSerializedBytes];
+  EXPECT_EQ(a.writeTo(buf, 1700000000u), buf + sizeof(buf));
   TravOcTreeNode b;
-  b.readData(s);
+  uint32_t last_touch = 0;
+  EXPECT_EQ(b.readFrom(buf, last_touch), buf + sizeof(buf));
   EXPECT_TRUE(a == b);
+  EXPECT_EQ(last_touch, 1700000000u);
   EXPECT_FLOAT_EQ(b.zMean(), 0.52f);
   EXPECT_EQ(b.pointCount(), 2);
   EXPECT_FLOAT_EQ(b.zRunningMean(), 0.52f);
   EXPECT_NEAR(b.score(), 0.3f, 1e-4);
+  EXPECT_NEAR(b.sigma2(), 0.0125f, 0.0125f / 4096);
+  EXPECT_EQ(b.flags(), kFlagSurface | kFlagTouched);
   EXPECT_EQ(b.touchCount(), 1);
   EXPECT_TRUE(b.isTouched());
-  EXPECT_EQ(b.lastTouchSeconds(), 1700000000u);
+  // The stream form writes the same bytes with a last touch of 0.
+  std::stringstream s;
+  a.writeData(s);
+  EXPECT_EQ(s.str().size(), TravOcTreeNode::kSerializedBytes);
+  TravOcTreeNode c;
+  c.readData(s);
+  EXPECT_TRUE(a == c);
+}
+
+TEST(TravOcTreeNode, Sigma2IsKeptToARelativeQuantum) {
+  for (float v : {1e-7f, 3.3e-5f, 0.00123f, 0.0199f, 0.02f, 0.0201f, 0.1f, 0.25f, 1.f, 17.f}) {
+    TravOcTreeNode n;
+    n.setSigma2(v);
+    EXPECT_NEAR(n.sigma2(), v, v / 4096) << v;
+    // Stored values survive another quantisation (the file holds them as floats).
+    EXPECT_EQ(TravOcTreeNode::quantiseSigma2(n.sigma2()), n.sigma2Quantized()) << v;
+  }
+  TravOcTreeNode n;
+  n.setSigma2(0.f);
+  EXPECT_EQ(n.sigma2(), 0.f);
+  n.setSigma2(1e-9f);
+  EXPECT_EQ(n.sigma2(), 0.f);
+  n.setSigma2(1e6f);
+  EXPECT_GT(n.sigma2(), 255.f);
+  n.setSigma2(std::numeric_limits<float>::infinity());
+  EXPECT_GT(n.sigma2(), 255.f);
+  n.setSigma2(std::nanf(""));
+  EXPECT_TRUE(std::isnan(n.sigma2()));
+  // Monotonic: the order of values, and so a comparison with a threshold, is kept up to ties.
+  uint16_t prev = 0;
+  for (float v = 1e-6f; v < 200.f; v *= 1.0007f) {
+    const uint16_t q = TravOcTreeNode::quantiseSigma2(v);
+    EXPECT_GE(q, prev);
+    prev = q;
+  }
+}
+
+TEST(TravOcTreeNode, HeightsAreKeptToATenthOfAMillimetre) {
+  for (float z : {-3.14159f, -0.00004f, 0.f, 0.05f, 1.23456f, 42.4242f, 9000.1f}) {
+    TravOcTreeNode n;
+    n.setHeightStats(z, 1);
+    EXPECT_NEAR(n.zMean(), z, 0.5e-4 + 1e-6 * std::abs(z)) << z;
+    EXPECT_EQ(n.zMean(), n.zRunningMean());
+  }
+  TravOcTreeNode far;
+  far.setHeightStats(1e6f, 1);
+  EXPECT_NEAR(far.zMean(), TravOcTreeNode::kZLimit, 1e-2);
+  far.setHeightStats(-1e6f, 1);
+  EXPECT_NEAR(far.zMean(), -TravOcTreeNode::kZLimit, 1e-2);
+  // Flags share the word with the height and do not disturb it.
+  TravOcTreeNode n;
+  n.setHeightStats(-1.5f, 2);
+  n.setFlags(kFlagSurface | kFlagFilled | kFlagInferred);
+  EXPECT_FLOAT_EQ(n.zMean(), -1.5f);
+  EXPECT_EQ(n.flags(), kFlagSurface | kFlagFilled | kFlagInferred);
+  n.setHeightStats(2.5f, 2);
+  EXPECT_EQ(n.flags(), kFlagSurface | kFlagFilled | kFlagInferred);
+}
+
+TEST(TravOcTreeNodeHeight, RunningMeanOfManySamplesStaysNearTheTrueMean) {
+  TravOcTreeNode n;
+  double sum = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const float z = 0.73f + 0.01f * static_cast<float>((i * 7919) % 11 - 5) / 5.f;
+    sum += z;
+    n.addHeightSample(z);
+    EXPECT_LE(std::abs(n.zMean() - n.zRunningMean()), TravOcTreeNode::kZCommitTolerance + 1e-4f);
+  }
+  EXPECT_NEAR(n.zRunningMean(), sum / 2000, 2e-3);
+}
+
+TEST(TravOcTreeNode, ReadingAnOffsetTooLargeForTheNodeCommitsIt) {
+  TravOcTreeNode a;
+  a.setHeightStats(1.f, 5);
+  char buf[TravOcTreeNode::kSerializedBytes];
+  a.writeTo(buf);
+  const int16_t big = 500;  // 5 cm: more than a node holds
+  std::memcpy(buf + 4 + 4 + 2, &big, sizeof(big));
+  TravOcTreeNode b;
+  uint32_t last_touch = 0;
+  b.readFrom(buf, last_touch);
+  EXPECT_NEAR(b.zMean(), 1.05f, 1e-4);
+  EXPECT_EQ(b.zMean(), b.zRunningMean());
 }
 
 TEST(TravOcTreeNode, ScoreIsQuantisedAndNaNMeansNone) {
@@ -76,9 +162,9 @@ TEST(TravOcTreeNode, EqualityComparesPayloadNotJustOccupancy) {
 
 TEST(TravOcTreeNode, TouchCountSaturates) {
   TravOcTreeNode n;
-  for (int i = 0; i < 300; ++i) n.addTouch(i);
+  for (int i = 0; i < 300; ++i) n.addTouch();
   EXPECT_EQ(n.touchCount(), 255);
-  EXPECT_EQ(n.lastTouchSeconds(), 299u);
+  EXPECT_TRUE(n.isTouched());
 }
 
 }  // namespace

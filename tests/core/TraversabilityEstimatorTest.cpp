@@ -109,7 +109,8 @@ TEST(TraversabilityEstimator, VarianceIsThePriorAloneAndFallsAsSupportGrows) {
   addEndpoints(map, {octomap::point3d(0.025f, 0.025f, kZ0)});
   VoxelAnswer a = map.query(0.025, 0.025, kZ0);
   ASSERT_TRUE(a.found);
-  EXPECT_FLOAT_EQ(a.sigma2, static_cast<float>(p.prior_variance));
+  // The voxel keeps sigma2 to a relative 2^-12 (TravOcTreeNode::quantiseSigma2).
+  EXPECT_NEAR(a.sigma2, p.prior_variance, p.prior_variance / 4096);
   EXPECT_EQ(a.state, TravState::kUnknown);
   float prev = a.sigma2;
   // Grow a patch ring by ring around the voxel: sigma2 never rises and ends below threshold.

@@ -6,6 +6,7 @@
 #include <iosfwd>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "octree_trav/KeyUpdate.h"
@@ -24,6 +25,8 @@ namespace octotrav {
 class TravOcTree : public octomap::OccupancyOcTreeBase<TravOcTreeNode> {
  public:
   static constexpr const char* kTreeType = "TravOcTree";
+  /// Bytes of one node in a .ot file: its payload and OctoMap's child byte.
+  static constexpr std::size_t kNodeFileBytes = TravOcTreeNode::kSerializedBytes + 1;
 
   /// @param resolution leaf edge [m], positive and finite (throws std::invalid_argument if not)
   explicit TravOcTree(double resolution);
@@ -67,6 +70,20 @@ class TravOcTree : public octomap::OccupancyOcTreeBase<TravOcTreeNode> {
   /// crash never leaves a half-written map under `path`.
   Status writeFileAtomic(const std::string& path) const;
 
+  /// Counts a touch at stamp_s on the node that holds `key` (the deepest one on its path) and
+  /// keeps its last touch time [whole seconds, the latest of its touches] in the side table.
+  /// Returns the node, or nullptr when the tree holds none for key.
+  TravOcTreeNode* touch(const octomap::OcTreeKey& key, double stamp_s);
+  /// The last touch time [s] of the node that holds `key`; 0 when it was never touched.
+  uint32_t lastTouchSeconds(const octomap::OcTreeKey& key) const;
+
+  /// OctoMap's figure (nodes, children arrays) plus the last-touch side table.
+  std::size_t memoryUsage() const override;
+  /// What the side table takes: its buckets and, per entry, its allocation.
+  std::size_t sideTableMemoryUsage() const;
+  /// Empties the tree and the side table.
+  void clear();
+
   /// Number of leaf voxels of the finest level that a node at `depth` stands for.
   static uint64_t leafVolume(unsigned depth) { return uint64_t{1} << (3 * (16 - depth)); }
 
@@ -80,14 +97,35 @@ class TravOcTree : public octomap::OccupancyOcTreeBase<TravOcTreeNode> {
   static StaticMemberInitializer trav_oc_tree_member_init_;
 
  private:
-  bool readNodeRecurs(TravOcTreeNode* node, std::istream& s, unsigned depth);
-  bool readNodeRecurs(TravOcTreeNode* node, const char*& p, const char* end, unsigned depth);
-  void writeNodeRecurs(const TravOcTreeNode* node, char*& p) const;
+  // The side table's key: a node's key (OctoMap's, at its depth) and its depth.
+  static uint64_t touchKey(const octomap::OcTreeKey& key, unsigned depth) {
+    return uint64_t{key[0]} | uint64_t{key[1]} << 16 | uint64_t{key[2]} << 32 |
+           uint64_t{depth} << 48;
+  }
+  /// The deepest node on key's path (nullptr if the path ends first), with its depth.
+  TravOcTreeNode* searchWithDepth(const octomap::OcTreeKey& key, unsigned& depth) const;
+  /// Stores what a node read from a file says of its last touch.
+  void restoreLastTouch(const TravOcTreeNode* node, const octomap::OcTreeKey& key, unsigned depth,
+                        uint32_t last_touch_s);
+  bool readNodeRecurs(TravOcTreeNode* node, std::istream& s, const octomap::OcTreeKey& key,
+                      unsigned depth);
+  bool readNodeRecurs(TravOcTreeNode* node, const char*& p, const char* end,
+                      const octomap::OcTreeKey& key, unsigned depth);
+  bool readNode(TravOcTreeNode* node, const char* p, const octomap::OcTreeKey& key, unsigned depth,
+                unsigned char& children);
+  void writeNodeRecurs(const TravOcTreeNode* node, char*& p, const octomap::OcTreeKey& key,
+                       unsigned depth) const;
+  octomap::OcTreeKey rootKey() const {
+    return octomap::OcTreeKey(tree_max_val, tree_max_val, tree_max_val);
+  }
   /// Reads the nodes from memory; bytes left over are reported through `rest`.
   bool readDataFrom(const char* begin, const char* end, const char*& rest);
   struct BatchContext;
   void applyKeyUpdatesRecurs(TravOcTreeNode* node, bool just_created, unsigned depth,
                              const KeyUpdate* begin, const KeyUpdate* end, BatchContext& ctx);
+  /// Last touch [s] of the touched nodes, by touchKey: rare, so kept out of every node. An
+  /// entry means something only while its node's touch count is not 0.
+  std::unordered_map<uint64_t, uint32_t> last_touch_;
   std::string read_error_;
   std::size_t expected_nodes_ = 0;
   std::size_t nodes_read_ = 0;

@@ -19,66 +19,78 @@ enum VoxelFlag : uint8_t {
   kFlagInferred = 0x08,  ///< answers only: predicted for a column with no voxel (between rings)
 };
 
-/// An OctoMap occupancy node that also carries the sub-voxel height of the LiDAR endpoints,
-/// the traversability score t in [0, 1] (quantised to 1/65534), its variance sigma2, and flags
-/// with a touch count and the last touch time. 20 bytes beyond OcTreeNode's, 32 in all.
+/// An OctoMap occupancy node that also carries the height of the LiDAR endpoints, the
+/// traversability score t in [0, 1], its variance sigma2, flags and a touch count, quantised into
+/// 12 bytes that fill OcTreeNode's tail padding and one more word: 24 bytes in all (OcTreeNode
+/// is 16). The last touch time, rare, lives in TravOcTree's side table.
 ///
-/// Field meaning is documented in octree_trav/README.md; the .ot layout of one node is
-/// log-odds(f32) z(f32) n(u16) z_run(i16) t(u16) sigma2(f32) flags(u8) touches(u8)
-/// last_touch(u32), host byte order like OctoMap's own float.
+/// Quanta (docs/traversability.md, "The tree and its node"): heights to kZUnit (0.1 mm) within
+/// +-kZLimit; t to 1/65534; sigma2 to a relative 2^-12 over [2^-24, 256) (0 below, saturating
+/// above, NaN kept).
+///
+/// The .ot layout of one node is log-odds(f32) z(f32) n(u16) z_run(i16) t(u16) sigma2(f32)
+/// flags(u8) touches(u8) last_touch(u32), host byte order like OctoMap's own float.
 class TravOcTreeNode : public octomap::OcTreeNode {
  public:
   static constexpr uint16_t kNoScore = 0xFFFF;
-  static constexpr float kZRunUnit = 1e-4f;  ///< quantum of the running mean's offset [m]
+  /// Quantum of the stored heights, the used one and the running mean's offset [m].
+  static constexpr double kZUnit = 1e-4;
+  /// Heights are kept within +-kZLimit [m] (28 signed bits of kZUnit).
+  static constexpr double kZLimit = 13421.7727;
   /// The height the geometry uses follows the running mean of the endpoints while the voxel
   /// has few of them, then only when the mean has moved more than this [m]: a well-measured
   /// voxel re-measured by every scan stays the same to the estimator (no recomputation), and
   /// what it uses is never farther than this from the mean.
   static constexpr float kZCommitTolerance = 0.004f;
   static constexpr uint16_t kZFollowPoints = 3;
+  /// The flags a node keeps (the four VoxelFlag bits).
+  static constexpr uint8_t kStoredFlags = 0x0F;
 
   TravOcTreeNode() = default;
 
   /// Copies the payload, not the children (OctoMap calls it when expanding and pruning).
   void copyData(const TravOcTreeNode& from) {
     octomap::OcTreeNode::copyData(from);
-    z_mean_ = from.z_mean_;
-    n_points_ = from.n_points_;
-    z_run_q_ = from.z_run_q_;
+    z_flags_ = from.z_flags_;
     t_q_ = from.t_q_;
-    sigma2_ = from.sigma2_;
-    flags_ = from.flags_;
+    sigma2_q_ = from.sigma2_q_;
+    n_points_ = from.n_points_;
     touch_count_ = from.touch_count_;
-    last_touch_s_ = from.last_touch_s_;
+    z_run_q_ = from.z_run_q_;
   }
 
-  /// Every field equal (NaN sigma2 equals NaN): used by tests and the round trip, not by pruning.
+  /// Every field equal: used by tests and the round trip, not by pruning.
   bool operator==(const TravOcTreeNode& rhs) const;
   bool operator!=(const TravOcTreeNode& rhs) const { return !(*this == rhs); }
 
+  /// The node's bytes of a .ot file; the stream forms, which OctoMap's generic code calls, write
+  /// a last touch of 0 and drop the one read (TravOcTree's reader and writer carry it).
   std::istream& readData(std::istream& s);
   std::ostream& writeData(std::ostream& s) const;
-  /// The same bytes as writeData, into memory; returns the end of what was written.
-  char* writeTo(char* out) const;
-  /// The same as readData, from memory (kSerializedBytes readable).
-  const char* readFrom(const char* in);
+  /// The same bytes as writeData with the given last touch, into memory; returns the end.
+  char* writeTo(char* out, uint32_t last_touch_s = 0) const;
+  /// The same as readData, from memory (kSerializedBytes readable); the last touch read is
+  /// returned through `last_touch_s`.
+  const char* readFrom(const char* in, uint32_t& last_touch_s);
   static constexpr std::size_t kSerializedBytes = 4 + 4 + 2 + 2 + 2 + 4 + 1 + 1 + 4;
 
   // --- height statistics --------------------------------------------------------------------
   /// Number of LiDAR endpoints that fell in this voxel (saturates at 65535).
   uint16_t pointCount() const { return n_points_; }
-  /// The endpoint height the geometry uses [m, map frame] (see kZCommitTolerance); meaningful
-  /// when pointCount() > 0 or the voxel is filled.
-  float zMean() const { return z_mean_; }
-  /// The running mean of every endpoint height [m] (to kZRunUnit).
-  float zRunningMean() const { return z_mean_ + static_cast<float>(z_run_q_) * kZRunUnit; }
-  bool hasHeight() const { return n_points_ > 0 || (flags_ & kFlagFilled); }
+  /// The endpoint height the geometry uses [m, map frame, to kZUnit] (see kZCommitTolerance);
+  /// meaningful when pointCount() > 0 or the voxel is filled.
+  float zMean() const { return static_cast<float>(static_cast<double>(zQuantized()) * kZUnit); }
+  /// The running mean of every endpoint height [m] (to kZUnit).
+  float zRunningMean() const {
+    return static_cast<float>(static_cast<double>(zQuantized() + z_run_q_) * kZUnit);
+  }
+  bool hasHeight() const { return n_points_ > 0 || (flags() & kFlagFilled); }
   /// Adds one endpoint height z [m] to the running mean (and maybe to the height used).
   void addHeightSample(float z);
   /// Sets the height statistics directly (tactile fill, tests).
   void setHeightStats(float z_mean, uint16_t n);
   void clearHeightStats() {
-    z_mean_ = 0.f;
+    setZQuantized(0);
     n_points_ = 0;
     z_run_q_ = 0;
   }
@@ -91,46 +103,61 @@ class TravOcTreeNode : public octomap::OcTreeNode {
   }
   uint16_t scoreQuantized() const { return t_q_; }
   void setScore(float t);
-  /// Variance of t; NaN when not a surface voxel.
-  float sigma2() const { return sigma2_; }
-  void setSigma2(float v) { sigma2_ = v; }
+  /// Variance of t as stored (see quantiseSigma2); NaN when not a surface voxel.
+  float sigma2() const { return dequantiseSigma2(sigma2_q_); }
+  void setSigma2(float v) { sigma2_q_ = quantiseSigma2(v); }
+  uint16_t sigma2Quantized() const { return sigma2_q_; }
   void clearTraversability() {
     t_q_ = kNoScore;
-    sigma2_ = std::numeric_limits<float>::quiet_NaN();
-    flags_ = static_cast<uint8_t>(flags_ & ~kFlagSurface);
+    sigma2_q_ = kNoSigma2;
+    setFlags(static_cast<uint8_t>(flags() & ~kFlagSurface));
   }
+  /// sigma2's 16-bit code: 0 for 0 (and anything below 2^-25), kNoSigma2 for NaN, else a
+  /// float with 11 mantissa bits in [2^-24, 256): the value read back is within a relative
+  /// 2^-12 of the value set, values at or over 256 (and +inf) saturate. Monotonic, and
+  /// quantising a value read back gives the same code.
+  static constexpr uint16_t kNoSigma2 = 0xFFFF;
+  static uint16_t quantiseSigma2(float v);
+  static float dequantiseSigma2(uint16_t q);
 
   // --- flags and touches --------------------------------------------------------------------
-  uint8_t flags() const { return flags_; }
-  void setFlags(uint8_t f) { flags_ = f; }
-  bool isTouched() const { return flags_ & kFlagTouched; }
-  bool isSurfaceFlag() const { return flags_ & kFlagSurface; }
+  uint8_t flags() const { return static_cast<uint8_t>(z_flags_ & kStoredFlags); }
+  /// Keeps the kStoredFlags bits of f.
+  void setFlags(uint8_t f) { z_flags_ = (z_flags_ & ~uint32_t{kStoredFlags}) | (f & kStoredFlags); }
+  bool isTouched() const { return flags() & kFlagTouched; }
+  bool isSurfaceFlag() const { return flags() & kFlagSurface; }
   uint8_t touchCount() const { return touch_count_; }
-  /// Last touch time [s since the epoch of the stamps, whole seconds].
-  uint32_t lastTouchSeconds() const { return last_touch_s_; }
-  /// Marks one touch at stamp_s (count saturates at 255).
-  void addTouch(double stamp_s);
-  void setTouchState(uint8_t count, uint32_t last_s) {
+  /// Counts one touch (saturating at 255) and sets kFlagTouched; the time goes to the tree's
+  /// side table (TravOcTree::touch).
+  void addTouch() {
+    if (touch_count_ < 255) ++touch_count_;
+    setFlags(flags() | kFlagTouched);
+  }
+  void setTouchCount(uint8_t count) {
     touch_count_ = count;
-    last_touch_s_ = last_s;
-    if (count > 0) flags_ |= kFlagTouched;
+    if (count > 0) setFlags(flags() | kFlagTouched);
   }
 
   /// True when the node carries nothing but occupancy: the only nodes the pruning rule merges.
   bool hasPayload() const {
-    return n_points_ != 0 || t_q_ != kNoScore || flags_ != 0 || touch_count_ != 0;
+    return n_points_ != 0 || t_q_ != kNoScore || flags() != 0 || touch_count_ != 0;
   }
 
  private:
-  // Ordered so that the members fill OcTreeNode's tail padding: 32 bytes in all.
-  float z_mean_ = 0.f;
-  float sigma2_ = std::numeric_limits<float>::quiet_NaN();
-  uint32_t last_touch_s_ = 0;
-  uint16_t n_points_ = 0;
-  int16_t z_run_q_ = 0;  // running mean - z_mean_, in kZRunUnit
+  // The height used, in kZUnit, as a 28-bit signed number above the 4 flag bits.
+  int32_t zQuantized() const { return static_cast<int32_t>(z_flags_) >> 4; }
+  void setZQuantized(int32_t q) {
+    z_flags_ = (static_cast<uint32_t>(q) << 4) | (z_flags_ & kStoredFlags);
+  }
+  static int32_t quantiseZ(double z);
+
+  // Ordered so that z_flags_ fills OcTreeNode's tail padding: 24 bytes in all.
+  uint32_t z_flags_ = 0;
   uint16_t t_q_ = kNoScore;
-  uint8_t flags_ = 0;
+  uint16_t sigma2_q_ = kNoSigma2;
+  uint16_t n_points_ = 0;
   uint8_t touch_count_ = 0;
+  int8_t z_run_q_ = 0;  // running mean - used height, in kZUnit
 };
 
 }  // namespace octotrav
