@@ -6,7 +6,8 @@
 
 namespace octotrav {
 
-static_assert(sizeof(TravOcTreeNode) == 24, "TravOcTreeNode is meant to be 24 bytes");
+static_assert(sizeof(TravOcTreeNode) == 24 && sizeof(TravOcTreeNode) == NodePool::kBlockBytes,
+              "TravOcTreeNode is meant to be 24 bytes, a NodePool block");
 
 namespace {
 

@@ -5,7 +5,7 @@ target_link_libraries(octotrav_registry_reader PRIVATE octotrav::octotrav_core)
 octotrav_add_test(core_tests PREFIX core
   SOURCES TravOcTreeNodeTest.cpp TravOcTreeIoTest.cpp TraversabilityEstimatorTest.cpp
           IncrementalUpdateTest.cpp TraversabilityMapTest.cpp RegistryTest.cpp
-          FastInsertionTest.cpp TravOcTreeTouchTest.cpp
+          FastInsertionTest.cpp TravOcTreeTouchTest.cpp NodePoolTest.cpp
   LIBS octotrav::octotrav_core)
 target_compile_definitions(core_tests PRIVATE
   OCTOTRAV_REGISTRY_READER="$<TARGET_FILE:octotrav_registry_reader>")

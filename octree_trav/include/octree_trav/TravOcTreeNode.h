@@ -3,10 +3,13 @@
 #include <octomap/OcTreeNode.h>
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <istream>
 #include <limits>
 #include <ostream>
+
+#include "octree_trav/NodePool.h"
 
 namespace octotrav {
 
@@ -47,6 +50,18 @@ class TravOcTreeNode : public octomap::OcTreeNode {
   static constexpr uint8_t kStoredFlags = 0x0F;
 
   TravOcTreeNode() = default;
+
+  /// Nodes come from NodePool (OctoMap news and deletes them one by one).
+  static void* operator new(std::size_t n) {
+    return n == NodePool::kBlockBytes ? NodePool::allocate() : ::operator new(n);
+  }
+  static void operator delete(void* p, std::size_t n) noexcept {
+    if (n == NodePool::kBlockBytes) {
+      NodePool::release(p);
+    } else {
+      ::operator delete(p);
+    }
+  }
 
   /// Copies the payload, not the children (OctoMap calls it when expanding and pruning).
   void copyData(const TravOcTreeNode& from) {
