@@ -1,6 +1,7 @@
 #include "octree_trav/TravOcTree.h"
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -11,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <streambuf>
 #include <vector>
 
 namespace octotrav {
@@ -224,23 +226,57 @@ std::vector<char> readRest(std::istream& s) {
 
 }  // namespace
 
-Result<std::unique_ptr<TravOcTree>> TravOcTree::readStream(std::istream& s,
-                                                           const std::string& name) {
-  std::string id;
-  std::size_t size = 0;
-  double res = 0.0;
-  Status st = parseHeader(s, name, id, size, res);
-  if (!st) return st;
+namespace {
+
+// A read-only stream over bytes in memory (the header of a mapped file), telling how far it got.
+class MemoryStreamBuf : public std::streambuf {
+ public:
+  MemoryStreamBuf(const char* begin, const char* end) {
+    char* b = const_cast<char*>(begin);  // only ever read
+    setg(b, b, const_cast<char*>(end));
+  }
+  const char* position() const { return gptr(); }
+};
+
+// A whole file mapped read-only (pages populated at once: fewer faults than touching them one by
+// one, and no copy into a buffer); empty when the file cannot be mapped.
+class MappedFile {
+ public:
+  explicit MappedFile(int fd) {
+    struct stat st {};
+    if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) || st.st_size <= 0) return;
+    void* p = ::mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ,
+                     MAP_PRIVATE | MAP_POPULATE, fd, 0);
+    if (p == MAP_FAILED) return;
+    data_ = static_cast<const char*>(p);
+    size_ = static_cast<std::size_t>(st.st_size);
+  }
+  ~MappedFile() {
+    if (data_) ::munmap(const_cast<char*>(data_), size_);
+  }
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+  const char* begin() const { return data_; }
+  const char* end() const { return data_ + size_; }
+  bool mapped() const { return data_ != nullptr; }
+
+ private:
+  const char* data_ = nullptr;
+  std::size_t size_ = 0;
+};
+
+}  // namespace
+
+Result<std::unique_ptr<TravOcTree>> TravOcTree::readBody(const std::string& name,
+                                                         const std::string& id, std::size_t size,
+                                                         double res, const char* begin,
+                                                         const char* end) {
   if (id != kTreeType) {
     return Status::badFile("TravOcTree::read: '" + name + "' has tree type '" + id +
                            "', expected 'TravOcTree' (convert it with 'octotrav build' or use "
                            "the matching OctoMap tool)");
   }
   auto tree = std::make_unique<TravOcTree>(res);
-  // The node data at once, parsed in memory (a stream call per field costs more than the disk).
-  const std::vector<char> data = readRest(s);
-  const char* begin = data.data();
-  const char* end = begin + data.size();
   const char* rest = begin;
   if (size > 0) {
     tree->setExpectedNodes(size);
@@ -262,33 +298,95 @@ Result<std::unique_ptr<TravOcTree>> TravOcTree::readStream(std::istream& s,
   return tree;
 }
 
+Result<std::unique_ptr<TravOcTree>> TravOcTree::readStream(std::istream& s,
+                                                           const std::string& name) {
+  std::string id;
+  std::size_t size = 0;
+  double res = 0.0;
+  Status st = parseHeader(s, name, id, size, res);
+  if (!st) return st;
+  // The node data at once, parsed in memory (a stream call per field costs more than the disk).
+  const std::vector<char> data = readRest(s);
+  return readBody(name, id, size, res, data.data(), data.data() + data.size());
+}
+
 Result<std::unique_ptr<TravOcTree>> TravOcTree::readFile(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) {
     return Status::notFound("TravOcTree::read: cannot open '" + path +
                             "': " + std::strerror(errno));
   }
-  return readStream(f, path);
+  const MappedFile file(fd);
+  ::close(fd);  // the mapping stays valid
+  if (!file.mapped()) {
+    // Not a regular file, or empty: through a stream, which says what is wrong.
+    std::ifstream f(path, std::ios::binary);
+    if (!f) {
+      return Status::notFound("TravOcTree::read: cannot open '" + path +
+                              "': " + std::strerror(errno));
+    }
+    return readStream(f, path);
+  }
+  MemoryStreamBuf buf(file.begin(), file.end());
+  std::istream s(&buf);
+  std::string id;
+  std::size_t size = 0;
+  double res = 0.0;
+  Status st = parseHeader(s, path, id, size, res);
+  if (!st) return st;
+  return readBody(path, id, size, res, buf.position(), file.end());
 }
 
+namespace {
+
+// write(2) all of [data, data + n), through EINTR and short writes; false with errno set.
+bool writeAll(int fd, const char* data, std::size_t n) {
+  while (n > 0) {
+    const ssize_t w = ::write(fd, data, n);
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      return false;
+    }
+    data += w;
+    n -= static_cast<std::size_t>(w);
+  }
+  return true;
+}
+
+}  // namespace
+
 Status TravOcTree::writeFileAtomic(const std::string& path) const {
-  const std::string data = serialize();
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) {
     return Status::io("TravOcTree::write: cannot create '" + tmp + "': " + std::strerror(errno));
   }
-  std::size_t done = 0;
-  while (done < data.size()) {
-    const ssize_t n = ::write(fd, data.data() + done, data.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const std::string err = std::strerror(errno);
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      return Status::io("TravOcTree::write: writing '" + tmp + "' failed: " + err);
-    }
-    done += static_cast<std::size_t>(n);
+  // The nodes go out through a small buffer as they are serialised: no copy of the whole map in
+  // memory (whose fresh pages cost more than the serialisation).
+  std::vector<char> buf(kWriteChunkBytes);
+  const std::string head = header();
+  int write_errno = 0;
+  bool ok = writeAll(fd, head.data(), head.size());
+  if (!ok) write_errno = errno;
+  if (ok && root) {
+    NodeOut out;
+    out.p = buf.data();
+    out.end = buf.data() + buf.size();
+    out.room = [&](NodeOut& o) {
+      if (ok && !writeAll(fd, buf.data(), static_cast<std::size_t>(o.p - buf.data()))) {
+        ok = false;
+        write_errno = errno;
+      }
+      o.p = buf.data();  // after a failure the rest is dropped; the file is unlinked below
+    };
+    writeNodeRecurs(root, out, rootKey(), 0);
+    out.room(out);
+  }
+  if (!ok) {
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    return Status::io("TravOcTree::write: writing '" + tmp +
+                      "' failed: " + std::strerror(write_errno));
   }
   if (::fsync(fd) != 0 || ::close(fd) != 0) {
     const std::string err = std::strerror(errno);

@@ -7,41 +7,50 @@
 
 namespace octotrav {
 
-void TravOcTree::writeNodeRecurs(const TravOcTreeNode* node, char*& p,
+void TravOcTree::writeNodeRecurs(const TravOcTreeNode* node, NodeOut& out,
                                  const octomap::OcTreeKey& key, unsigned depth) const {
   uint32_t last_touch = 0;
   if (node->touchCount() > 0) {
     const auto it = last_touch_.find(touchKey(key, depth));
     if (it != last_touch_.end()) last_touch = it->second;
   }
-  p = node->writeTo(p, last_touch);
+  if (static_cast<std::size_t>(out.end - out.p) < kNodeFileBytes) out.room(out);
+  out.p = node->writeTo(out.p, last_touch);
   unsigned char children = 0;
   for (unsigned i = 0; i < 8; ++i) {
     if (nodeChildExists(node, i)) children = static_cast<unsigned char>(children | (1u << i));
   }
-  *p++ = static_cast<char>(children);
+  *out.p++ = static_cast<char>(children);
   if (!children) return;
   const octomap::key_type offset = static_cast<octomap::key_type>(tree_max_val >> (depth + 1));
   octomap::OcTreeKey child_key;
   for (unsigned i = 0; i < 8; ++i) {
     if (children & (1u << i)) {
       octomap::computeChildKey(i, offset, key, child_key);
-      writeNodeRecurs(getNodeChild(node, i), p, child_key, depth + 1);
+      writeNodeRecurs(getNodeChild(node, i), out, child_key, depth + 1);
     }
   }
 }
 
 std::ostream& TravOcTree::writeData(std::ostream& s) const {
   if (!root) return s;
-  std::string buf(size() * kNodeFileBytes, '\0');
-  char* p = buf.data();
-  writeNodeRecurs(root, p, rootKey(), 0);
-  s.write(buf.data(), p - buf.data());
+  std::string buf;
+  buf.resize(size() * kNodeFileBytes);
+  NodeOut out;
+  out.p = buf.data();
+  out.end = buf.data() + buf.size();
+  out.room = [&buf](NodeOut& o) {
+    const std::size_t used = static_cast<std::size_t>(o.p - buf.data());
+    buf.resize(2 * buf.size() + kNodeFileBytes);
+    o.p = buf.data() + used;
+    o.end = buf.data() + buf.size();
+  };
+  writeNodeRecurs(root, out, rootKey(), 0);
+  s.write(buf.data(), out.p - buf.data());
   return s;
 }
 
-std::string TravOcTree::serialize() const {
-  // OctoMap's header, as AbstractOcTree::write prints it.
+std::string TravOcTree::header() const {
   std::ostringstream head;
   head << "# Octomap OcTree file\n# (feel free to add / change comments, but leave the first "
           "line as it is!)\n#\n";
@@ -49,12 +58,25 @@ std::string TravOcTree::serialize() const {
   head << "size " << size() << "\n";
   head << "res " << getResolution() << "\n";
   head << "data\n";
-  std::string out = head.str();
-  const std::size_t header = out.size();
-  out.resize(header + size() * kNodeFileBytes);
-  char* p = out.data() + header;
-  if (root) writeNodeRecurs(root, p, rootKey(), 0);
-  out.resize(static_cast<std::size_t>(p - out.data()));
+  return head.str();
+}
+
+std::string TravOcTree::serialize() const {
+  std::string out = header();
+  if (!root) return out;
+  const std::size_t head = out.size();
+  out.resize(head + size() * kNodeFileBytes);
+  NodeOut o;
+  o.p = out.data() + head;
+  o.end = out.data() + out.size();
+  o.room = [&out](NodeOut& n) {
+    const std::size_t used = static_cast<std::size_t>(n.p - out.data());
+    out.resize(2 * out.size() + kNodeFileBytes);
+    n.p = out.data() + used;
+    n.end = out.data() + out.size();
+  };
+  writeNodeRecurs(root, o, rootKey(), 0);
+  out.resize(static_cast<std::size_t>(o.p - out.data()));
   return out;
 }
 

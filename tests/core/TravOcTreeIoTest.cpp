@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <random>
 #include <sstream>
 
@@ -68,6 +69,35 @@ TEST(TravOcTreeIo, RoundTripKeepsEveryFieldOfEveryNode) {
     ++compared;
   }
   EXPECT_EQ(compared, tree->size());
+  std::remove(path.c_str());
+}
+
+TEST(TravOcTreeIo, TheFileIsTheSerialisedBytesAcrossWriteChunks) {
+  // More than one write chunk of nodes, with touches, written and mapped back.
+  auto tree = std::make_unique<TravOcTree>(0.02);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(-3.f, 3.f);
+  for (int i = 0; i < 60000; ++i) {
+    octomap::point3d p(u(rng), u(rng), 0.1f * u(rng));
+    tree->updateNode(p, true);
+    TravOcTreeNode* n = tree->search(p);
+    n->addHeightSample(p.z());
+    n->setSigma2(0.0003f * (i % 29));
+    if (i % 7 == 0) tree->touch(tree->coordToKey(p), 2000.0 + i);
+  }
+  const std::string bytes = tree->serialize();
+  ASSERT_GT(bytes.size(), 2 * TravOcTree::kWriteChunkBytes);
+  const std::string path = tempPath("chunks.ot");
+  ASSERT_TRUE(tree->writeFileAtomic(path).isOk());
+  std::ifstream f(path, std::ios::binary);
+  const std::string file((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  EXPECT_TRUE(file == bytes);
+  std::ostringstream s(std::ios::binary);
+  tree->write(s);  // OctoMap's own writer, through our writeData
+  EXPECT_TRUE(s.str() == bytes);
+  auto back = TravOcTree::readFile(path);
+  ASSERT_TRUE(back.isOk()) << back.status().message();
+  EXPECT_TRUE(back.value()->serialize() == bytes);
   std::remove(path.c_str());
 }
 

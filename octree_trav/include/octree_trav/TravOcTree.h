@@ -3,6 +3,7 @@
 #include <octomap/OccupancyOcTreeBase.h>
 
 #include <cstddef>
+#include <functional>
 #include <iosfwd>
 #include <memory>
 #include <string>
@@ -27,6 +28,8 @@ class TravOcTree : public octomap::OccupancyOcTreeBase<TravOcTreeNode> {
   static constexpr const char* kTreeType = "TravOcTree";
   /// Bytes of one node in a .ot file: its payload and OctoMap's child byte.
   static constexpr std::size_t kNodeFileBytes = TravOcTreeNode::kSerializedBytes + 1;
+  /// writeFileAtomic serialises into a buffer of this size and writes it out when full.
+  static constexpr std::size_t kWriteChunkBytes = std::size_t{1} << 20;
 
   /// @param resolution leaf edge [m], positive and finite (throws std::invalid_argument if not)
   explicit TravOcTree(double resolution);
@@ -113,11 +116,25 @@ class TravOcTree : public octomap::OccupancyOcTreeBase<TravOcTreeNode> {
                       const octomap::OcTreeKey& key, unsigned depth);
   bool readNode(TravOcTreeNode* node, const char* p, const octomap::OcTreeKey& key, unsigned depth,
                 unsigned char& children);
-  void writeNodeRecurs(const TravOcTreeNode* node, char*& p, const octomap::OcTreeKey& key,
+  /// Where the writer puts nodes: [p, end) is free; `room` is called when a node would not
+  /// fit, and must leave room for at least one (by writing out or growing the buffer).
+  struct NodeOut {
+    char* p = nullptr;
+    char* end = nullptr;
+    std::function<void(NodeOut&)> room;
+  };
+  void writeNodeRecurs(const TravOcTreeNode* node, NodeOut& out, const octomap::OcTreeKey& key,
                        unsigned depth) const;
+  /// OctoMap's .ot header, as AbstractOcTree::write prints it.
+  std::string header() const;
   octomap::OcTreeKey rootKey() const {
     return octomap::OcTreeKey(tree_max_val, tree_max_val, tree_max_val);
   }
+  /// A tree of the header's type, size and resolution from the node data in [begin, end).
+  static Result<std::unique_ptr<TravOcTree>> readBody(const std::string& name,
+                                                      const std::string& id, std::size_t size,
+                                                      double res, const char* begin,
+                                                      const char* end);
   /// Reads the nodes from memory; bytes left over are reported through `rest`.
   bool readDataFrom(const char* begin, const char* end, const char*& rest);
   struct BatchContext;
