@@ -179,6 +179,19 @@ TEST(TravOcTreeIo, MissingFileIsNotFound) {
   EXPECT_EQ(r.status().code(), StatusCode::kNotFound);
 }
 
+TEST(TravOcTreeIo, AnEmptyFileOrAFolderIsRefused) {
+  // Neither can be mapped: read through a stream, refused all the same.
+  const std::string path = tempPath("empty.ot");
+  { std::ofstream f(path, std::ios::binary); }
+  auto r = TravOcTree::readFile(path);
+  ASSERT_FALSE(r.isOk());
+  EXPECT_NE(r.status().message().find("not an OctoMap .ot file"), std::string::npos)
+      << r.status().message();
+  std::remove(path.c_str());
+  const char* dir = std::getenv("TMPDIR");
+  EXPECT_FALSE(TravOcTree::readFile(dir ? dir : "/tmp").isOk());
+}
+
 TEST(TravOcTreeIo, AtomicWriteLeavesNoTemporaryAndReplacesOldFile) {
   auto tree = makeTree();
   const std::string path = tempPath("atomic.ot");

@@ -65,7 +65,8 @@ class TravOcTree : public octomap::OccupancyOcTreeBase<TravOcTreeNode> {
   void setExpectedNodes(std::size_t n) { expected_nodes_ = n; }
 
   /// Reads a .ot file, checking the header (tree type, a positive finite resolution), the node
-  /// count against the header's size and that nothing follows the data.
+  /// count against the header's size and that nothing follows the data. A regular file is
+  /// mapped and parsed in place.
   static Result<std::unique_ptr<TravOcTree>> readFile(const std::string& path);
   static Result<std::unique_ptr<TravOcTree>> readStream(std::istream& s, const std::string& name);
 
