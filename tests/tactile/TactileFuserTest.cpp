@@ -105,12 +105,15 @@ TEST_F(TactileFuserTest, OneTouchAndTenTouchesGiveTheDocumentedVariance) {
   ASSERT_TRUE(fuser_->fuse(chassisFrame(1.0), poses_, flippers_, *map).isOk());
   const VoxelAnswer one = map->query(kX, kY, 0.05);
   EXPECT_EQ(one.touch_count, 1);
-  EXPECT_NEAR(one.sigma2, 1.0 / (1.0 / s0 + 1.0 / tv), 1e-6 * s0);
+  // Voxels keep sigma2 to a relative 2^-12 (TravOcTreeNode::quantiseSigma2), s0 as well.
+  const double s1 = 1.0 / (1.0 / s0 + 1.0 / tv);
+  EXPECT_NEAR(one.sigma2, s1, s1 / 2048);
   for (int k = 2; k <= 10; ++k)
     ASSERT_TRUE(fuser_->fuse(chassisFrame(k), poses_, flippers_, *map).isOk());
   const VoxelAnswer ten = map->query(kX, kY, 0.05);
   EXPECT_EQ(ten.touch_count, 10);
-  EXPECT_NEAR(ten.sigma2, 1.0 / (1.0 / s0 + 10.0 / tv), 1e-6 * s0);
+  const double s10 = 1.0 / (1.0 / s0 + 10.0 / tv);
+  EXPECT_NEAR(ten.sigma2, s10, s10 / 2048);
   // t moves towards tactile_t (0, traversable) with the same weights.
   EXPECT_LE(ten.t, one.t + 1e-6);
   EXPECT_EQ(ten.state, TravState::kTraversable);
