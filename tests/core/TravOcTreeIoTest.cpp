@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <random>
 #include <sstream>
 
@@ -33,7 +34,7 @@ std::unique_ptr<TravOcTree> makeTree() {
       n->setScore(std::fabs(u(rng)) / 2.f);
       n->setSigma2(0.001f * (i % 17));
       n->setFlags(kFlagSurface);
-      if (i % 5 == 0) n->addTouch(1000.0 + i);
+      if (i % 5 == 0) tree->touch(tree->coordToKey(p), 1000.0 + i);
     }
   }
   return tree;
@@ -62,9 +63,41 @@ TEST(TravOcTreeIo, RoundTripKeepsEveryFieldOfEveryNode) {
     const TravOcTreeNode* other = b.search(it.getKey(), it.getDepth());
     ASSERT_NE(other, nullptr);
     EXPECT_TRUE(*other == *it) << "node differs at depth " << it.getDepth();
+    if (it.getDepth() == tree->getTreeDepth()) {
+      EXPECT_EQ(b.lastTouchSeconds(it.getKey()), tree->lastTouchSeconds(it.getKey()));
+    }
     ++compared;
   }
   EXPECT_EQ(compared, tree->size());
+  std::remove(path.c_str());
+}
+
+TEST(TravOcTreeIo, TheFileIsTheSerialisedBytesAcrossWriteChunks) {
+  // More than one write chunk of nodes, with touches, written and mapped back.
+  auto tree = std::make_unique<TravOcTree>(0.02);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(-3.f, 3.f);
+  for (int i = 0; i < 60000; ++i) {
+    octomap::point3d p(u(rng), u(rng), 0.1f * u(rng));
+    tree->updateNode(p, true);
+    TravOcTreeNode* n = tree->search(p);
+    n->addHeightSample(p.z());
+    n->setSigma2(0.0003f * (i % 29));
+    if (i % 7 == 0) tree->touch(tree->coordToKey(p), 2000.0 + i);
+  }
+  const std::string bytes = tree->serialize();
+  ASSERT_GT(bytes.size(), 2 * TravOcTree::kWriteChunkBytes);
+  const std::string path = tempPath("chunks.ot");
+  ASSERT_TRUE(tree->writeFileAtomic(path).isOk());
+  std::ifstream f(path, std::ios::binary);
+  const std::string file((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  EXPECT_TRUE(file == bytes);
+  std::ostringstream s(std::ios::binary);
+  tree->write(s);  // OctoMap's own writer, through our writeData
+  EXPECT_TRUE(s.str() == bytes);
+  auto back = TravOcTree::readFile(path);
+  ASSERT_TRUE(back.isOk()) << back.status().message();
+  EXPECT_TRUE(back.value()->serialize() == bytes);
   std::remove(path.c_str());
 }
 
@@ -144,6 +177,19 @@ TEST(TravOcTreeIo, MissingFileIsNotFound) {
   auto r = TravOcTree::readFile(tempPath("does_not_exist.ot"));
   ASSERT_FALSE(r.isOk());
   EXPECT_EQ(r.status().code(), StatusCode::kNotFound);
+}
+
+TEST(TravOcTreeIo, AnEmptyFileOrAFolderIsRefused) {
+  // Neither can be mapped: read through a stream, refused all the same.
+  const std::string path = tempPath("empty.ot");
+  { std::ofstream f(path, std::ios::binary); }
+  auto r = TravOcTree::readFile(path);
+  ASSERT_FALSE(r.isOk());
+  EXPECT_NE(r.status().message().find("not an OctoMap .ot file"), std::string::npos)
+      << r.status().message();
+  std::remove(path.c_str());
+  const char* dir = std::getenv("TMPDIR");
+  EXPECT_FALSE(TravOcTree::readFile(dir ? dir : "/tmp").isOk());
 }
 
 TEST(TravOcTreeIo, AtomicWriteLeavesNoTemporaryAndReplacesOldFile) {
