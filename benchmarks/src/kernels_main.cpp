@@ -70,17 +70,23 @@ std::string tempMapPath() {
          ".ot";
 }
 
-void BM_PointQueries10k(benchmark::State& state) {
-  auto& map = site();
+// n points on the site's floor, the same for every query benchmark.
+std::vector<std::array<double, 3>> floorPoints(std::size_t n) {
   std::mt19937 rng(1);
   const double h = 0.5 * g_site_m;
   std::uniform_real_distribution<double> u(-h, h);
-  std::vector<std::array<double, 3>> pts(10000);
+  std::vector<std::array<double, 3>> pts(n);
   for (auto& p : pts) {
     p[0] = u(rng);
     p[1] = u(rng);
     p[2] = floorHeight(p[0], p[1]);
   }
+  return pts;
+}
+
+void BM_PointQueries10k(benchmark::State& state) {
+  auto& map = site();
+  const std::vector<std::array<double, 3>> pts = floorPoints(10000);
   std::size_t traversable = 0;
   for (auto _ : state) {
     for (const auto& p : pts) {
@@ -97,15 +103,7 @@ BENCHMARK(BM_PointQueries10k)->Unit(benchmark::kMillisecond)->UseRealTime();
 // QueryPoints request.
 void BM_PointQueries10kBatch(benchmark::State& state) {
   auto& map = site();
-  std::mt19937 rng(1);
-  const double h = 0.5 * g_site_m;
-  std::uniform_real_distribution<double> u(-h, h);
-  std::vector<std::array<double, 3>> pts(10000);
-  for (auto& p : pts) {
-    p[0] = u(rng);
-    p[1] = u(rng);
-    p[2] = floorHeight(p[0], p[1]);
-  }
+  const std::vector<std::array<double, 3>> pts = floorPoints(10000);
   std::size_t traversable = 0;
   for (auto _ : state) {
     for (const auto& a : map.queryPoints(pts)) {
