@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "octree_trav/ColumnInference.h"
 #include "octree_trav/PlaneFit.h"
 #include "octree_trav/Sector.h"
 #include "octree_trav/SparseKernel.h"
@@ -341,11 +342,7 @@ double TraversabilityEstimator::risingFaceStep(const VoxelIndex& index, const In
 
 VoxelAnswer TraversabilityEstimator::infer(const VoxelIndex& index, const octomap::OcTreeKey& ck,
                                            double z_hint, double resolution) const {
-  // The prediction lives in ColumnInference (octree_trav/ColumnInference.h), which batches of
-  // queries also use with a cache; declared here so that this file's includes stay as they are.
-  VoxelAnswer inferColumn(const TraversabilityEstimator& estimator, const VoxelIndex& index,
-                          double res, const octomap::OcTreeKey& column_key, double z_hint,
-                          double resolution);
+  // The prediction lives in ColumnInference, which batches of queries also use with a cache.
   return inferColumn(*this, index, res_, ck, z_hint, resolution);
 }
 
