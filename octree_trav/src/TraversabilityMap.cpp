@@ -272,12 +272,25 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
 
 std::size_t TraversabilityMap::refreshKeys(const std::vector<octomap::OcTreeKey>& keys) {
   indexChanges(keys);
-  return refreshTraversability();
+  return updatePending();
 }
 
 void TraversabilityMap::setRefreshEvery(unsigned scans) { refresh_every_ = scans; }
 
 std::size_t TraversabilityMap::refreshTraversability() {
+  if (pending_.empty()) {
+    pending_scans_ = 0;
+    return 0;
+  }
+  // Called on its own (not from a scan), the update is a change of its own: a caller that
+  // publishes lastChangedVoxels() must see this update's voxels, not the last scan's again.
+  last_changed_.clear();
+  const std::size_t n = updatePending();
+  ++revision_;
+  return n;
+}
+
+std::size_t TraversabilityMap::updatePending() {
   pending_scans_ = 0;
   if (pending_.empty()) return 0;
   // Scans in a row change the same places (the rings move a little each scan): one key once.
@@ -452,7 +465,7 @@ Result<ScanInsertStats> TraversabilityMap::insertScanWorld(const octomap::Pointc
   st.voxels_changed = changed.size();
   indexChanges(changed);
   if (refresh_every_ > 0 && ++pending_scans_ >= refresh_every_) {
-    st.voxels_recomputed = refreshTraversability();
+    st.voxels_recomputed = updatePending();
     st.traversability_updated = true;
   } else if (refresh_every_ == 0) {
     ++pending_scans_;

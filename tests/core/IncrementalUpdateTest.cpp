@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <array>
 #include <random>
+#include <set>
 
 #include "MapTestUtils.h"
 
@@ -178,6 +180,42 @@ TEST(IncrementalUpdate, PendingScansLeaveNewGroundUnscoredUntilTheUpdate) {
   EXPECT_GT(done.traversable, 100u);
   EXPECT_EQ(map.pendingScans(), 0u);
   EXPECT_EQ(map.refreshTraversability(), 0u);  // nothing left
+}
+
+// The server publishes lastChangedVoxels() after a refresh of its own: it must list what the
+// refresh changed, and the refresh must count as a change.
+TEST(IncrementalUpdate, ARefreshOnItsOwnIsAChangeWithItsOwnVoxels) {
+  RobotParams p = testParams(0.1);
+  p.max_range_m = 12.0;
+  TraversabilityMap map(p);
+  map.setRefreshEvery(0);
+  std::mt19937 rng(5);
+  const octomap::point3d o(0.f, 0.f, 0.6f);
+  ASSERT_TRUE(map.insertScanWorld(castScan(o, {}, rng, p.max_range_m), o).isOk());
+  // Nothing was scored yet, so the scan changed no score.
+  EXPECT_TRUE(map.lastChangedVoxels().empty());
+  const uint64_t rev = map.revision();
+  const std::size_t recomputed = map.refreshTraversability();
+  EXPECT_EQ(map.revision(), rev + 1);
+  std::size_t scored = 0;
+  map.index().forEach([&](const IndexedVoxel& v) {
+    if (v.surface() && v.t_q != TravOcTreeNode::kNoScore) ++scored;
+  });
+  EXPECT_GT(scored, 100u);
+  EXPECT_LE(scored, recomputed);
+  // Every voxel that got a score is listed once, and only those.
+  std::set<std::array<uint16_t, 3>> listed;
+  for (const auto& k : map.lastChangedVoxels()) {
+    EXPECT_TRUE(listed.insert({k[0], k[1], k[2]}).second);
+    const IndexedVoxel* v = map.index().find(k);
+    ASSERT_NE(v, nullptr);
+    EXPECT_NE(v->t_q, TravOcTreeNode::kNoScore);
+  }
+  EXPECT_EQ(listed.size(), scored);
+  // Nothing pending: no change, and the last change's voxels stay as they were.
+  EXPECT_EQ(map.refreshTraversability(), 0u);
+  EXPECT_EQ(map.revision(), rev + 1);
+  EXPECT_EQ(map.lastChangedVoxels().size(), scored);
 }
 
 TEST(IncrementalUpdate, RemeasuringWithoutChangeRecomputesNothing) {

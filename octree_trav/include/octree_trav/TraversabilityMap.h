@@ -108,6 +108,8 @@ class TraversabilityMap {
   void setRefreshEvery(unsigned scans);
   unsigned refreshEvery() const { return refresh_every_; }
   /// Runs the pending traversability update now; returns the number of voxels recomputed.
+  /// When something was pending this is a change of its own: revision() goes up and
+  /// lastChangedVoxels() is what the update changed (no voxel of the scans before it).
   std::size_t refreshTraversability();
   /// Scans inserted since the last traversability update.
   unsigned pendingScans() const { return pending_scans_; }
@@ -171,6 +173,8 @@ class TraversabilityMap {
   /// joins pending_.
   void indexChanges(const std::vector<octomap::OcTreeKey>& keys);
   std::size_t recomputeDirty(const std::vector<octomap::OcTreeKey>& changed);
+  /// The update of pending_, adding to last_changed_ (part of the change that calls it).
+  std::size_t updatePending();
   /// Writes an estimate to the node and the index entry v; returns whether the answer changed.
   bool writeEstimate(IndexedVoxel* v, const VoxelEstimate& e);
   VoxelAnswer answerFrom(const IndexedVoxel& v) const;
