@@ -48,7 +48,7 @@ class LeftRightMap {
   /// while the writer still holds it (to collect what changed). Changes are serialised.
   Status write(const Change& change,
                const std::function<void(const TraversabilityMap&, uint64_t)>& after_first) {
-    std::lock_guard<std::mutex> writer(writer_);
+    std::lock_guard<std::recursive_mutex> writer(writer_);
     const int back = 1 - front_.load(std::memory_order_acquire);
     {
       std::unique_lock<std::shared_mutex> lock(locks_[back]);
@@ -74,12 +74,19 @@ class LeftRightMap {
     return read([](const TraversabilityMap&, uint64_t r) { return r; });
   }
 
+  /// Holds every other thread's changes off while the lock lives; the holder may still
+  /// write() and read() itself. For a change and a read that must see no change between
+  /// them (a save folds the pending scans in, then writes the file). Readers are not held.
+  [[nodiscard]] std::unique_lock<std::recursive_mutex> holdChanges() {
+    return std::unique_lock<std::recursive_mutex>(writer_);
+  }
+
  private:
   std::unique_ptr<TraversabilityMap> maps_[2];
   uint64_t revisions_[2] = {0, 0};
   mutable std::shared_mutex locks_[2];
   std::atomic<int> front_{0};
-  std::mutex writer_;
+  std::recursive_mutex writer_;  // recursive: a holdChanges() holder writes under its hold
 };
 
 }  // namespace octotrav::server

@@ -2,6 +2,7 @@
 // does not wait while a change is being applied.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 #include <future>
 #include <thread>
@@ -81,6 +82,31 @@ TEST(LeftRightMap, EveryChangeReachesBothCopies) {
     EXPECT_EQ(m.revision(), 4u);
     return 0;
   });
+}
+
+// A save folds pending scans in and writes the file with no other change in between.
+TEST(LeftRightMap, HeldChangesWaitWhileTheHolderWritesAndReadersGoOn) {
+  LeftRightMap map(emptyMap(), emptyMap());
+  const LeftRightMap::Change clear = [](std::unique_ptr<TraversabilityMap>& m, bool) {
+    m->clear();
+    return Status::ok();
+  };
+  auto hold = map.holdChanges();
+  ASSERT_TRUE(map.write(clear, {}).isOk());  // the holder itself may change the map
+  EXPECT_EQ(map.revision(), 1u);
+  std::atomic<bool> written{false};
+  std::thread other([&] {
+    EXPECT_TRUE(map.write(clear, {}).isOk());
+    written = true;
+  });
+  // No way to see a thread wait but to give it time not to finish.
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  EXPECT_FALSE(written);
+  EXPECT_EQ(map.revision(), 1u);  // readers are answered meanwhile
+  hold.unlock();
+  other.join();
+  EXPECT_TRUE(written);
+  EXPECT_EQ(map.revision(), 2u);
 }
 
 }  // namespace
