@@ -4,6 +4,7 @@
 #include <octomap/math/Pose6D.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -66,8 +67,22 @@ Result<std::unique_ptr<TraversabilityMap>> copyMap(const TraversabilityMap& map,
   return std::make_unique<TraversabilityMap>(params, std::move(tree.value()));
 }
 
-std::unique_ptr<TraversabilityMap> makeMap(const RobotParams& params) {
-  return std::make_unique<TraversabilityMap>(params);
+/// The same settings for every copy of the map (the copies must stay equal).
+void configure(TraversabilityMap& map, const MapServiceConfig& config) {
+  map.setRefreshEvery(config.refresh_every);
+}
+
+std::unique_ptr<TraversabilityMap> makeMap(const RobotParams& params,
+                                           const MapServiceConfig& config) {
+  auto map = std::make_unique<TraversabilityMap>(params);
+  configure(*map, config);
+  return map;
+}
+
+int64_t steadyNowNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
 }
 
 }  // namespace
@@ -75,8 +90,13 @@ std::unique_ptr<TraversabilityMap> makeMap(const RobotParams& params) {
 MapService::MapService(const RobotParams& params, MapServiceConfig config)
     : params_(params),
       config_(std::move(config)),
-      map_(makeMap(params), makeMap(params)),
-      tactile_(std::make_unique<TactileInput>(params)) {}
+      map_(makeMap(params, config_), makeMap(params, config_)),
+      tactile_(std::make_unique<TactileInput>(params)) {
+  if (config_.refresh_every == 0) {
+    throw std::invalid_argument(
+        "MapService: refresh_every 0 would leave the scores to explicit refreshes only");
+  }
+}
 
 MapService::~MapService() = default;
 
@@ -187,6 +207,8 @@ Result<MapChange> MapService::insertScan(const ScanIn& scan) {
       },
       false, [&] { counters_.accepted(InputCounters::kScan); });
   if (!r) return refuse("scan_refused", r.status());
+  // From the end of the insertion: a scan that took long is not followed by a refresh at once.
+  last_scan_ns_.store(steadyNowNs());
   if (stats.dropped_nonfinite > 0) {
     counters_.refused("nonfinite_point",
                       "scan: " + std::to_string(stats.dropped_nonfinite) +
@@ -441,12 +463,76 @@ Result<GridAnswer> MapService::grid2d(double height,
   });
 }
 
-Result<std::string> MapService::save(const std::string& path) const {
+Result<std::optional<MapChange>> MapService::refreshPending() {
+  static const std::string kNothingPending = "refresh: no scan pending";
+  auto r = applyChange(
+      [](std::unique_ptr<TraversabilityMap>& map, bool) {
+        // Both copies hold the same scans: both decide alike.
+        if (!map->traversabilityPending()) return Status(StatusCode::kNotFound, kNothingPending);
+        map->refreshTraversability();
+        return Status::ok();
+      },
+      false);
+  if (!r) {
+    if (r.status().message() == kNothingPending) return std::optional<MapChange>();
+    return r.status();
+  }
+  return std::optional<MapChange>(std::move(r.value()));
+}
+
+std::optional<std::chrono::milliseconds> MapService::untilIdleRefresh() const {
+  if (config_.refresh_idle_ms == 0) return std::nullopt;
+  const bool pending =
+      map_.read([](const TraversabilityMap& m, uint64_t) { return m.traversabilityPending(); });
+  if (!pending) return std::nullopt;
+  const int64_t due_ns = last_scan_ns_.load() + int64_t{config_.refresh_idle_ms} * 1000000;
+  const int64_t left_ns = std::max<int64_t>(0, due_ns - steadyNowNs());
+  // Rounded up: a wait of the rounded-down time would wake just before it is due.
+  return std::chrono::milliseconds((left_ns + 999999) / 1000000);
+}
+
+Status MapService::refreshIfIdle() {
+  const auto until = untilIdleRefresh();
+  if (!until || until->count() > 0) return Status::ok();
+  auto r = refreshPending();
+  if (!r) return r.status();
+  if (r.value()) report(*r.value());
+  return Status::ok();
+}
+
+unsigned MapService::pendingScans() const {
+  return map_.read([](const TraversabilityMap& m, uint64_t) { return m.pendingScans(); });
+}
+
+void MapService::setChangeListener(ChangeListener listener) {
+  std::lock_guard<std::mutex> lock(listener_mutex_);
+  listener_ = std::move(listener);
+}
+
+void MapService::report(const MapChange& change) {
+  std::lock_guard<std::mutex> lock(listener_mutex_);
+  if (!listener_) return;
+  try {
+    listener_(change);
+  } catch (const std::exception& e) {
+    // The change is made either way; the listener's trouble must not fail what caused it.
+    counters_.refused("internal_error", std::string("change listener: ") + e.what());
+  }
+}
+
+Result<std::string> MapService::save(const std::string& path) {
   const std::string target = path.empty() ? config_.save_to : path;
   if (target.empty()) {
     return refuse("bad_path",
                   Status::invalid("save: no path given and the server has no --save-to file"));
   }
+  // A loaded map keeps its stored scores: the file must have current ones, so pending scans
+  // are folded in first, and no scan may come in before the file is written.
+  auto hold = map_.holdChanges();
+  auto refreshed = refreshPending();
+  if (!refreshed) return refuse("save_failed", refreshed.status());
+  // Reported under the hold: no later scan's update can be published before this one.
+  if (refreshed.value()) report(*refreshed.value());
   Status s = map_.read([&](const TraversabilityMap& m, uint64_t) { return m.save(target); });
   if (!s.isOk()) return refuse("save_failed", s);
   return target;
@@ -458,6 +544,9 @@ Result<MapChange> MapService::load(const std::string& path) {
   if (!first) return refuse("bad_map_file", first.status());
   auto second = copyMap(*first.value(), params_);
   if (!second) return refuse("bad_map_file", second.status());
+  // Scans pending on the map replaced go with it; the new copies start with none.
+  configure(*first.value(), config_);
+  configure(*second.value(), config_);
   return applyChange(
       [&](std::unique_ptr<TraversabilityMap>& map, bool is_first) {
         map = is_first ? std::move(first.value()) : std::move(second.value());

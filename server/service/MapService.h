@@ -1,6 +1,8 @@
 #pragma once
 
 #include <array>
+#include <atomic>
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -24,7 +26,11 @@ namespace octotrav::server {
 /// concurrently with a change and read the last completed revision (see LeftRightMap).
 class MapService {
  public:
-  /// @throws std::invalid_argument when params do not validate
+  /// Gets the changes the service makes by itself, which no caller gets as a return value: the
+  /// traversability refresh before a save and after idle input. Called outside the map's locks.
+  using ChangeListener = std::function<void(const MapChange&)>;
+
+  /// @throws std::invalid_argument when params do not validate or config.refresh_every is 0
   MapService(const RobotParams& params, MapServiceConfig config);
   ~MapService();
 
@@ -43,9 +49,25 @@ class MapService {
   Result<GridAnswer> grid2d(double height,
                             const std::optional<std::array<double, 4>>& bounds) const;
 
+  // --- the traversability refresh (config.refresh_every) -----------------------------------
+  /// Folds the pending scans into the scores now, as a change of its own (a new revision, the
+  /// voxels whose score changed). @return the change; none when nothing was pending
+  Result<std::optional<MapChange>> refreshPending();
+  /// refreshPending() once scans are pending and none was folded in for config.refresh_idle_ms;
+  /// the change goes to the listener.
+  Status refreshIfIdle();
+  /// How long until refreshIfIdle() has work (zero: now); none when nothing is pending or the
+  /// idle refresh is off. The input loop's wait uses it.
+  std::optional<std::chrono::milliseconds> untilIdleRefresh() const;
+  /// Scans folded into the occupancy since the last traversability update.
+  unsigned pendingScans() const;
+  /// Replaces the listener (empty: none). Thread-safe.
+  void setChangeListener(ChangeListener listener);
+
   // --- files and the whole map -------------------------------------------------------------
-  /// Saves atomically to path (empty: the configured save_to). @return the file written
-  Result<std::string> save(const std::string& path) const;
+  /// Folds pending scans in (the change goes to the listener), then saves atomically to path
+  /// (empty: the configured save_to), with no change in between. @return the file written
+  Result<std::string> save(const std::string& path);
   /// Replaces the map by a TravOcTree file; a file that is not one is refused, map unchanged.
   Result<MapChange> load(const std::string& path);
   Result<MapChange> clear();
@@ -69,6 +91,8 @@ class MapService {
   /// (so that counters and revision agree for every reader).
   Result<MapChange> applyChange(const LeftRightMap::Change& change, bool report_all_surface_before,
                                 const std::function<void()>& on_applied = {});
+  /// Hands a change of the service's own to the listener.
+  void report(const MapChange& change);
 
   RobotParams params_;
   MapServiceConfig config_;
@@ -79,6 +103,10 @@ class MapService {
   std::optional<PoseStampedIn> last_pose_;
   std::optional<FlippersIn> last_flippers_;
   std::unique_ptr<TactileInput> tactile_;  // guarded by inputs_mutex_
+  // When the last scan was folded in (steady clock [ns]): the idle refresh waits from there.
+  std::atomic<int64_t> last_scan_ns_{0};
+  std::mutex listener_mutex_;
+  ChangeListener listener_;  // guarded by listener_mutex_
 };
 
 }  // namespace octotrav::server

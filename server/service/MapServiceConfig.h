@@ -14,13 +14,19 @@ struct MapServiceConfig {
   uint32_t query_max_points = 1000000;       ///< larger query_points requests are refused
   double stamp_backwards_tolerance_s = 1.0;  ///< inputs older than the last by more: refused
   double quaternion_tolerance = 1e-3;        ///< | |q| - 1 | above it: refused
+  /// The traversability update runs once every refresh_every scans (1: after each; 0 is
+  /// refused: nothing else would bound how stale the scores get).
+  unsigned refresh_every = 1;
+  /// Scans still pending when no scan came for this long are folded in (0: never).
+  unsigned refresh_idle_ms = 200;
 
   std::string print() const {
     std::ostringstream s;
     s << "save_to: " << save_to << "\nbox_page_limit: " << box_page_limit
       << "\ngrid_max_cells: " << grid_max_cells << "\nquery_max_points: " << query_max_points
       << "\nstamp_backwards_tolerance_s: " << stamp_backwards_tolerance_s
-      << "\nquaternion_tolerance: " << quaternion_tolerance << "\n";
+      << "\nquaternion_tolerance: " << quaternion_tolerance << "\nrefresh_every: " << refresh_every
+      << "\nrefresh_idle_ms: " << refresh_idle_ms << "\n";
     return s.str();
   }
 };

@@ -31,6 +31,11 @@ octotrav_add_test(dds_left_right_map_test PREFIX dds
   SOURCES LeftRightMapTest.cpp
   LIBS octotrav::octotrav_map_service)
 
+# The service's traversability refresh (every N scans, idle, before saves), without DDS.
+octotrav_add_test(dds_map_service_refresh_test PREFIX dds
+  SOURCES MapServiceRefreshTest.cpp
+  LIBS octotrav::octotrav_map_service)
+
 octotrav_add_test(dds_server_options_test PREFIX dds
   SOURCES ServerOptionsTest.cpp ${PROJECT_SOURCE_DIR}/server/ServerOptions.cpp
   LIBS octotrav::octotrav_map_service)
