@@ -10,13 +10,19 @@ namespace octotrav::server {
 
 const char* ServerOptions::usage() {
   return "usage: octotrav-server [--robot CONFIG] [--map MAP.ot] [--save-to MAP.ot]\n"
-         "                       [--autosave SECONDS] [--domain N] [--cloud-topic NAME]\n"
+         "                       [--autosave SECONDS] [--domain N] [--refresh-every N]\n"
+         "                       [--refresh-idle-ms MS] [--cloud-topic NAME]\n"
          "                       [--map-frame NAME] [--floors NAME:HEIGHT[,...]] [...]\n"
          "  --robot CONFIG      robot YAML (default: the shipped tracked_rescue.yaml)\n"
          "  --map MAP.ot        TravOcTree map loaded at start\n"
          "  --save-to MAP.ot    where save requests, autosave and shutdown write (default: --map)\n"
          "  --autosave SECONDS  save every SECONDS (0: only on SIGINT/SIGTERM)\n"
          "  --domain N          DDS domain id, wins over the Cyclone DDS configuration\n"
+         "  --refresh-every N   update the traversability scores once every N scans (default 1:\n"
+         "                      after each; 1..1000000). In between, new ground has no score\n"
+         "                      yet; every save folds the pending scans in first\n"
+         "  --refresh-idle-ms MS  fold pending scans in once no scan came for MS milliseconds\n"
+         "                      (default 200, 0: off; at most 600000)\n"
          "ROS 2 robots (standard messages, see docs/ros2.md):\n"
          "  --cloud-topic NAME  sensor_msgs/PointCloud2 input, ROS name without rt/ (e.g.\n"
          "                      velodyne_points); sensor pose from rt/tf and rt/tf_static\n"
@@ -47,6 +53,19 @@ Status parseNumber(const std::string& opt, const std::string& v, double lo, doub
   return Status::ok();
 }
 
+/// A whole number in [lo, hi] (digits only) or a message naming the option.
+Status parseWhole(const std::string& opt, const std::string& v, unsigned long lo, unsigned long hi,
+                  const char* what, unsigned& out) {
+  const bool digits =
+      !v.empty() && v.size() <= 10 && v.find_first_not_of("0123456789") == std::string::npos;
+  const unsigned long n = digits ? std::stoul(v) : 0;
+  if (!digits || n < lo || n > hi) {
+    return Status::invalid("octotrav-server: " + opt + " '" + v + "' is not " + what);
+  }
+  out = static_cast<unsigned>(n);
+  return Status::ok();
+}
+
 }  // namespace
 
 Result<ServerOptions> ServerOptions::parse(const std::vector<std::string>& args) {
@@ -58,9 +77,9 @@ Result<ServerOptions> ServerOptions::parse(const std::vector<std::string>& args)
       continue;
     }
     static const std::set<std::string> kWithValue = {
-        "--robot",       "--map",       "--save-to",    "--autosave",   "--domain",
-        "--cloud-topic", "--map-frame", "--pose-topic", "--pose-frame", "--tf-wait",
-        "--floors",      "--grid-rate", "--marker-rate"};
+        "--robot",       "--map",       "--save-to",     "--autosave",      "--domain",
+        "--cloud-topic", "--map-frame", "--pose-topic",  "--pose-frame",    "--tf-wait",
+        "--floors",      "--grid-rate", "--marker-rate", "--refresh-every", "--refresh-idle-ms"};
     if (kWithValue.count(a) == 0) {
       return Status::invalid("octotrav-server: unknown option '" + a + "'");
     }
@@ -78,6 +97,26 @@ Result<ServerOptions> ServerOptions::parse(const std::vector<std::string>& args)
       if (v.empty() || *end != '\0' || !std::isfinite(o.autosave_s) || o.autosave_s < 0) {
         return Status::invalid("octotrav-server: --autosave '" + v +
                                "' is not a number of seconds >= 0");
+      }
+    } else if (a == "--refresh-every") {
+      if (v == "0") {
+        // The core could wait for an explicit refresh; a server has nobody to ask for one,
+        // and its scores must not go stale without bound.
+        return Status::invalid(
+            "octotrav-server: --refresh-every 0 would never update the traversability scores "
+            "from scans; give a number of scans >= 1");
+      }
+      if (Status s = parseWhole(a, v, 1, 1000000, "a whole number of scans in [1, 1000000]",
+                                o.refresh_every);
+          !s.isOk()) {
+        return s;
+      }
+    } else if (a == "--refresh-idle-ms") {
+      if (Status s =
+              parseWhole(a, v, 0, 600000, "a whole number of milliseconds in [0, 600000] (0: off)",
+                         o.refresh_idle_ms);
+          !s.isOk()) {
+        return s;
       }
     } else if (a == "--cloud-topic" || a == "--pose-topic") {
       const std::string problem = ros2::rosTopicProblem(v);

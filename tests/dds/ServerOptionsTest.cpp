@@ -22,6 +22,21 @@ TEST(ServerOptions, ParsesEveryOptionAndDefaultsSaveToTheMap) {
   EXPECT_FALSE(p->domain.has_value());
 }
 
+TEST(ServerOptions, RefreshEveryScanAndAfterIdleInputByDefault) {
+  auto d = ServerOptions::parse({});
+  ASSERT_TRUE(d) << d.status().message();
+  EXPECT_EQ(d->refresh_every, 1u);
+  EXPECT_EQ(d->refresh_idle_ms, 200u);
+  auto o = ServerOptions::parse({"--refresh-every", "5", "--refresh-idle-ms", "0"});
+  ASSERT_TRUE(o) << o.status().message();
+  EXPECT_EQ(o->refresh_every, 5u);
+  EXPECT_EQ(o->refresh_idle_ms, 0u);
+  auto m = ServerOptions::parse({"--refresh-every", "1000000", "--refresh-idle-ms", "600000"});
+  ASSERT_TRUE(m) << m.status().message();
+  EXPECT_EQ(m->refresh_every, 1000000u);
+  EXPECT_EQ(m->refresh_idle_ms, 600000u);
+}
+
 TEST(ServerOptions, RefusesBadOptionsNamingThem) {
   auto expectRefused = [](std::vector<std::string> args, const std::string& needle) {
     auto o = ServerOptions::parse(args);
@@ -34,6 +49,19 @@ TEST(ServerOptions, RefusesBadOptionsNamingThem) {
   expectRefused({"--autosave", "soon"}, "'soon'");
   expectRefused({"--domain", "233"}, "--domain '233'");
   expectRefused({"--domain", "7x"}, "'7x'");
+  // A server has nobody to ask for a refresh: 0 would leave the scores stale for good.
+  expectRefused({"--refresh-every", "0"}, "--refresh-every 0");
+  expectRefused({"--refresh-every", "-1"}, "--refresh-every '-1'");
+  expectRefused({"--refresh-every", "2.5"}, "--refresh-every '2.5'");
+  expectRefused({"--refresh-every", "often"}, "--refresh-every 'often'");
+  expectRefused({"--refresh-every", ""}, "--refresh-every ''");
+  expectRefused({"--refresh-every", "1000001"}, "--refresh-every '1000001'");
+  expectRefused({"--refresh-every"}, "--refresh-every needs a value");
+  expectRefused({"--refresh-idle-ms", "-5"}, "--refresh-idle-ms '-5'");
+  expectRefused({"--refresh-idle-ms", "0.5"}, "--refresh-idle-ms '0.5'");
+  expectRefused({"--refresh-idle-ms", "600001"}, "--refresh-idle-ms '600001'");
+  expectRefused({"--refresh-idle-ms", "99999999999"}, "--refresh-idle-ms '99999999999'");
+  expectRefused({"--refresh-idle-ms"}, "--refresh-idle-ms needs a value");
 }
 
 }  // namespace
