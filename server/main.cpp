@@ -65,6 +65,8 @@ int main(int argc, char** argv) {
   try {
     server::MapServiceConfig config;
     config.save_to = opts->save_to;
+    config.refresh_every = opts->refresh_every;
+    config.refresh_idle_ms = opts->refresh_idle_ms;
     server::MapService service(params.value(), config);
     if (!opts->map.empty()) {
       auto loaded = service.load(opts->map);

@@ -186,9 +186,16 @@ struct DdsServer::Impl {
           stats->condition(), clear->condition(), stop_guard.get()}) {
       ddsCheck(dds_waitset_attach(request_waitset.get(), c, c), "dds_waitset_attach");
     }
+    // The refreshes the service makes by itself (idle input, before a save) are published like
+    // a scan's change, from whichever thread made them.
+    service.setChangeListener([this](const MapChange& c) {
+      publishUpdate(c);
+      publishStatus();
+    });
   }
 
   ~Impl() {
+    service.setChangeListener({});
     // Endpoints go before the participant that owns them.
     ros2.reset();
     query_points.reset();
@@ -225,7 +232,11 @@ struct DdsServer::Impl {
     while (!stopping.load()) {
       dds_attach_t triggered[16];
       // Clouds waiting for their transform are looked at again soon, not after a second.
-      const dds_duration_t timeout = ros2->waiting() ? DDS_MSECS(10) : DDS_SECS(1);
+      dds_duration_t timeout = ros2->waiting() ? DDS_MSECS(10) : DDS_SECS(1);
+      // Pending scans are folded in once the input has been idle long enough: wake by then.
+      if (const auto due = service.untilIdleRefresh()) {
+        timeout = std::min<dds_duration_t>(timeout, DDS_MSECS(due->count()));
+      }
       const dds_return_t n = dds_waitset_wait(input_waitset.get(), triggered, 16, timeout);
       if (n < 0 || stopping.load()) continue;
       bool changed = false;
@@ -246,6 +257,10 @@ struct DdsServer::Impl {
         });
         changed |= ros2->pollInputs([&](const MapChange& c) { publishUpdate(c); });
         if (changed || n > 0) publishStatus();
+        // Published through the listener, status included.
+        if (Status s = service.refreshIfIdle(); !s.isOk()) {
+          service.countRefusal("internal_error", "idle refresh: " + s.message());
+        }
       } catch (const std::exception& e) {
         service.countRefusal("internal_error", std::string("input: ") + e.what());
       }

@@ -26,6 +26,18 @@ if(TARGET octotrav::octotrav_tactile)
   target_compile_definitions(dds_server_test PRIVATE OCTOTRAV_HAVE_TACTILE)
 endif()
 
+# --refresh-every and --refresh-idle-ms on the real server.
+octotrav_add_test(dds_refresh_test PREFIX dds
+  SOURCES DdsRefreshTest.cpp support/ServerProcess.cpp
+  LIBS octotrav::octotrav_client octotrav::octotrav_core octotrav::octotrav_robot
+  ENV ${_dds_env}
+  TIMEOUT 600)
+target_include_directories(dds_refresh_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(dds_refresh_test PRIVATE
+  OCTOTRAV_SERVER_PATH="$<TARGET_FILE:octotrav-server>"
+  OCTOTRAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(dds_refresh_test octotrav-server)
+
 # The server's map scheme, without DDS.
 octotrav_add_test(dds_left_right_map_test PREFIX dds
   SOURCES LeftRightMapTest.cpp

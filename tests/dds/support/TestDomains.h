@@ -27,6 +27,11 @@ enum TestDomain : uint32_t {
   kDomainBadMapAtStart = 125,
   kDomainExamplePlanner = 126,
   kDomainTactile = 127,
+  kDomainRefreshEvery = 128,
+  kDomainRefreshIdle = 129,
+  kDomainRefreshSave = 130,
+  kDomainRefreshShutdown = 131,
+  kDomainRefreshZero = 132,
   // ros2. tests
   kDomainCdrGolden = 190,
   kDomainRos2Grid = 191,
