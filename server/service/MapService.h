@@ -27,7 +27,9 @@ namespace octotrav::server {
 class MapService {
  public:
   /// Gets the changes the service makes by itself, which no caller gets as a return value: the
-  /// traversability refresh before a save and after idle input. Called outside the map's locks.
+  /// traversability refresh before a save and after idle input. Called after the change, never
+  /// under a lock queries wait for (a save calls it while holding other changes off, so that
+  /// its update is published before any later scan's); it must not change the map.
   using ChangeListener = std::function<void(const MapChange&)>;
 
   /// @throws std::invalid_argument when params do not validate or config.refresh_every is 0
