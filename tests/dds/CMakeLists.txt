@@ -26,9 +26,26 @@ if(TARGET octotrav::octotrav_tactile)
   target_compile_definitions(dds_server_test PRIVATE OCTOTRAV_HAVE_TACTILE)
 endif()
 
+# --refresh-every and --refresh-idle-ms on the real server.
+octotrav_add_test(dds_refresh_test PREFIX dds
+  SOURCES DdsRefreshTest.cpp support/ServerProcess.cpp
+  LIBS octotrav::octotrav_client octotrav::octotrav_core octotrav::octotrav_robot
+  ENV ${_dds_env}
+  TIMEOUT 600)
+target_include_directories(dds_refresh_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(dds_refresh_test PRIVATE
+  OCTOTRAV_SERVER_PATH="$<TARGET_FILE:octotrav-server>"
+  OCTOTRAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(dds_refresh_test octotrav-server)
+
 # The server's map scheme, without DDS.
 octotrav_add_test(dds_left_right_map_test PREFIX dds
   SOURCES LeftRightMapTest.cpp
+  LIBS octotrav::octotrav_map_service)
+
+# The service's traversability refresh (every N scans, idle, before saves), without DDS.
+octotrav_add_test(dds_map_service_refresh_test PREFIX dds
+  SOURCES MapServiceRefreshTest.cpp
   LIBS octotrav::octotrav_map_service)
 
 octotrav_add_test(dds_server_options_test PREFIX dds
