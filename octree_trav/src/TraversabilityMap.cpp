@@ -261,8 +261,8 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
                          });
   }
   std::vector<VoxelEstimate> results(todo.size());
-  parallelFor(todo.size(), threads_,
-              [&](std::size_t i) { results[i] = estimator_.estimate(index_, *todo[i]); });
+  parallelForBalanced(todo.size(), threads_,
+                      [&](std::size_t i) { results[i] = estimator_.estimate(index_, *todo[i]); });
   for (std::size_t i = 0; i < todo.size(); ++i) {
     IndexedVoxel* v = const_cast<IndexedVoxel*>(todo[i]);
     if (writeEstimate(v, results[i])) last_changed_.push_back(v->key());
@@ -353,8 +353,8 @@ std::size_t TraversabilityMap::recomputeAll() {
   all.reserve(index_.size());
   index_.forEach([&](const IndexedVoxel& v) { all.push_back(&v); });
   std::vector<VoxelEstimate> results(all.size());
-  parallelFor(all.size(), threads_,
-              [&](std::size_t i) { results[i] = estimator_.estimate(index_, *all[i]); });
+  parallelForBalanced(all.size(), threads_,
+                      [&](std::size_t i) { results[i] = estimator_.estimate(index_, *all[i]); });
   for (std::size_t i = 0; i < all.size(); ++i) {
     IndexedVoxel* v = const_cast<IndexedVoxel*>(all[i]);
     if (writeEstimate(v, results[i])) last_changed_.push_back(v->key());
