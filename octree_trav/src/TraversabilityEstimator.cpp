@@ -128,48 +128,58 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
     const bool first_gather = d2_prev < 0;
     const double r_vox = r_m / res_;
     const int vkx = v.kx, vky = v.ky, vkz = v.kz;
-    index.forEachInDisc(
+    index.forEachColumnInDisc(
         vkx, vky, r_vox, kz_lo, vkz + up_k_,
-        [&](const IndexedVoxel& u) {
-          const int dxi = static_cast<int>(u.kx) - vkx;
-          const int dyi = static_cast<int>(u.ky) - vky;
+        [&](int dxi, int dyi, const IndexedVoxel* first, const IndexedVoxel* last) {
+          // What depends on the column alone.
           const int d2i = dxi * dxi + dyi * dyi;
-          const double dz = static_cast<double>(u.z) - zs;
           const bool in_foot = d2i <= r_foot2i;
-          if (first_gather && in_foot && u.kz <= kz_band_hi) {
-            if (foot_masks) {
-              foot.masks[static_cast<std::size_t>(dyi + foot_r) * foot_w + (dxi + foot_r)] |=
-                  uint64_t{1} << (u.kz - kz_lo);
+          const bool centre = d2i == 0;
+          bool* sector = centre ? nullptr : &covered[sectorOf(dxi, dyi)];
+          uint64_t* mask =
+              first_gather && in_foot && foot_masks
+                  ? &foot.masks[static_cast<std::size_t>(dyi + foot_r) * foot_w + (dxi + foot_r)]
+                  : nullptr;
+          const float fdx = static_cast<float>(dxi * res_);
+          const float fdy = static_cast<float>(dyi * res_);
+          const float d = d2i < n_dist
+                              ? dist_table[d2i]
+                              : static_cast<float>(std::sqrt(static_cast<double>(d2i)) * res_);
+          const double k0 =
+              first_gather ? (d2i < n_kernel0 ? kernel0[d2i] : sparseKernel(d, r_m + 0.5 * res_))
+                           : 0.0;
+          for (const IndexedVoxel* p = first; p != last; ++p) {
+            const IndexedVoxel& u = *p;
+            const double dz = static_cast<double>(u.z) - zs;
+            if (first_gather && in_foot && u.kz <= kz_band_hi) {
+              if (mask) *mask |= uint64_t{1} << (u.kz - kz_lo);
+              if (u.kz >= v.kz && !centre && u.surface() && dz > 0.0 && dz <= band) {
+                foot.tops.push_back(&u);
+              }
             }
-            if (u.kz >= v.kz && d2i > 0 && u.surface() && dz > 0.0 && dz <= band) {
-              foot.tops.push_back(&u);
-            }
-          }
-          if (d2i > 0 && dz >= -band && dz <= clearance) covered[sectorOf(dxi, dyi)] = true;
-          if (in_foot && dz > h_crit && dz <= clearance) blocked = true;
-          if (u.surface() && std::abs(dz) <= band) {
-            const int n_eff = (u.flags & kFlagFilled) ? n_sat : std::min<int>(u.n, n_sat);
-            if (n_eff <= 0) return;
-            Neighbour nb;
-            nb.dx = static_cast<float>(dxi * res_);
-            nb.dy = static_cast<float>(dyi * res_);
-            nb.dz = static_cast<float>(dz);
-            nb.d = d2i < n_dist ? dist_table[d2i]
-                                : static_cast<float>(std::sqrt(static_cast<double>(d2i)) * res_);
-            nb.w_count = static_cast<float>(n_eff) * inv_sat;
-            nb.d2 = d2i;
-            nbrs.push_back(nb);
-            if (first_gather) {
-              // Bayesian generalized kernel inference: each supporting voxel is a
-              // pseudo-observation of weight k(d) * min(n, n_sat) / n_sat; the same weights fit
-              // the plane.
-              const double w =
-                  (d2i < n_kernel0 ? kernel0[d2i] : sparseKernel(nb.d, r_m + 0.5 * res_)) *
-                  nb.w_count;
-              acc0.addRelative(nb.dx, nb.dy, nb.dz, w);
-              W0 += w * area_scale;
-              if (in_foot) {
-                h_geom = std::max(h_geom, std::abs(static_cast<double>(nb.dz)) - nb.d * tan_s);
+            if (sector && dz >= -band && dz <= clearance) *sector = true;
+            if (in_foot && dz > h_crit && dz <= clearance) blocked = true;
+            if (u.surface() && std::abs(dz) <= band) {
+              const int n_eff = (u.flags & kFlagFilled) ? n_sat : std::min<int>(u.n, n_sat);
+              if (n_eff <= 0) continue;
+              Neighbour nb;
+              nb.dx = fdx;
+              nb.dy = fdy;
+              nb.dz = static_cast<float>(dz);
+              nb.d = d;
+              nb.w_count = static_cast<float>(n_eff) * inv_sat;
+              nb.d2 = d2i;
+              nbrs.push_back(nb);
+              if (first_gather) {
+                // Bayesian generalized kernel inference: each supporting voxel is a
+                // pseudo-observation of weight k(d) * min(n, n_sat) / n_sat; the same weights
+                // fit the plane.
+                const double w = k0 * nb.w_count;
+                acc0.addRelative(nb.dx, nb.dy, nb.dz, w);
+                W0 += w * area_scale;
+                if (in_foot) {
+                  h_geom = std::max(h_geom, std::abs(static_cast<double>(nb.dz)) - nb.d * tan_s);
+                }
               }
             }
           }

@@ -3,7 +3,7 @@
 namespace octotrav {
 
 void VoxelIndex::upsert(const IndexedVoxel& v) {
-  Cell& c = cells_[cellKey(v.kx >> kCellBits, v.ky >> kCellBits)];
+  Cell& c = cells_.findOrCreate(v.kx >> kCellBits, v.ky >> kCellBits);
   const int col = columnOf(v.kx, v.ky);
   auto b = c.voxels.begin() + c.begin[col];
   auto e = c.voxels.begin() + c.begin[col + 1];
@@ -14,13 +14,15 @@ void VoxelIndex::upsert(const IndexedVoxel& v) {
   }
   c.voxels.insert(it, v);
   for (int k = col + 1; k <= kCellColumns; ++k) ++c.begin[k];
+  c.columns |= uint64_t{1} << col;
   ++size_;
 }
 
 bool VoxelIndex::erase(const octomap::OcTreeKey& key) {
-  auto cit = cells_.find(cellKey(key[0] >> kCellBits, key[1] >> kCellBits));
-  if (cit == cells_.end()) return false;
-  Cell& c = cit->second;
+  const int cx = key[0] >> kCellBits, cy = key[1] >> kCellBits;
+  Cell* cp = cells_.find(cx, cy);
+  if (!cp) return false;
+  Cell& c = *cp;
   const int col = columnOf(key[0], key[1]);
   auto b = c.voxels.begin() + c.begin[col];
   auto e = c.voxels.begin() + c.begin[col + 1];
@@ -29,8 +31,9 @@ bool VoxelIndex::erase(const octomap::OcTreeKey& key) {
   if (it == e || it->kz != key[2]) return false;
   c.voxels.erase(it);
   for (int k = col + 1; k <= kCellColumns; ++k) --c.begin[k];
+  if (c.begin[col] == c.begin[col + 1]) c.columns &= ~(uint64_t{1} << col);
   --size_;
-  if (c.voxels.empty()) cells_.erase(cit);
+  if (c.voxels.empty()) cells_.erase(cx, cy);
   return true;
 }
 

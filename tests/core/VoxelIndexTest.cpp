@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <set>
 #include <tuple>
@@ -121,6 +122,71 @@ TEST(VoxelIndex, CellVisitsEachVoxelOnceInTheKzRange) {
   }
   std::sort(got.begin(), got.end());
   EXPECT_EQ(got, want);
+}
+
+// The estimator's floating-point sums depend on the order it is handed voxels in, so the order is
+// part of the contract: cells by (cy, cx), then rows, then columns, then kz, whatever the
+// update history; the column walk hands out the same voxels in the same order.
+TEST(VoxelIndex, DiscOrderIsCanonicalAndTheColumnWalkMatchesIt) {
+  RandomIndex r(4);
+  const int kx = 1003, ky = 997, kz_lo = 492, kz_hi = 508;
+  for (double r_vox : {0.35 / 0.05, 14.0}) {
+    std::vector<Key3> got;
+    r.index.forEachInDisc(kx, ky, r_vox, kz_lo, kz_hi,
+                          [&](const IndexedVoxel& v) { got.emplace_back(v.kx, v.ky, v.kz); });
+    std::vector<Key3> want = bruteDisc(r.keys, kx, ky, VoxelIndex::discD2(r_vox), -1, kz_lo, kz_hi);
+    const auto order = [](const Key3& a) {
+      const auto& [x, y, z] = a;
+      return std::make_tuple(y >> VoxelIndex::kCellBits, x >> VoxelIndex::kCellBits, y, x, z);
+    };
+    std::sort(want.begin(), want.end(),
+              [&](const Key3& a, const Key3& b) { return order(a) < order(b); });
+    EXPECT_EQ(got, want) << "r " << r_vox;
+    std::vector<Key3> by_column;
+    r.index.forEachColumnInDisc(kx, ky, r_vox, kz_lo, kz_hi,
+                                [&](int dx, int dy, const IndexedVoxel* b, const IndexedVoxel* e) {
+                                  ASSERT_NE(b, e)
+                                      << "a column with nothing in range is not handed out";
+                                  for (; b != e; ++b) {
+                                    EXPECT_EQ(b->kx - kx, dx);
+                                    EXPECT_EQ(b->ky - ky, dy);
+                                    by_column.emplace_back(b->kx, b->ky, b->kz);
+                                  }
+                                });
+    EXPECT_EQ(by_column, got) << "r " << r_vox;
+  }
+}
+
+// Cells live in a two-level table over the whole key range: its corners, its tile edges, and
+// tiles that empty and fill again.
+TEST(VoxelIndex, CellsAtTheEdgesOfTheKeyRangeAndOfTilesComeAndGo) {
+  VoxelIndex index;
+  const std::vector<Key3> keys = {{0, 0, 0},       {65535, 65535, 65535}, {0, 65535, 7},
+                                  {65535, 0, 9},   {511, 511, 100},       {512, 511, 100},
+                                  {511, 512, 100}, {512, 512, 101}};
+  for (const auto& [x, y, z] : keys) index.upsert(voxelAt(x, y, z));
+  EXPECT_EQ(index.size(), keys.size());
+  for (const auto& [x, y, z] : keys) {
+    const IndexedVoxel* v = index.find(octomap::OcTreeKey(x, y, z));
+    ASSERT_NE(v, nullptr) << x << "," << y << "," << z;
+    EXPECT_EQ(v->kx, x);
+    EXPECT_EQ(v->ky, y);
+  }
+  // A disc across the four tiles that meet at (512, 512) sees the four voxels there.
+  int n = 0;
+  index.forEachInDisc(511, 511, 2.0, 0, 65535, [&](const IndexedVoxel&) { ++n; });
+  EXPECT_EQ(n, 4);
+  // A disc at the corner of the key range clips, and finds its voxel.
+  n = 0;
+  index.forEachInDisc(65535, 65535, 30.0, 65000, 65535, [&](const IndexedVoxel&) { ++n; });
+  EXPECT_EQ(n, 1);
+  for (const auto& [x, y, z] : keys) EXPECT_TRUE(index.erase(octomap::OcTreeKey(x, y, z)));
+  EXPECT_EQ(index.size(), 0u);
+  for (const auto& [x, y, z] : keys) EXPECT_EQ(index.find(octomap::OcTreeKey(x, y, z)), nullptr);
+  index.forEach([&](const IndexedVoxel&) { ADD_FAILURE() << "the index is empty"; });
+  index.upsert(voxelAt(512, 512, 101));
+  EXPECT_NE(index.find(octomap::OcTreeKey(512, 512, 101)), nullptr);
+  EXPECT_EQ(index.size(), 1u);
 }
 
 }  // namespace

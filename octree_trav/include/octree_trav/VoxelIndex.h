@@ -11,8 +11,9 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
+
+#include "octree_trav/SparseCellGrid.h"
 
 namespace octotrav {
 
@@ -72,6 +73,13 @@ class VoxelIndex {
   template <typename F>
   void forEachInDisc(int kx, int ky, double r_vox, int kz_lo, int kz_hi, F&& f,
                      int d2_min = -1) const;
+  /// The same voxels column by column: f(dx, dy, first, last) for each column of the disc that
+  /// holds voxels in [kz_lo, kz_hi] ([first, last), bottom up), dx and dy its offset from
+  /// (kx, ky); so what depends on the column alone is computed once per column. The order is
+  /// forEachInDisc's.
+  template <typename F>
+  void forEachColumnInDisc(int kx, int ky, double r_vox, int kz_lo, int kz_hi, F&& f,
+                           int d2_min = -1) const;
 
   /// The largest squared column distance [voxel edges^2] inside a disc of radius r_vox:
   /// distances between columns are integers, so d2 <= r_vox^2 iff d2 <= floor(r_vox^2) (with a
@@ -100,17 +108,19 @@ class VoxelIndex {
     std::vector<IndexedVoxel> voxels;  ///< column by column, each column bottom up
     /// voxels of column c (c = (ky & 7) * 8 + (kx & 7)) are [begin[c], begin[c + 1])
     std::array<uint32_t, kCellColumns + 1> begin{};
+    /// bit c set: column c holds voxels (a wide disc over a sparse map skips the empty ones
+    /// eight at a time)
+    uint64_t columns = 0;
   };
+  /// Bits lo..hi (0 <= lo <= hi <= 7) of a cell row.
+  static uint32_t rowBits(int lo, int hi) { return (0xFFu >> (7 - hi)) & (0xFFu << lo); }
   static uint32_t cellKey(int cx, int cy) {
     return (static_cast<uint32_t>(cx) << 16) | static_cast<uint32_t>(cy);
   }
   static int columnOf(int kx, int ky) {
     return ((ky & (kCellSide - 1)) << kCellBits) | (kx & (kCellSide - 1));
   }
-  const Cell* cell(int cx, int cy) const {
-    auto it = cells_.find(cellKey(cx, cy));
-    return it == cells_.end() ? nullptr : &it->second;
-  }
+  const Cell* cell(int cx, int cy) const { return cells_.find(cx, cy); }
   /// The voxels of column col of cell c with kz in [kz_lo, kz_hi].
   static void columnRange(const Cell& c, int col, int kz_lo, int kz_hi, const IndexedVoxel*& first,
                           const IndexedVoxel*& last) {
@@ -127,13 +137,24 @@ class VoxelIndex {
     last = x;
   }
 
-  std::unordered_map<uint32_t, Cell> cells_;
+  SparseCellGrid<Cell> cells_;
   std::size_t size_ = 0;
 };
 
 template <typename F>
 void VoxelIndex::forEachInDisc(int kx, int ky, double r_vox, int kz_lo, int kz_hi, F&& f,
                                int d2_min) const {
+  forEachColumnInDisc(
+      kx, ky, r_vox, kz_lo, kz_hi,
+      [&f](int, int, const IndexedVoxel* b, const IndexedVoxel* e) {
+        for (; b != e; ++b) f(*b);
+      },
+      d2_min);
+}
+
+template <typename F>
+void VoxelIndex::forEachColumnInDisc(int kx, int ky, double r_vox, int kz_lo, int kz_hi, F&& f,
+                                     int d2_min) const {
   if (kz_hi < kz_lo || r_vox < 0.0) return;
   const int r2i = discD2(r_vox);
   const int r = isqrt(r2i);
@@ -144,28 +165,33 @@ void VoxelIndex::forEachInDisc(int kx, int ky, double r_vox, int kz_lo, int kz_h
     for (int cx = x0 >> kCellBits; cx <= (x1 >> kCellBits); ++cx) {
       const Cell* c = cell(cx, cy);
       if (!c) continue;
-      const int xa = std::max(x0, cx << kCellBits), xb = std::min(x1, (cx << kCellBits) + 7);
+      const int base_x = cx << kCellBits;
+      const int xa = std::max(x0, base_x), xb = std::min(x1, base_x + 7);
       for (int y = ya; y <= yb; ++y) {
+        const int row = (y & (kCellSide - 1)) << kCellBits;
+        uint32_t bits = static_cast<uint32_t>(c->columns >> row) & 0xFFu;
+        if (!bits) continue;
         const int dy = y - ky;
         const int rest = r2i - dy * dy;
         if (rest < 0) continue;
         // Columns of this row inside the disc: |dx| <= w.
         const int w = isqrt(rest);
         const int lo = std::max(xa, kx - w), hi = std::min(xb, kx + w);
+        if (lo > hi) continue;
+        bits &= rowBits(lo - base_x, hi - base_x);
         // Columns at d2 <= d2_min were read by the smaller disc: |dx| <= wi.
         const int inner = d2_min - dy * dy;
-        const int wi = inner >= 0 ? isqrt(inner) : -1;
-        const int row = (y & (kCellSide - 1)) << kCellBits;
-        for (int x = lo; x <= hi; ++x) {
-          if (wi >= 0 && x >= kx - wi && x <= kx + wi) {
-            x = kx + wi;  // skip the inner run
-            continue;
-          }
-          const int col = row | (x & (kCellSide - 1));
-          if (c->begin[col] == c->begin[col + 1]) continue;
+        if (inner >= 0) {
+          const int wi = isqrt(inner);
+          const int ilo = std::max(lo, kx - wi), ihi = std::min(hi, kx + wi);
+          if (ilo <= ihi) bits &= ~rowBits(ilo - base_x, ihi - base_x);
+        }
+        while (bits) {
+          const int bx = __builtin_ctz(bits);
+          bits &= bits - 1;
           const IndexedVoxel *b, *e;
-          columnRange(*c, col, kz_lo, kz_hi, b, e);
-          for (; b != e; ++b) f(*b);
+          columnRange(*c, row | bx, kz_lo, kz_hi, b, e);
+          if (b != e) f(base_x + bx - kx, dy, b, e);
         }
       }
     }
@@ -199,13 +225,15 @@ template <typename F>
 void VoxelIndex::forEach(F&& f) const {
   std::vector<uint32_t> keys;
   keys.reserve(cells_.size());
-  for (const auto& kv : cells_) keys.push_back(kv.first);
+  cells_.forEach([&](int cx, int cy, const Cell&) { keys.push_back(cellKey(cx, cy)); });
   std::sort(keys.begin(), keys.end(), [](uint32_t a, uint32_t b) {
     const uint32_t ay = a & 0xFFFF, by = b & 0xFFFF;
     return ay != by ? ay < by : (a >> 16) < (b >> 16);
   });
   for (uint32_t k : keys) {
-    for (const IndexedVoxel& v : cells_.at(k).voxels) f(v);
+    for (const IndexedVoxel& v :
+         cell(static_cast<int>(k >> 16), static_cast<int>(k & 0xFFFF))->voxels)
+      f(v);
   }
 }
 
