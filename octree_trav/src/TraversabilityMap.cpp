@@ -743,6 +743,26 @@ VoxelAnswer TraversabilityMap::answerFrom(const IndexedVoxel& v) const {
   return a;
 }
 
+const IndexedVoxel* TraversabilityMap::surfaceNear(const octomap::OcTreeKey& key, double z) const {
+  const double res = tree_->getResolution();
+  const double clearance = params_.clearance_height_m;
+  const int lo = static_cast<int>(std::floor((z - clearance) / res)) - 1;
+  const int hi = static_cast<int>(std::ceil((z + clearance) / res)) + 1;
+  const IndexedVoxel* best = nullptr;
+  double best_d = std::numeric_limits<double>::infinity();
+  index_.forEachInColumn(key[0], key[1], std::max(0, lo + 32768),
+                         std::min(65535, hi + 32768),  // keys: floor(z / res) + 2^15
+                         [&](const IndexedVoxel& v) {
+                           if (!v.surface()) return;
+                           const double d = std::abs(tree_->keyToCoord(v.kz) - z);
+                           if (d <= clearance + 1e-9 && d < best_d) {
+                             best_d = d;
+                             best = &v;
+                           }
+                         });
+  return best;
+}
+
 VoxelAnswer TraversabilityMap::query(double x, double y, double z) const {
   VoxelAnswer a;
   a.x = x;
@@ -754,23 +774,7 @@ VoxelAnswer TraversabilityMap::query(double x, double y, double z) const {
     return a;
   }
   const double res = tree_->getResolution();
-  const double clearance = params_.clearance_height_m;
-  const int lo = static_cast<int>(std::floor((z - clearance) / res)) - 1;
-  const int hi = static_cast<int>(std::ceil((z + clearance) / res)) + 1;
-  const IndexedVoxel* best = nullptr;
-  double best_d = std::numeric_limits<double>::infinity();
-  index_.forEachInColumn(key[0], key[1], std::max(0, lo + 32768),
-                         std::min(65535, hi + 32768),  // keys: floor(z / res) + 2^15
-                         [&](const IndexedVoxel& v) {
-                           if (!v.surface()) return;
-                           const double cz = tree_->keyToCoord(v.kz);
-                           const double d = std::abs(cz - z);
-                           if (d <= clearance + 1e-9 && d < best_d) {
-                             best_d = d;
-                             best = &v;
-                           }
-                         });
-  if (best) return answerFrom(*best);
+  if (const IndexedVoxel* best = surfaceNear(key, z)) return answerFrom(*best);
   // No voxel in this column near z: between two LiDAR rings, predict from the ones around.
   VoxelAnswer inferred = estimator_.infer(index_, key, z, res);
   if (!inferred.found) return a;
@@ -785,16 +789,14 @@ std::vector<VoxelAnswer> TraversabilityMap::queryPoints(
     const std::vector<std::array<double, 3>>& points) const {
   std::vector<VoxelAnswer> out(points.size());
   const double res = tree_->getResolution();
-  const double clearance = params_.clearance_height_m;
-  // The points by index cell (then input order): a cell is searched once for all its points.
   struct Item {
     uint32_t cell;
     uint32_t i;
     octomap::OcTreeKey key;
-    int lo, hi;  // the kz window query() searches
   };
   std::vector<Item> items;
   items.reserve(points.size());
+  std::vector<const Item*> pending;  // no voxel near z in the column: predicted below
   for (std::size_t i = 0; i < points.size(); ++i) {
     const auto& p = points[i];
     VoxelAnswer& a = out[i];
@@ -806,50 +808,17 @@ std::vector<VoxelAnswer> TraversabilityMap::queryPoints(
         !tree_->coordToKeyChecked(p[0], p[1], p[2], key)) {
       continue;
     }
-    const int lo = static_cast<int>(std::floor((p[2] - clearance) / res)) - 1;
-    const int hi = static_cast<int>(std::ceil((p[2] + clearance) / res)) + 1;
-    items.push_back({VoxelIndex::cellOf(key[0], key[1]), static_cast<uint32_t>(i), key,
-                     std::max(0, lo + 32768), std::min(65535, hi + 32768)});
+    items.push_back({VoxelIndex::cellOf(key[0], key[1]), static_cast<uint32_t>(i), key});
   }
-  std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
-    return a.cell != b.cell ? a.cell < b.cell : a.i < b.i;
-  });
-  std::vector<const IndexedVoxel*> best;
-  std::vector<double> best_d;
-  std::vector<const Item*> pending;  // no voxel near z in the column: predicted below
-  for (std::size_t g = 0; g < items.size();) {
-    std::size_t e = g;
-    int lo = items[g].lo, hi = items[g].hi;
-    while (e < items.size() && items[e].cell == items[g].cell) {
-      lo = std::min(lo, items[e].lo);
-      hi = std::max(hi, items[e].hi);
-      ++e;
+  // Each point's own column first, as query() reads it (bottom up, the first of equally near
+  // voxels wins): a column is a few loads, so points that share a cell gain nothing from
+  // reading the cell once (which, for points spread over a site, reads 64 columns for one).
+  for (const Item& it : items) {
+    if (const IndexedVoxel* best = surfaceNear(it.key, points[it.i][2])) {
+      out[it.i] = answerFrom(*best);
+    } else {
+      pending.push_back(&it);
     }
-    best.assign(e - g, nullptr);
-    best_d.assign(e - g, std::numeric_limits<double>::infinity());
-    // Bottom up within each column, as query() reads it: the first of equally near voxels wins.
-    index_.forEachInCell(
-        items[g].key[0] >> VoxelIndex::kCellBits, items[g].key[1] >> VoxelIndex::kCellBits, lo, hi,
-        [&](const IndexedVoxel& v) {
-          if (!v.surface()) return;
-          for (std::size_t j = g; j < e; ++j) {
-            const Item& it = items[j];
-            if (v.kx != it.key[0] || v.ky != it.key[1] || v.kz < it.lo || v.kz > it.hi) continue;
-            const double d = std::abs(tree_->keyToCoord(v.kz) - points[it.i][2]);
-            if (d <= clearance + 1e-9 && d < best_d[j - g]) {
-              best_d[j - g] = d;
-              best[j - g] = &v;
-            }
-          }
-        });
-    for (std::size_t j = g; j < e; ++j) {
-      if (best[j - g]) {
-        out[items[j].i] = answerFrom(*best[j - g]);
-      } else {
-        pending.push_back(&items[j]);
-      }
-    }
-    g = e;
   }
   if (pending.empty()) return out;
   // Predictions at one height next to each other, then by cell: neighbours share the cells read.

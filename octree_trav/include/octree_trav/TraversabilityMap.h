@@ -178,6 +178,9 @@ class TraversabilityMap {
   /// Writes an estimate to the node and the index entry v; returns whether the answer changed.
   bool writeEstimate(IndexedVoxel* v, const VoxelEstimate& e);
   VoxelAnswer answerFrom(const IndexedVoxel& v) const;
+  /// The surface voxel of key's column nearest to height z within the clearance (bottom up, the
+  /// first of equally near ones), or null: the voxel a point query answers with.
+  const IndexedVoxel* surfaceNear(const octomap::OcTreeKey& key, double z) const;
 
   RobotParams params_;
   std::unique_ptr<TravOcTree> tree_;
