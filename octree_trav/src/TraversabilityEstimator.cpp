@@ -64,6 +64,28 @@ TraversabilityEstimator::TraversabilityEstimator(const RobotParams& params, doub
   for (std::size_t d2 = 0; d2 < dist_table_.size(); ++d2) {
     dist_table_[d2] = static_cast<float>(std::sqrt(static_cast<double>(d2)) * res_);
   }
+  // The footprint's columns, as the first gather needs them: the same values it would compute.
+  const double r_first = std::min(p_.footprint_radius_m, r_max);
+  foot_disc_vox_ = r_first / res_;
+  const int foot_r = VoxelIndex::isqrt(VoxelIndex::discD2(radius_vox_));
+  const std::vector<double>& kernel0 = kernel_tables_.front();
+  foot_table_.clear();
+  for (int dy = -foot_r; dy <= foot_r; ++dy) {
+    for (int dx = -foot_r; dx <= foot_r; ++dx) {
+      const int d2 = dx * dx + dy * dy;
+      FootColumn c;
+      c.dx = static_cast<float>(dx * res_);
+      c.dy = static_cast<float>(dy * res_);
+      c.d = static_cast<std::size_t>(d2) < dist_table_.size()
+                ? dist_table_[static_cast<std::size_t>(d2)]
+                : static_cast<float>(std::sqrt(static_cast<double>(d2)) * res_);
+      c.k0 = static_cast<std::size_t>(d2) < kernel0.size()
+                 ? kernel0[static_cast<std::size_t>(d2)]
+                 : sparseKernel(c.d, r_first + 0.5 * res_);
+      c.sector = d2 == 0 ? -1 : sectorOf(dx, dy);
+      foot_table_.push_back(c);
+    }
+  }
 }
 
 TravState TraversabilityEstimator::state(float t, float sigma2) const {
@@ -104,7 +126,6 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
   foot.masks.assign(static_cast<std::size_t>(foot_w) * foot_w, 0u);
   foot.tops.clear();
   const bool foot_masks = 2 * band_k_ + 1 <= 64;
-  const int r_foot2i = VoxelIndex::discD2(radius_vox_);
   std::array<bool, 8> covered{};
   bool blocked = false;
   nbrs.clear();
@@ -117,48 +138,69 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
   double W0 = 0.0;
   double h_geom = 0.0;  // max |dz| - d tan(s*) over the footprint's neighbours
   const double tan_s = std::tan(p_.slope_critical_rad);
-  const double* kernel0 = kernel_tables_.front().data();
-  const int n_kernel0 = static_cast<int>(kernel_tables_.front().size());
   // A pseudo-observation stands for the area of one voxel, so that the variance of a fully seen
   // floor does not depend on the resolution: measurement_variance is per 0.1 m x 0.1 m.
   const double area_scale = res_ * res_ / 0.01;
-  // Each gather reads the annulus a grown disc adds (columns farther than sqrt(d2_prev)), so a
-  // grown support costs its own area once; what the smaller discs found is kept.
-  auto gather = [&](double r_m, int d2_prev) {
-    const bool first_gather = d2_prev < 0;
-    const double r_vox = r_m / res_;
-    const int vkx = v.kx, vky = v.ky, vkz = v.kz;
+  // The first gather reads the footprint (its columns' constants from foot_table_): the masks
+  // and tops of the rising-face rule, the sectors, an obstacle in the footprint, the plane sums
+  // and the geometric step. Most estimates end there, so it keeps no neighbour list: a support
+  // that grows reads the footprint's neighbours again (in the same order) before its rings.
+  const auto gatherFootprint = [&]() {
+    const int vkz = v.kz;
     index.forEachColumnInDisc(
-        vkx, vky, r_vox, kz_lo, vkz + up_k_,
+        v.kx, v.ky, foot_disc_vox_, kz_lo, vkz + up_k_,
         [&](int dxi, int dyi, const IndexedVoxel* first, const IndexedVoxel* last) {
-          // What depends on the column alone.
+          const std::size_t at = static_cast<std::size_t>(dyi + foot_r) * foot_w + (dxi + foot_r);
+          const FootColumn& fc = foot_table_[at];
+          uint64_t mask = 0;
+          bool seen = false, obstacle = false;
+          for (const IndexedVoxel* p = first; p != last; ++p) {
+            const IndexedVoxel& u = *p;
+            const double dz = static_cast<double>(u.z) - zs;
+            if (u.kz <= kz_band_hi) {
+              if (foot_masks) mask |= uint64_t{1} << (u.kz - kz_lo);
+              if (u.kz >= vkz && fc.sector >= 0 && u.surface() && dz > 0.0 && dz <= band) {
+                foot.tops.push_back(&u);
+              }
+            }
+            seen |= dz >= -band && dz <= clearance;
+            obstacle |= dz > h_crit && dz <= clearance;
+            if (u.surface() && std::abs(dz) <= band) {
+              const int n_eff = (u.flags & kFlagFilled) ? n_sat : std::min<int>(u.n, n_sat);
+              if (n_eff <= 0) continue;
+              // Bayesian generalized kernel inference: each supporting voxel is a
+              // pseudo-observation of weight k(d) * min(n, n_sat) / n_sat; the same weights
+              // fit the plane.
+              const float w_count = static_cast<float>(n_eff) * inv_sat;
+              const float fdz = static_cast<float>(dz);
+              const double w = fc.k0 * w_count;
+              acc0.addRelative(fc.dx, fc.dy, fdz, w);
+              W0 += w * area_scale;
+              h_geom = std::max(h_geom, std::abs(static_cast<double>(fdz)) - fc.d * tan_s);
+            }
+          }
+          if (foot_masks) foot.masks[at] |= mask;
+          if (seen && fc.sector >= 0) covered[static_cast<std::size_t>(fc.sector)] = true;
+          blocked |= obstacle;
+        });
+  };
+  // A grown support's gathers: the sectors and the neighbours of the columns farther than
+  // sqrt(d2_prev) (each larger disc reads only the ring it adds; d2_prev < 0: the whole disc).
+  const auto gatherRing = [&](double r_m, int d2_prev) {
+    index.forEachColumnInDisc(
+        v.kx, v.ky, r_m / res_, kz_lo, static_cast<int>(v.kz) + up_k_,
+        [&](int dxi, int dyi, const IndexedVoxel* first, const IndexedVoxel* last) {
           const int d2i = dxi * dxi + dyi * dyi;
-          const bool in_foot = d2i <= r_foot2i;
-          const bool centre = d2i == 0;
-          bool* sector = centre ? nullptr : &covered[sectorOf(dxi, dyi)];
-          uint64_t* mask =
-              first_gather && in_foot && foot_masks
-                  ? &foot.masks[static_cast<std::size_t>(dyi + foot_r) * foot_w + (dxi + foot_r)]
-                  : nullptr;
           const float fdx = static_cast<float>(dxi * res_);
           const float fdy = static_cast<float>(dyi * res_);
           const float d = d2i < n_dist
                               ? dist_table[d2i]
                               : static_cast<float>(std::sqrt(static_cast<double>(d2i)) * res_);
-          const double k0 =
-              first_gather ? (d2i < n_kernel0 ? kernel0[d2i] : sparseKernel(d, r_m + 0.5 * res_))
-                           : 0.0;
+          bool seen = false;
           for (const IndexedVoxel* p = first; p != last; ++p) {
             const IndexedVoxel& u = *p;
             const double dz = static_cast<double>(u.z) - zs;
-            if (first_gather && in_foot && u.kz <= kz_band_hi) {
-              if (mask) *mask |= uint64_t{1} << (u.kz - kz_lo);
-              if (u.kz >= v.kz && !centre && u.surface() && dz > 0.0 && dz <= band) {
-                foot.tops.push_back(&u);
-              }
-            }
-            if (sector && dz >= -band && dz <= clearance) *sector = true;
-            if (in_foot && dz > h_crit && dz <= clearance) blocked = true;
+            seen |= dz >= -band && dz <= clearance;
             if (u.surface() && std::abs(dz) <= band) {
               const int n_eff = (u.flags & kFlagFilled) ? n_sat : std::min<int>(u.n, n_sat);
               if (n_eff <= 0) continue;
@@ -170,19 +212,9 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
               nb.w_count = static_cast<float>(n_eff) * inv_sat;
               nb.d2 = d2i;
               nbrs.push_back(nb);
-              if (first_gather) {
-                // Bayesian generalized kernel inference: each supporting voxel is a
-                // pseudo-observation of weight k(d) * min(n, n_sat) / n_sat; the same weights
-                // fit the plane.
-                const double w = k0 * nb.w_count;
-                acc0.addRelative(nb.dx, nb.dy, nb.dz, w);
-                W0 += w * area_scale;
-                if (in_foot) {
-                  h_geom = std::max(h_geom, std::abs(static_cast<double>(nb.dz)) - nb.d * tan_s);
-                }
-              }
             }
           }
+          if (seen && d2i > 0) covered[static_cast<std::size_t>(sectorOf(dxi, dyi))] = true;
         },
         d2_prev);
   };
@@ -192,6 +224,7 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
   // (the edge of a drop) is not grown, so its empty sectors keep it unknown.
   const double r_max = rmax_vox_ * res_;
   double r = std::min(p_.footprint_radius_m, r_max);
+  const double r_first = r;
   PlaneFit fit;
   bool ok = false;
   int support = 0;
@@ -208,7 +241,12 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
   std::size_t level = 0;
   int d2_prev = -1;
   for (bool first = true;; first = false, ++level) {
-    gather(r, d2_prev);
+    if (first) {
+      gatherFootprint();
+    } else {
+      if (level == 1) gatherRing(r_first, -1);  // the footprint's neighbours, first
+      gatherRing(r, d2_prev);
+    }
     d2_prev = static_cast<int>(std::floor((r / res_) * (r / res_) + 1e-9));
     if (first) blocked_foot = blocked;
     PlaneFitAccumulator acc;

@@ -87,8 +87,18 @@ class TraversabilityEstimator {
   double rmax_vox_;                                 // largest support radius in voxel edges
   std::vector<std::vector<double>> kernel_tables_;  // per growth level, by squared distance
   std::vector<float> dist_table_;                   // horizontal distance [m] by squared distance
-  int band_k_;                                      // keys below a voxel that can hold neighbours
-  int up_k_;  // keys above a voxel that are read (band, clearance, surface bits)
+  /// A footprint column's constants for the first gather, by offset (row major, the square of
+  /// half side isqrt(discD2(radius_vox_))).
+  struct FootColumn {
+    double k0;     // kernel at the first support radius
+    float dx, dy;  // offset [m]
+    float d;       // horizontal distance [m]
+    int sector;    // of 8, -1 for the voxel's own column
+  };
+  std::vector<FootColumn> foot_table_;
+  double foot_disc_vox_ = 0;  // radius of the first gather [voxel edges]
+  int band_k_;                // keys below a voxel that can hold neighbours
+  int up_k_;                  // keys above a voxel that are read (band, clearance, surface bits)
 };
 
 }  // namespace octotrav
