@@ -347,10 +347,9 @@ double TraversabilityEstimator::risingFaceStep(const VoxelIndex& index, const In
                       (static_cast<int>(u.kx) - v.kx + foot_r)];
       int kz = static_cast<int>(u.kz) - 1;
       while (kz >= kz_lo && (mask >> (kz - kz_lo) & 1u)) --kz;
-      if (kz + 1 < static_cast<int>(u.kz)) {
-        low = index.find(octomap::OcTreeKey(u.kx, u.ky, static_cast<uint16_t>(kz + 1)));
-        if (!low) return;
-      }
+      // A column's voxels lie next to each other in the index, bottom up, one per level: the
+      // stack's lowest voxel is as many entries below u as it is levels below it.
+      low = &u - (static_cast<int>(u.kz) - (kz + 1));
     } else {
       for (int kz = static_cast<int>(u.kz) - 1; kz >= kz_lo; --kz) {
         const IndexedVoxel* b =

@@ -76,7 +76,7 @@ class VoxelIndex {
   /// The same voxels column by column: f(dx, dy, first, last) for each column of the disc that
   /// holds voxels in [kz_lo, kz_hi] ([first, last), bottom up), dx and dy its offset from
   /// (kx, ky); so what depends on the column alone is computed once per column. The order is
-  /// forEachInDisc's.
+  /// forEachInDisc's. A column's voxels are consecutive entries, one per occupied level.
   template <typename F>
   void forEachColumnInDisc(int kx, int ky, double r_vox, int kz_lo, int kz_hi, F&& f,
                            int d2_min = -1) const;
