@@ -260,9 +260,32 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
                            }
                          });
   }
-  std::vector<VoxelEstimate> results(todo.size());
-  parallelForBalanced(todo.size(), threads_,
-                      [&](std::size_t i) { results[i] = estimator_.estimate(index_, *todo[i]); });
+  std::vector<VoxelEstimate> results;
+  bool replayed = false;
+  if (replay_ && replay_->cursor_ < replay_->batches_.size()) {
+    EstimateLog::Batch& b = replay_->batches_[replay_->cursor_++];
+    replayed = b.keys.size() == todo.size() && b.results.size() == todo.size();
+    for (std::size_t i = 0; replayed && i < todo.size(); ++i) {
+      replayed = b.keys[i] == todo[i]->key();
+    }
+    if (replayed) {
+      results = std::move(b.results);
+      ++replay_->replayed_;
+    }
+  }
+  if (!replayed) {
+    if (replay_) ++replay_->mismatches_;
+    results.resize(todo.size());
+    parallelForBalanced(todo.size(), threads_,
+                        [&](std::size_t i) { results[i] = estimator_.estimate(index_, *todo[i]); });
+  }
+  if (record_) {
+    EstimateLog::Batch b;
+    b.keys.reserve(todo.size());
+    for (const IndexedVoxel* v : todo) b.keys.push_back(v->key());
+    b.results = results;
+    record_->batches_.push_back(std::move(b));
+  }
   for (std::size_t i = 0; i < todo.size(); ++i) {
     IndexedVoxel* v = const_cast<IndexedVoxel*>(todo[i]);
     if (writeEstimate(v, results[i])) last_changed_.push_back(v->key());

@@ -159,7 +159,22 @@ Result<MapChange> MapService::applyChange(const LeftRightMap::Change& change,
     before = map_.read([](const TraversabilityMap& m, uint64_t) { return surfaceKeys(m); });
   }
   MapChange out;
-  Status s = map_.write(change, [&](const TraversabilityMap& m, uint64_t revision) {
+  // The second copy applies the same change to the same map: it takes the first's estimates.
+  const LeftRightMap::Change shared = [&](std::unique_ptr<TraversabilityMap>& map, bool first) {
+    if (first) {
+      estimate_log_.clear();
+      map->recordEstimatesTo(&estimate_log_);
+    } else {
+      map->replayEstimatesFrom(&estimate_log_);
+    }
+    Status st = change(map, first);
+    // The change may have replaced the map (a load): the new one never saw the log.
+    map->recordEstimatesTo(nullptr);
+    map->replayEstimatesFrom(nullptr);
+    if (!first) estimate_log_.clear();
+    return st;
+  };
+  Status s = map_.write(shared, [&](const TraversabilityMap& m, uint64_t revision) {
     out.revision = revision;
     out.resolution = m.resolution();
     if (report_all_surface_before) {

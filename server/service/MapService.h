@@ -82,6 +82,10 @@ class MapService {
   void countRefusal(const std::string& reason, const std::string& message) {
     counters_.refused(reason, message);
   }
+  /// Of the changes applied so far: the traversability updates the second copy took from the
+  /// first, and those it had to compute itself (never, while the copies stay equal).
+  std::size_t estimatesReplayed() const { return estimate_log_.replayed(); }
+  std::size_t estimateMismatches() const { return estimate_log_.mismatches(); }
 
  private:
   Status refuse(const std::string& reason, Status s) const;
@@ -109,6 +113,9 @@ class MapService {
   std::atomic<int64_t> last_scan_ns_{0};
   std::mutex listener_mutex_;
   ChangeListener listener_;  // guarded by listener_mutex_
+  // The estimates the first copy computed in the change being applied, taken by the second copy
+  // instead of computing them again (changes are serialised by the LeftRightMap's writer lock).
+  EstimateLog estimate_log_;
 };
 
 }  // namespace octotrav::server

@@ -48,6 +48,11 @@ octotrav_add_test(dds_map_service_refresh_test PREFIX dds
   SOURCES MapServiceRefreshTest.cpp
   LIBS octotrav::octotrav_map_service)
 
+# The second copy of the service's map taking the first's estimates, without DDS.
+octotrav_add_test(dds_map_service_estimate_share_test PREFIX dds
+  SOURCES MapServiceEstimateShareTest.cpp
+  LIBS octotrav::octotrav_map_service)
+
 octotrav_add_test(dds_server_options_test PREFIX dds
   SOURCES ServerOptionsTest.cpp ${PROJECT_SOURCE_DIR}/server/ServerOptions.cpp
   LIBS octotrav::octotrav_map_service)

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "octree_trav/EstimateLog.h"
 #include "octree_trav/FastInsertScratch.h"
 #include "octree_trav/Grid2D.h"
 #include "octree_trav/InsertionMode.h"
@@ -126,8 +127,8 @@ class TraversabilityMap {
   /// The surface voxel answering for ground point (x, y, z) (DESIGN.md section 5, query).
   VoxelAnswer query(double x, double y, double z) const;
   /// query() for many points at once, the answers in input order and each equal to query()'s:
-  /// the points are taken cell by cell, one pass over a cell answering all its points, and the
-  /// predictions share their reads of the index (ColumnInference) on up to threads() threads.
+  /// each point reads its own column, and the predictions (points with no voxel near their
+  /// height) share their reads of the index (ColumnInference) on up to threads() threads.
   std::vector<VoxelAnswer> queryPoints(const std::vector<std::array<double, 3>>& points) const;
   /// Same, refusing non-finite input and points outside the octree's range.
   Result<VoxelAnswer> queryChecked(double x, double y, double z) const;
@@ -156,6 +157,14 @@ class TraversabilityMap {
   /// Diagnostic estimate of a voxel (equation (1)'s terms), for tests and `octotrav query -v`.
   VoxelEstimate explain(const octomap::OcTreeKey& key) const;
   void clear();
+
+  /// While `log` is set, each traversability update appends its voxels and estimates to it
+  /// (null: stop). For a copy of this map that must apply the same changes.
+  void recordEstimatesTo(EstimateLog* log) { record_ = log; }
+  /// While `log` is set, each traversability update takes its estimates from the log's next
+  /// batch when that batch lists the same voxels (the log of an identical map that applied the
+  /// same change), and computes them itself otherwise (null: stop).
+  void replayEstimatesFrom(EstimateLog* log) { replay_ = log; }
 
   /// Refreshes the index from the tree for these keys (after direct edits of the tree) and
   /// recomputes what depends on them; returns the number recomputed.
@@ -192,6 +201,8 @@ class TraversabilityMap {
   std::vector<octomap::OcTreeKey> pending_;  // changed for the estimator, not yet recomputed
   unsigned refresh_every_ = 1;
   unsigned pending_scans_ = 0;
+  EstimateLog* record_ = nullptr;  // recordEstimatesTo
+  EstimateLog* replay_ = nullptr;  // replayEstimatesFrom
   InsertionMode mode_ = InsertionMode::kFast;
   unsigned threads_ = 2;
   std::unique_ptr<FastInsertScratch> scratch_;  // kept from scan to scan by the fast insertion
