@@ -17,8 +17,9 @@ namespace octotrav::server {
 /// (the back): the "left-right" scheme. A change is applied to the back, the back becomes the
 /// front, and once the readers of the old front have left, the same change is applied to it.
 /// So a query always reads the last completed revision and never waits for a scan to be
-/// folded in; the price is twice the memory and every change computed twice (the core is
-/// deterministic, so both copies stay equal).
+/// folded in; the price is twice the memory and every change applied twice (the core is
+/// deterministic, so both copies stay equal; MapService lets the second application take the
+/// first's traversability estimates).
 class LeftRightMap {
  public:
   /// A change of the map: gets the map to change (it may replace it); ok or the reason it
