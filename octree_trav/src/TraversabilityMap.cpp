@@ -273,11 +273,22 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
       ++replay_->replayed_;
     }
   }
-  if (!replayed) {
+  // Each estimate is written as soon as it is made, on its thread: writing touches only the
+  // voxel's own node and index entry, which no estimate reads (they read heights, counts and
+  // flags), and the tree look-up of each node is a chain of cache misses worth sharing out.
+  std::vector<uint8_t> answer_changed(todo.size(), 0);
+  const auto write = [&](std::size_t i) {
+    answer_changed[i] = writeEstimate(const_cast<IndexedVoxel*>(todo[i]), results[i]);
+  };
+  if (replayed) {
+    parallelForBalanced(todo.size(), threads_, write);
+  } else {
     if (replay_) ++replay_->mismatches_;
     results.resize(todo.size());
-    parallelForBalanced(todo.size(), threads_,
-                        [&](std::size_t i) { results[i] = estimator_.estimate(index_, *todo[i]); });
+    parallelForBalanced(todo.size(), threads_, [&](std::size_t i) {
+      results[i] = estimator_.estimate(index_, *todo[i]);
+      write(i);
+    });
   }
   if (record_) {
     EstimateLog::Batch b;
@@ -287,8 +298,7 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
     record_->batches_.push_back(std::move(b));
   }
   for (std::size_t i = 0; i < todo.size(); ++i) {
-    IndexedVoxel* v = const_cast<IndexedVoxel*>(todo[i]);
-    if (writeEstimate(v, results[i])) last_changed_.push_back(v->key());
+    if (answer_changed[i]) last_changed_.push_back(todo[i]->key());
   }
   return todo.size();
 }
