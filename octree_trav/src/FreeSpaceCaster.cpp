@@ -96,6 +96,16 @@ uint32_t FreeSpaceCaster::blockSlot(uint32_t bx, uint32_t by, uint32_t bz, bool 
   return slot;
 }
 
+FreeSpaceCaster::BlockView FreeSpaceCaster::blockAt(std::size_t table_index, uint32_t bx,
+                                                    uint32_t by, uint32_t bz) {
+  uint32_t slot = table_[table_index];
+  if (slot == 0) slot = blockSlot(bx, by, bz, true);
+  const std::size_t b = slot - 1;
+  uint64_t* cand = words_.data() + 2 * b * words_per_bitset_;
+  return BlockView{cand, cand + words_per_bitset_, rank_.data() + b * words_per_bitset_,
+                   surface_z_.data() + blocks_[b].surfaces};
+}
+
 void FreeSpaceCaster::cast(const octomap::point3d& origin, const octomap::point3d& end) {
   const double o[3] = {origin.x(), origin.y(), origin.z()};
   const double d[3] = {double(end.x()) - o[0], double(end.y()) - o[1], double(end.z()) - o[2]};
@@ -120,69 +130,95 @@ void FreeSpaceCaster::cast(const octomap::point3d& origin, const octomap::point3
     }
   }
   const double pass_margin = 0.25 * res_;
-  const unsigned mask = (1u << shift_) - 1u;
+  const int mask = static_cast<int>((1u << shift_) - 1u);
   const uint32_t* spread = spread_.data();
-  // A step enters another block only when the stepped coordinate wraps within its block.
-  int wrap[3];
-  for (int i = 0; i < 3; ++i) wrap[i] = step[i] > 0 ? 0 : static_cast<int>(mask);
-  bool new_block = true;
+  // The voxel's bit in its block, kept up to date step by step: a step adds +-1 to one axis's
+  // interleaved bits (x + 1 is (x - axis_bits) & axis_bits, x - 1 is (x - 1) & axis_bits),
+  // wrapping to the next block's bit as the key wraps. The key itself is derived from the bit
+  // and the block where needed (rarely), so that the loop's state fits the registers.
+  uint32_t axis_bits[3], decrement[3], wrap_bits[3];
+  for (int i = 0; i < 3; ++i) {
+    axis_bits[i] = spread[mask] << i;
+    decrement[i] = step[i] > 0 ? axis_bits[i] : (1u << i);
+    wrap_bits[i] = step[i] > 0 ? 0u : axis_bits[i];
+  }
+  uint32_t bit =
+      spread[key[0] & mask] | (spread[key[1] & mask] << 1) | (spread[key[2] & mask] << 2);
+  // The block: its number in the box table, found from the last one's by a stride per axis.
+  // Each axis moves one way only, so a ray that leaves the box never comes back to it.
+  const std::ptrdiff_t stride[3] = {step[0], step[1] * static_cast<std::ptrdiff_t>(dims_[0]),
+                                    step[2] * static_cast<std::ptrdiff_t>(dims_[0]) * dims_[1]};
+  int rel[3];
+  for (int i = 0; i < 3; ++i) rel[i] = (key[i] >> shift_) - static_cast<int>(lo_[i]);
+  bool inside = true;
+  for (int i = 0; i < 3; ++i) inside = inside && rel[i] >= 0 && rel[i] < static_cast<int>(dims_[i]);
+  std::size_t table_index =
+      inside ? (std::size_t(rel[2]) * dims_[1] + std::size_t(rel[1])) * dims_[0] + rel[0] : 0;
+  const auto keyAt = [&](int a) {
+    return static_cast<int>(((static_cast<uint32_t>(rel[a]) + lo_[a]) << shift_) |
+                            compactBits16(bit >> a));
+  };
+  BlockView blk{};
+  if (inside) {
+    blk = blockAt(table_index, static_cast<uint32_t>(key[0] >> shift_),
+                  static_cast<uint32_t>(key[1] >> shift_), static_cast<uint32_t>(key[2] >> shift_));
+  }
   // The end key is reached after exactly this many steps, or never (an axis overshot it).
-  long to_end =
+  const long steps_to_end =
       std::abs(end_key[0] - key[0]) + std::abs(end_key[1] - key[1]) + std::abs(end_key[2] - key[2]);
-  uint64_t* cand = nullptr;
-  uint64_t* freed = nullptr;
-  const uint32_t* rank = nullptr;
-  const float* zs = nullptr;
-  std::size_t visits = 0;
+  long to_end = steps_to_end;
+  // The axis of the nearest border (ties to the lowest axis), chosen without branches, which
+  // the rays' directions would make hard to predict.
+  const auto nearest = [&] {
+    const int a = t_max[1] < t_max[0] ? 1 : 0;
+    return t_max[2] < t_max[a] ? 2 : a;
+  };
+  int dim = nearest();
   for (;;) {
     // Visit key.
-    ++visits;
-    const uint32_t k0 = static_cast<uint32_t>(key[0]), k1 = static_cast<uint32_t>(key[1]),
-                   k2 = static_cast<uint32_t>(key[2]);
-    if (new_block) {
-      new_block = false;
-      const uint32_t slot = blockSlot(k0 >> shift_, k1 >> shift_, k2 >> shift_, true);
-      if (slot != 0) {
-        const Block& b = blocks_[slot - 1];
-        cand = words_.data() + b.offset;
-        freed = cand + words_per_bitset_;
-        rank = rank_.data() + (slot - 1) * words_per_bitset_;
-        zs = surface_z_.data() + b.surfaces;
-      } else {
-        cand = nullptr;
-      }
-    }
-    if (cand) {
-      const uint32_t bit = spread[k0 & mask] | (spread[k1 & mask] << 1) | (spread[k2 & mask] << 2);
+    if (inside) {
       const std::size_t w = bit >> 6;
       const uint64_t m = uint64_t{1} << (bit & 63);
-      if (!(freed[w] & m)) {
-        if (!(cand[w] & m)) {
-          freed[w] |= m;
+      if (!(blk.freed[w] & m)) {
+        if (!(blk.cand[w] & m)) {
+          blk.freed[w] |= m;
         } else {
-          const float z_surface = zs[rank[w] + __builtin_popcountll(cand[w] & (m - 1))];
-          const double c[3] = {coord(key[0]), coord(key[1]), coord(key[2])};
+          const float z_surface = blk.zs[blk.rank[w] + __builtin_popcountll(blk.cand[w] & (m - 1))];
+          const double c[3] = {coord(keyAt(0)), coord(keyAt(1)), coord(keyAt(2))};
           const double t = std::clamp(
               ((c[0] - o[0]) * d[0] + (c[1] - o[1]) * d[1] + (c[2] - o[2]) * d[2]) / len2, 0.0,
               1.0);
           // Below the measured surface: evidence against it. Above: the ray passed over it.
-          if (o[2] + t * d[2] < z_surface - pass_margin) freed[w] |= m;
+          if (o[2] + t * d[2] < z_surface - pass_margin) blk.freed[w] |= m;
         }
       }
     }
     // Step to the next voxel.
-    int dim = 0;
-    if (t_max[1] < t_max[dim]) dim = 1;
-    if (t_max[2] < t_max[dim]) dim = 2;
-    key[dim] += step[dim];
     t_max[dim] += t_delta[dim];
-    new_block = (key[dim] & static_cast<int>(mask)) == wrap[dim];
-    if (--to_end == 0 && key[0] == end_key[0] && key[1] == end_key[1] && key[2] == end_key[2]) {
+    const uint32_t moved = ((bit & axis_bits[dim]) - decrement[dim]) & axis_bits[dim];
+    bit = (bit & ~axis_bits[dim]) | moved;
+    if (moved == wrap_bits[dim] && inside) {
+      rel[dim] += step[dim];
+      if (rel[dim] < 0 || rel[dim] >= static_cast<int>(dims_[dim])) {
+        inside = false;
+      } else {
+        table_index += stride[dim];
+        blk =
+            blockAt(table_index, static_cast<uint32_t>(rel[0]) + lo_[0],
+                    static_cast<uint32_t>(rel[1]) + lo_[1], static_cast<uint32_t>(rel[2]) + lo_[2]);
+      }
+    }
+    // Outside the box the key is not the end's (the box holds every end).
+    if (--to_end == 0 && inside && keyAt(0) == end_key[0] && keyAt(1) == end_key[1] &&
+        keyAt(2) == end_key[2]) {
       break;
     }
-    if (std::min(std::min(t_max[0], t_max[1]), t_max[2]) > length) break;
+    // The next step's axis: its border is the nearest, past the end the ray is done.
+    dim = nearest();
+    if (t_max[dim] > length) break;
   }
-  crossings_ += visits;
+  // One visit per step.
+  crossings_ += static_cast<std::size_t>(steps_to_end - to_end);
 }
 
 void FreeSpaceCaster::mergeFrom(const FreeSpaceCaster& other) {

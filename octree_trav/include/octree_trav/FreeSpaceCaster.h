@@ -54,7 +54,8 @@ class FreeSpaceCaster {
   void begin(const octomap::OcTreeKey& lo, const octomap::OcTreeKey& hi,
              SurfaceSource surfaces = {});
 
-  /// Casts the ray from `origin` to `end` (end voxel excluded, as OctoMap's computeRayKeys).
+  /// Casts the ray from `origin` to `end` (end voxel excluded, as OctoMap's computeRayKeys);
+  /// the end's key must lie in the box.
   void cast(const octomap::point3d& origin, const octomap::point3d& end);
 
   /// ORs the voxels `other` freed into this one's; both were begun on the same box.
@@ -72,6 +73,16 @@ class FreeSpaceCaster {
     std::size_t surfaces;  // its first surface height in surface_z_ (in bit order)
   };
 
+  // A block's bitmaps and surfaces, as a ray in it reads them.
+  struct BlockView {
+    uint64_t* cand;
+    uint64_t* freed;
+    const uint32_t* rank;
+    const float* zs;
+  };
+
+  // The block at this entry of the box table (keys >> shift_: bx, by, bz), allocated on first use.
+  BlockView blockAt(std::size_t table_index, uint32_t bx, uint32_t by, uint32_t bz);
   // Returns the block's number + 1 (0: outside the box), allocating it on first use, with its
   // surfaces when `fill`.
   uint32_t blockSlot(uint32_t bx, uint32_t by, uint32_t bz, bool fill);
