@@ -1,5 +1,7 @@
 #include "octree_trav/FreeSpaceCaster.h"
 
+#include <array>
+
 namespace octotrav {
 
 namespace {
@@ -242,19 +244,36 @@ void FreeSpaceCaster::collect(std::vector<KeyUpdate>& out) const {
     order.emplace_back(mortonOf(blocks_[i].bx, blocks_[i].by, blocks_[i].bz), i);
   }
   std::sort(order.begin(), order.end());
+  // A bit's key from its word's and its 6 low bits' shares (disjoint bits of each axis):
+  // a table look-up per bit instead of un-interleaving the whole code.
+  static const std::array<std::array<uint8_t, 3>, 64> kLow = [] {
+    std::array<std::array<uint8_t, 3>, 64> t{};
+    for (uint32_t b = 0; b < 64; ++b) {
+      for (unsigned a = 0; a < 3; ++a) t[b][a] = static_cast<uint8_t>(compactBits16(b >> a));
+    }
+    return t;
+  }();
   const unsigned s3 = 3 * shift_;
   for (const auto& [block_code, i] : order) {
     const Block& b = blocks_[i];
     const uint64_t* freed = words_.data() + b.offset + words_per_bitset_;
+    const uint32_t block_key[3] = {b.bx << shift_, b.by << shift_, b.bz << shift_};
     for (std::size_t w = 0; w < words_per_bitset_; ++w) {
       uint64_t bits = freed[w];
+      if (!bits) continue;
+      const uint64_t word_code = (block_code << s3) | (uint64_t{w} << 6);
+      uint32_t word_key[3];
+      for (unsigned a = 0; a < 3; ++a) {
+        word_key[a] = block_key[a] | (compactBits16(uint64_t{w} >> a) << 2);
+      }
       while (bits) {
         const unsigned bit = static_cast<unsigned>(__builtin_ctzll(bits));
         bits &= bits - 1;
-        const uint64_t local = (uint64_t{w} << 6) | bit;
         KeyUpdate u;
-        u.morton = (block_code << s3) | local;
-        u.key = keyOfMorton(u.morton);
+        u.morton = word_code | bit;
+        u.key = octomap::OcTreeKey(static_cast<uint16_t>(word_key[0] | kLow[bit][0]),
+                                   static_cast<uint16_t>(word_key[1] | kLow[bit][1]),
+                                   static_cast<uint16_t>(word_key[2] | kLow[bit][2]));
         out.push_back(u);
       }
     }
