@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <limits>
 #include <thread>
 
 #include "octree_trav/MortonKey.h"
@@ -42,20 +43,42 @@ void TravOcTree::applyKeyUpdates(const std::vector<KeyUpdate>& updates,
 void TravOcTree::applyKeyUpdatesRecurs(TravOcTreeNode* node, bool just_created, unsigned depth,
                                        const KeyUpdate* begin, const KeyUpdate* end,
                                        BatchContext& ctx) {
-  if (depth == tree_depth) {
-    // One key per leaf: the batch holds each key once.
-    const KeyUpdate& u = *begin;
-    const bool was_occupied = !just_created && isNodeOccupied(node);
+  const auto updateLeaf = [&](TravOcTreeNode* leaf, bool created, const KeyUpdate& u) {
+    const bool was_occupied = !created && isNodeOccupied(leaf);
     if (u.hit) {
-      updateNodeLogOdds(node, ctx.hit_log);
+      updateNodeLogOdds(leaf, ctx.hit_log);
       for (uint32_t i = 0; i < u.sample_count; ++i) {
-        node->addHeightSample(ctx.heights[u.sample_begin + i]);
+        leaf->addHeightSample(ctx.heights[u.sample_begin + i]);
       }
       ctx.changed.push_back(u.key);
     } else {
-      updateNodeLogOdds(node, ctx.miss_log);
-      if (was_occupied && !isNodeOccupied(node)) ctx.changed.push_back(u.key);
+      updateNodeLogOdds(leaf, ctx.miss_log);
+      if (was_occupied && !isNodeOccupied(leaf)) ctx.changed.push_back(u.key);
     }
+  };
+  // After the children: prune, or take the children's maximum (OctoMap's
+  // updateOccupancyChildren), both from one pass over the children; pruneNode is asked only
+  // when all eight exist with one value, which its collapsing rule requires.
+  const auto finish = [&] {
+    float max_log_odds = -std::numeric_limits<float>::max();
+    bool maybe_collapsible = true;
+    const TravOcTreeNode* first = nodeChildExists(node, 0) ? getNodeChild(node, 0) : nullptr;
+    for (unsigned i = 0; i < 8; ++i) {
+      if (!nodeChildExists(node, i)) {
+        maybe_collapsible = false;
+        continue;
+      }
+      const TravOcTreeNode* c = getNodeChild(node, i);
+      const float l = c->getLogOdds();
+      if (l > max_log_odds) max_log_odds = l;
+      if (first == nullptr || c->getValue() != first->getValue()) maybe_collapsible = false;
+    }
+    if (maybe_collapsible && pruneNode(node)) return;
+    node->setLogOdds(max_log_odds);
+  };
+  if (depth == tree_depth) {
+    // One key per leaf: the batch holds each key once.
+    updateLeaf(node, just_created, *begin);
     return;
   }
   if (!just_created && !nodeHasChildren(node)) {
@@ -67,6 +90,18 @@ void TravOcTree::applyKeyUpdatesRecurs(TravOcTreeNode* node, bool just_created, 
     }
     if (all_noop_misses) return;
     expandNode(node);
+  }
+  if (depth + 1 == tree_depth) {
+    // The leaves' parent: each update is a child of its own, in child order (no runs to find,
+    // no thread split at this size, no call per leaf).
+    for (const KeyUpdate* u = begin; u != end; ++u) {
+      const unsigned ci = static_cast<unsigned>(u->morton & 7u);
+      const bool created = !nodeChildExists(node, ci);
+      if (created) createNodeChild(node, ci);
+      updateLeaf(getNodeChild(node, ci), created, *u);
+    }
+    finish();
+    return;
   }
   // The updates of one child share the code's bits above this depth's: a sorted run, found by
   // a binary search (most nodes near the root have one child in the batch: one comparison).
@@ -140,7 +175,7 @@ void TravOcTree::applyKeyUpdatesRecurs(TravOcTreeNode* node, bool just_created, 
     if (counter.size_changed) size_changed = true;
     ctx.changed.insert(ctx.changed.end(), changed_second.begin(), changed_second.end());
   }
-  if (!pruneNode(node)) node->updateOccupancyChildren();
+  finish();
 }
 
 }  // namespace octotrav
