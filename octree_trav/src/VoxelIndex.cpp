@@ -15,6 +15,7 @@ void VoxelIndex::upsert(const IndexedVoxel& v) {
   c.voxels.insert(it, v);
   for (int k = col + 1; k <= kCellColumns; ++k) ++c.begin[k];
   c.columns |= uint64_t{1} << col;
+  c.levels |= levelBit(v.kz);
   ++size_;
 }
 
@@ -32,6 +33,7 @@ bool VoxelIndex::erase(const octomap::OcTreeKey& key) {
   c.voxels.erase(it);
   for (int k = col + 1; k <= kCellColumns; ++k) --c.begin[k];
   if (c.begin[col] == c.begin[col + 1]) c.columns &= ~(uint64_t{1} << col);
+  refreshLevels(c);
   --size_;
   if (c.voxels.empty()) cells_.erase(cx, cy);
   return true;

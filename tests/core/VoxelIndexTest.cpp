@@ -189,5 +189,46 @@ TEST(VoxelIndex, CellsAtTheEdgesOfTheKeyRangeAndOfTilesComeAndGo) {
   EXPECT_EQ(index.size(), 1u);
 }
 
+// Cells skipped by the heights they hold: two storeys 60 levels apart, and storeys 512 levels
+// apart (the same level bit), read at each height; after the upper storey is erased, nothing is
+// read there and the lower storey is read as before.
+TEST(VoxelIndex, ReadsAtOneStoreySeeThatStoreyOnly) {
+  for (int gap : {60, 512}) {
+    VoxelIndex index;
+    std::set<Key3> keys;
+    for (int x = 980; x < 1020; ++x) {
+      for (int y = 990; y < 1010; y += (x % 3 == 0) ? 1 : 4) {
+        for (int z : {500, 500 + gap}) {
+          index.upsert(voxelAt(x, y, z));
+          keys.insert({x, y, z});
+        }
+      }
+    }
+    const auto read = [&](int kz_lo, int kz_hi) {
+      std::vector<Key3> got;
+      index.forEachInDisc(1000, 1000, 25.0, kz_lo, kz_hi,
+                          [&](const IndexedVoxel& v) { got.emplace_back(v.kx, v.ky, v.kz); });
+      std::sort(got.begin(), got.end());
+      return got;
+    };
+    for (int base : {500, 500 + gap}) {
+      EXPECT_EQ(read(base - 8, base + 11),
+                bruteDisc(keys, 1000, 1000, 625, -1, base - 8, base + 11))
+          << "gap " << gap << " at " << base;
+    }
+    for (const auto& [x, y, z] : std::set<Key3>(keys)) {
+      if (z != 500 + gap) continue;
+      ASSERT_TRUE(index.erase(octomap::OcTreeKey(x, y, z)));
+      keys.erase({x, y, z});
+    }
+    EXPECT_TRUE(read(500 + gap - 8, 500 + gap + 11).empty()) << "gap " << gap;
+    EXPECT_EQ(read(492, 511), bruteDisc(keys, 1000, 1000, 625, -1, 492, 511)) << "gap " << gap;
+    std::size_t in_cell = 0;
+    index.forEachInCell(1000 >> VoxelIndex::kCellBits, 1000 >> VoxelIndex::kCellBits, 400, 700,
+                        [&](const IndexedVoxel&) { ++in_cell; });
+    EXPECT_GT(in_cell, 0u);
+  }
+}
+
 }  // namespace
 }  // namespace octotrav

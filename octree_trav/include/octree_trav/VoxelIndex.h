@@ -111,7 +111,25 @@ class VoxelIndex {
     /// bit c set: column c holds voxels (a wide disc over a sparse map skips the empty ones
     /// eight at a time)
     uint64_t columns = 0;
+    /// bit b set: a voxel with (kz >> 3) % 64 == b (a wide disc skips the cells that hold
+    /// nothing at the heights it reads: the other storey, the ceiling, above a far ring)
+    uint64_t levels = 0;
   };
+  static constexpr int kLevelBits = 3;  // kz >> 3: blocks of 8 levels
+  static uint64_t levelBit(int kz) { return uint64_t{1} << ((kz >> kLevelBits) & 63); }
+  /// The level bits a read of [kz_lo, kz_hi] may meet.
+  static uint64_t levelMask(int kz_lo, int kz_hi) {
+    const int b0 = kz_lo >> kLevelBits, b1 = kz_hi >> kLevelBits;
+    if (b1 - b0 >= 63) return ~uint64_t{0};
+    uint64_t m = 0;
+    for (int b = b0; b <= b1; ++b) m |= uint64_t{1} << (b & 63);
+    return m;
+  }
+  /// Recomputes c.levels from its voxels (after an erase).
+  static void refreshLevels(Cell& c) {
+    c.levels = 0;
+    for (const IndexedVoxel& v : c.voxels) c.levels |= levelBit(v.kz);
+  }
   /// Bits lo..hi (0 <= lo <= hi <= 7) of a cell row.
   static uint32_t rowBits(int lo, int hi) { return (0xFFu >> (7 - hi)) & (0xFFu << lo); }
   static uint32_t cellKey(int cx, int cy) {
@@ -160,11 +178,12 @@ void VoxelIndex::forEachColumnInDisc(int kx, int ky, double r_vox, int kz_lo, in
   const int r = isqrt(r2i);
   const int x0 = std::max(0, kx - r), x1 = std::min(65535, kx + r);
   const int y0 = std::max(0, ky - r), y1 = std::min(65535, ky + r);
+  const uint64_t levels = levelMask(kz_lo, kz_hi);
   for (int cy = y0 >> kCellBits; cy <= (y1 >> kCellBits); ++cy) {
     const int ya = std::max(y0, cy << kCellBits), yb = std::min(y1, (cy << kCellBits) + 7);
     for (int cx = x0 >> kCellBits; cx <= (x1 >> kCellBits); ++cx) {
       const Cell* c = cell(cx, cy);
-      if (!c) continue;
+      if (!c || !(c->levels & levels)) continue;
       const int base_x = cx << kCellBits;
       const int xa = std::max(x0, base_x), xb = std::min(x1, base_x + 7);
       for (int y = ya; y <= yb; ++y) {
@@ -212,9 +231,9 @@ template <typename F>
 void VoxelIndex::forEachInCell(int cx, int cy, int kz_lo, int kz_hi, F&& f) const {
   if (kz_hi < kz_lo) return;
   const Cell* c = cell(cx, cy);
-  if (!c) return;
-  for (int col = 0; col < kCellColumns; ++col) {
-    if (c->begin[col] == c->begin[col + 1]) continue;
+  if (!c || !(c->levels & levelMask(kz_lo, kz_hi))) return;
+  for (uint64_t bits = c->columns; bits; bits &= bits - 1) {
+    const int col = __builtin_ctzll(bits);
     const IndexedVoxel *b, *e;
     columnRange(*c, col, kz_lo, kz_hi, b, e);
     for (; b != e; ++b) f(*b);
