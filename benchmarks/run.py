@@ -168,29 +168,46 @@ def main():
                                "config", "cyclonedds-loopback.xml")
             env["CYCLONEDDS_URI"] = "file://" + cfg
             print("running the DDS queries and ddsperf", file=sys.stderr)
-            srv = subprocess.Popen([server, "--map", os.path.join(tmp, "map_0.1.ot"), "--save-to",
-                                    os.path.join(tmp, "served.ot"), "--domain", "230"],
-                                   env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-            try:
-                d = json.loads(subprocess.run(
-                    [dds, "--domain", "230", "--scans", scans, "--x0", "-10", "--y0", "-10",
-                     "--size", "20"], env=env, check=True, capture_output=True,
-                    text=True).stdout.strip().splitlines()[-1])
-            finally:
-                srv.send_signal(2)
-                srv.wait(timeout=60)
-            pong = subprocess.Popen(["ddsperf", "-D", "6", "-i", "231", "pong"], env=env,
-                                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-            ping = subprocess.run(["ddsperf", "-D", "5", "-i", "231", "ping"], env=env,
-                                  capture_output=True, text=True).stdout
-            pong.wait(timeout=30)
-            half = [float(l.split(" 50% ")[1].split("us")[0]) for l in ping.splitlines()
-                    if " 50% " in l]
-            # ddsperf prints half the round trip: doubled, like with like.
-            rtt_ms = 2 * sorted(half)[len(half) // 2] / 1e3 if half else float("nan")
-            r1 = d["one_point_p50_ms"] / rtt_ms
-            table.add("one-point query round trip over DDS, p50 [ms]", f"{d['one_point_p50_ms']:.3f}",
-                      f"{rtt_ms:.3f} (ddsperf)", f"{r1:.1f}x", "<= 3x", yes(r1 <= 3))
+
+            def ours():
+                srv = subprocess.Popen([server, "--map", os.path.join(tmp, "map_0.1.ot"),
+                                        "--save-to", os.path.join(tmp, "served.ot"), "--domain",
+                                        "230"], env=env, stdout=subprocess.DEVNULL,
+                                       stderr=subprocess.DEVNULL)
+                try:
+                    return json.loads(subprocess.run(
+                        [dds, "--domain", "230", "--scans", scans, "--x0", "-10", "--y0", "-10",
+                         "--size", "20"], env=env, check=True, capture_output=True,
+                        text=True).stdout.strip().splitlines()[-1])
+                finally:
+                    srv.send_signal(2)
+                    srv.wait(timeout=60)
+
+            def ddsperf_rtt_ms():
+                pong = subprocess.Popen(["ddsperf", "-D", "6", "-i", "231", "pong"], env=env,
+                                        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                ping = subprocess.run(["ddsperf", "-D", "5", "-i", "231", "ping"], env=env,
+                                      capture_output=True, text=True).stdout
+                pong.wait(timeout=30)
+                half = [float(l.split(" 50% ")[1].split("us")[0]) for l in ping.splitlines()
+                        if " 50% " in l]
+                # ddsperf prints half the round trip: doubled, like with like.
+                return 2 * sorted(half)[len(half) // 2] / 1e3 if half else float("nan")
+
+            # The machine's speed drifts over minutes: ours and ddsperf are measured in turns, and
+            # the round trip's ratio is the median of the rounds' ratios (each round's two
+            # figures taken a few seconds apart); the other figures are the middle round's.
+            rounds = []
+            for _ in range(1 if a.quick else 3):
+                d_i = ours()
+                rounds.append((d_i["one_point_p50_ms"] / ddsperf_rtt_ms(), d_i))
+            rounds.sort(key=lambda r: r[0])
+            r1, d = rounds[len(rounds) // 2]
+            rtt_ms = d["one_point_p50_ms"] / r1
+            table.add("one-point query round trip over DDS, p50 [ms]"
+                      + (f" (median of {len(rounds)} rounds)" if len(rounds) > 1 else ""),
+                      f"{d['one_point_p50_ms']:.3f}", f"{rtt_ms:.3f} (ddsperf)", f"{r1:.1f}x",
+                      "<= 3x", yes(r1 <= 3))
             table.add("10,000-point query over DDS, p50 [ms]", f"{d['query_10k_p50_ms']:.1f}", "-",
                       "-", "< 10 ms", yes(d["query_10k_p50_ms"] < 10))
             table.add("one-point queries per second, 4 clients at once", f"{d['clients4_qps']:.0f}",
