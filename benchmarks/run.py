@@ -139,8 +139,10 @@ def main():
                   f"{f['tenth2_median_ms']:.0f}", f"{fr:.2f}", "<= 1.20", yes(fr <= 1.2))
 
         # 5-6. Files and in-process queries on a 50 x 50 m site at 0.05 m.
+        # With the 0.1 m map the DDS section serves: its 10,000-point batch answered in process.
         kcmd = [b("octotrav_bench_kernels"), "--site-m", "20" if a.quick else "50",
-                "--benchmark_format=json", "--benchmark_min_time=0.2"]
+                "--map", os.path.join(tmp, "map_0.1.ot"), "--x0", "-10", "--y0", "-10",
+                "--size", "20", "--benchmark_format=json", "--benchmark_min_time=0.2"]
         k = json.loads(subprocess.run(kcmd, check=True, capture_output=True, text=True).stdout)
         bm = {x["name"]: x for x in k["benchmarks"]}
         site = "20 x 20" if a.quick else "50 x 50"
@@ -210,6 +212,11 @@ def main():
                       "<= 3x", yes(r1 <= 3))
             table.add("10,000-point query over DDS, p50 [ms]", f"{d['query_10k_p50_ms']:.1f}", "-",
                       "-", "< 10 ms", yes(d["query_10k_p50_ms"] < 10))
+            mq = bm.get("BM_MapQueries10kBatch/real_time")
+            if mq:
+                table.add(f"the same 10,000 points in process, one batch [ms] "
+                          f"({mq['inferred']:.0f} predicted of {mq['found']:.0f} answered)",
+                          f"{mq['real_time']:.1f}", "-", "-", "-", "-")
             table.add("one-point queries per second, 4 clients at once", f"{d['clients4_qps']:.0f}",
                       "-", "-", ">= 5000", yes(d["clients4_qps"] >= 5000))
             r2 = d["streaming_p99_ms"] / d["one_point_p99_ms"]

@@ -4,6 +4,9 @@
 // built straight into the tree (no ray casting), scored once. Options before Google Benchmark's
 // own:
 //   --site-m M  --resolution M
+//   --map FILE [--x0 X --y0 Y --size M]  also BM_MapQueries10kBatch: 10,000 points drawn from
+//       the square on the ground (z = 0) of a saved map, in one batch, the points and the map
+//       the DDS benchmark (octotrav_bench_dds) queries through the server
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -173,13 +176,60 @@ void BM_FullRecompute(benchmark::State& state) {
 }
 BENCHMARK(BM_FullRecompute)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+std::string g_map_path;
+double g_x0 = -10, g_y0 = -10, g_size = 20;
+
+// The batch the DDS benchmark sends, answered in process: what the server computes of its 10,000
+// point round trip. Most points of the square lie between rings or off the map, so most of the
+// cost is predictions.
+void BM_MapQueries10kBatch(benchmark::State& state) {
+  static std::unique_ptr<octotrav::TraversabilityMap> map = [] {
+    auto loaded = octotrav::TraversabilityMap::load(g_map_path, params());
+    return loaded ? std::move(*loaded) : nullptr;
+  }();
+  if (!map) {
+    state.SkipWithError(("cannot load " + g_map_path).c_str());
+    return;
+  }
+  // As octotrav_bench_dds draws them (mt19937 seeded 3, x then y).
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0.0, g_size);
+  std::vector<std::array<double, 3>> pts(10000);
+  for (auto& p : pts) {
+    p[0] = g_x0 + u(rng);
+    p[1] = g_y0 + u(rng);
+    p[2] = 0.0;
+  }
+  std::size_t found = 0, inferred = 0;
+  for (auto _ : state) {
+    found = inferred = 0;
+    for (const auto& a : map->queryPoints(pts)) {
+      found += a.found;
+      inferred += a.found && (a.flags & octotrav::kFlagInferred);
+    }
+  }
+  state.counters["found"] = double(found);
+  state.counters["inferred"] = double(inferred);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::vector<char*> rest = {argv[0]};
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if ((a == "--site-m" || a == "--resolution") && i + 1 < argc) {
+    if (a == "--map" && i + 1 < argc) {
+      g_map_path = argv[++i];
+    } else if ((a == "--x0" || a == "--y0" || a == "--size") && i + 1 < argc) {
+      char* end = nullptr;
+      const double v = std::strtod(argv[++i], &end);
+      if (end == argv[i] || *end != '\0' || !std::isfinite(v) || (a == "--size" && !(v > 0))) {
+        std::fprintf(stderr, "octotrav_bench_kernels: %s needs a number%s\n", a.c_str(),
+                     a == "--size" ? " above 0" : "");
+        return 2;
+      }
+      (a == "--x0" ? g_x0 : a == "--y0" ? g_y0 : g_size) = v;
+    } else if ((a == "--site-m" || a == "--resolution") && i + 1 < argc) {
       const double v = std::atof(argv[++i]);
       if (!(v > 0)) {
         std::fprintf(stderr, "octotrav_bench_kernels: %s needs a positive number\n", a.c_str());
@@ -189,6 +239,11 @@ int main(int argc, char** argv) {
     } else {
       rest.push_back(argv[i]);
     }
+  }
+  if (!g_map_path.empty()) {
+    benchmark::RegisterBenchmark("BM_MapQueries10kBatch", BM_MapQueries10kBatch)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
   }
   int n = static_cast<int>(rest.size());
   benchmark::Initialize(&n, rest.data());

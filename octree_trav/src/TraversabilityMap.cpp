@@ -1,6 +1,7 @@
 #include "octree_trav/TraversabilityMap.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -863,21 +864,31 @@ std::vector<VoxelAnswer> TraversabilityMap::queryPoints(
   const unsigned shares = pending.size() >= 256 ? threads_ : 1u;
   // The cache's tables cost more than a few predictions save: small batches go without.
   const bool cache = pending.size() >= 32;
-  const std::size_t per = (pending.size() + shares - 1) / shares;
+  // A prediction costs from a few bounds tests (nothing around it: most points off the map) to a
+  // gather of the whole 3.2 m disc, and such points lie together: each thread takes runs of
+  // kPredictionGrain from a shared counter as it finishes (fixed halves left one thread idle
+  // while the other did most of the work). Each answer goes to its own slot, so the result does
+  // not depend on the schedule.
+  constexpr std::size_t kPredictionGrain = 32;
+  std::atomic<std::size_t> next{0};
   parallelFor(
       shares, shares,
-      [&](std::size_t k) {
+      [&](std::size_t) {
         ColumnInference inference(estimator_, index_, params_.resolution_m, cache);
-        const std::size_t b = std::min(pending.size(), (k + 1) * per);
-        for (std::size_t j = k * per; j < b; ++j) {
-          const Item& it = *pending[j];
-          VoxelAnswer inferred = inference.infer(it.key, points[it.i][2], res);
-          if (!inferred.found) continue;
-          const octomap::point3d c = tree_->keyToCoord(inferred.key);
-          inferred.x = c.x();
-          inferred.y = c.y();
-          inferred.z = c.z();
-          out[it.i] = inferred;
+        for (;;) {
+          const std::size_t a = next.fetch_add(kPredictionGrain, std::memory_order_relaxed);
+          if (a >= pending.size()) return;
+          const std::size_t b = std::min(pending.size(), a + kPredictionGrain);
+          for (std::size_t j = a; j < b; ++j) {
+            const Item& it = *pending[j];
+            VoxelAnswer inferred = inference.infer(it.key, points[it.i][2], res);
+            if (!inferred.found) continue;
+            const octomap::point3d c = tree_->keyToCoord(inferred.key);
+            inferred.x = c.x();
+            inferred.y = c.y();
+            inferred.z = c.z();
+            out[it.i] = inferred;
+          }
         }
       },
       1);

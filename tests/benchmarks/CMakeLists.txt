@@ -7,7 +7,7 @@ if(TARGET octotrav_bench_make_scans AND TARGET octotrav_bench_ingest)
            COMMAND octotrav_bench_make_scans flat_floor --max-scans 3 --out ${_scans})
   set_tests_properties(benchmarks.make_scans PROPERTIES LABELS benchmarks
                        FIXTURES_SETUP bench_scans PASS_REGULAR_EXPRESSION "^3 scans")
-  foreach(engine ours exact octomap)
+  foreach(engine exact octomap)
     add_test(NAME benchmarks.ingest_${engine}
              COMMAND octotrav_bench_ingest --engine ${engine} --resolution 0.1 --scans ${_scans}
                      --full-recompute --io ${CMAKE_CURRENT_BINARY_DIR})
@@ -15,6 +15,14 @@ if(TARGET octotrav_bench_make_scans AND TARGET octotrav_bench_ingest)
                          FIXTURES_REQUIRED bench_scans
                          PASS_REGULAR_EXPRESSION "\"scans\":3,")
   endforeach()
+  # Ours also saves its map, for the kernels' queries of a saved map below.
+  set(_bench_map ${CMAKE_CURRENT_BINARY_DIR}/flat_floor_3.ot)
+  add_test(NAME benchmarks.ingest_ours
+           COMMAND octotrav_bench_ingest --engine ours --resolution 0.1 --scans ${_scans}
+                   --full-recompute --io ${CMAKE_CURRENT_BINARY_DIR} --save ${_bench_map})
+  set_tests_properties(benchmarks.ingest_ours PROPERTIES LABELS benchmarks
+                       FIXTURES_REQUIRED bench_scans FIXTURES_SETUP bench_map
+                       PASS_REGULAR_EXPRESSION "\"scans\":3,")
   add_test(NAME benchmarks.ingest_simulated
            COMMAND octotrav_bench_ingest --engine ours --scene flat_floor --max-scans 2)
   set_tests_properties(benchmarks.ingest_simulated PROPERTIES LABELS benchmarks
@@ -29,6 +37,19 @@ if(TARGET octotrav_bench_kernels)
            COMMAND octotrav_bench_kernels --site-m 3 --benchmark_min_time=0.001)
   set_tests_properties(benchmarks.kernels PROPERTIES LABELS benchmarks
                        PASS_REGULAR_EXPRESSION "BM_MapLoad")
+  if(TARGET octotrav_bench_ingest AND TARGET octotrav_bench_make_scans)
+    add_test(NAME benchmarks.kernels_map
+             COMMAND octotrav_bench_kernels --site-m 3 --map ${_bench_map} --x0 -3 --y0 -3
+                     --size 6 --benchmark_filter=BM_MapQueries --benchmark_min_time=0.001)
+    set_tests_properties(benchmarks.kernels_map PROPERTIES LABELS benchmarks
+                         FIXTURES_REQUIRED bench_map
+                         PASS_REGULAR_EXPRESSION "BM_MapQueries10kBatch.*inferred="
+                         FAIL_REGULAR_EXPRESSION "cannot load")
+    add_test(NAME benchmarks.kernels_refuses_bad_size
+             COMMAND octotrav_bench_kernels --map ${_bench_map} --size -1)
+    set_tests_properties(benchmarks.kernels_refuses_bad_size PROPERTIES LABELS benchmarks
+                         PASS_REGULAR_EXPRESSION "--size needs a number above 0")
+  endif()
 endif()
 if(TARGET octotrav_bench_scenarios)
   add_test(NAME benchmarks.scenarios COMMAND octotrav_bench_scenarios step_05)
