@@ -143,13 +143,11 @@ Result<ServerOptions> ServerOptions::parse(const std::vector<std::string>& args)
       double& rate = a == "--grid-rate" ? o.ros2.grid_rate_hz : o.ros2.marker_rate_hz;
       if (Status s = parseNumber(a, v, 0, 100, "a rate in [0, 100] Hz", rate); !s.isOk()) return s;
     } else {
-      char* end = nullptr;
-      const long d = std::strtol(v.c_str(), &end, 10);
-      // DDS domain ids are 0..232 (the RTPS port mapping's limit).
-      if (v.empty() || *end != '\0' || d < 0 || d > 232) {
-        return Status::invalid("octotrav-server: --domain '" + v + "' is not a domain id 0..232");
-      }
-      o.domain = static_cast<uint32_t>(d);
+      // DDS domain ids are 0..232 (the RTPS port mapping's limit); digits only, as the other
+      // whole-number options (strtol took a sign and leading spaces).
+      unsigned d = 0;
+      if (Status s = parseWhole(a, v, 0, 232, "a domain id 0..232", d); !s.isOk()) return s;
+      o.domain = d;
     }
   }
   if (o.save_to.empty()) o.save_to = o.map;

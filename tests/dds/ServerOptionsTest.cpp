@@ -49,6 +49,10 @@ TEST(ServerOptions, RefusesBadOptionsNamingThem) {
   expectRefused({"--autosave", "soon"}, "'soon'");
   expectRefused({"--domain", "233"}, "--domain '233'");
   expectRefused({"--domain", "7x"}, "'7x'");
+  expectRefused({"--domain", "+5"}, "--domain '+5' is not a domain id 0..232");
+  expectRefused({"--domain", " 5"}, "--domain ' 5'");
+  expectRefused({"--domain", "-0"}, "--domain '-0'");
+  expectRefused({"--domain", ""}, "--domain ''");
   // A server has nobody to ask for a refresh: 0 would leave the scores stale for good.
   expectRefused({"--refresh-every", "0"}, "--refresh-every 0");
   expectRefused({"--refresh-every", "-1"}, "--refresh-every '-1'");
