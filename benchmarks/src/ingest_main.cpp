@@ -176,6 +176,7 @@ int main(int argc, char** argv) {
   }
 
   std::vector<double> scan_s, trav_s, insert_s;
+  std::vector<double> points_n, changed_n, recomputed_n;  // per scan, for --per-scan
   double changed_sum = 0, recomputed_sum = 0;
   std::size_t points = 0;
   std::size_t index = 0;
@@ -208,6 +209,9 @@ int main(int argc, char** argv) {
       insert_s.push_back(r->seconds_insert);
       changed_sum += double(r->voxels_changed - r->voxels_unchanged);
       recomputed_sum += double(r->voxels_recomputed);
+      points_n.push_back(double(s->points_sensor.size()));
+      changed_n.push_back(double(r->voxels_changed - r->voxels_unchanged));
+      recomputed_n.push_back(double(r->voxels_recomputed));
     }
   }
   if (map && map->traversabilityPending()) {
@@ -292,9 +296,15 @@ int main(int argc, char** argv) {
 
   if (!per_scan_csv.empty()) {
     std::ofstream f(per_scan_csv);
-    f << "scan,seconds,seconds_traversability\n";
-    for (std::size_t i = 0; i < scan_s.size(); ++i)
-      f << i << "," << scan_s[i] << "," << (i < trav_s.size() ? trav_s[i] : 0.0) << "\n";
+    f << "scan,seconds,seconds_traversability,seconds_insert,points,voxels_changed,"
+         "voxels_recomputed\n";
+    const auto at = [](const std::vector<double>& v, std::size_t i) {
+      return i < v.size() ? v[i] : 0.0;
+    };
+    for (std::size_t i = 0; i < scan_s.size(); ++i) {
+      f << i << "," << scan_s[i] << "," << at(trav_s, i) << "," << at(insert_s, i) << ","
+        << at(points_n, i) << "," << at(changed_n, i) << "," << at(recomputed_n, i) << "\n";
+    }
   }
   return 0;
 }

@@ -362,13 +362,21 @@ void TraversabilityMap::indexChanges(const std::vector<octomap::OcTreeKey>& keys
         continue;
       }
       index_.upsert(fresh);
-    } else if (index_.erase(k) && node) {
+    } else if (index_.erase(k)) {
       // A voxel that stopped being occupied: it no longer answers anything.
-      TravOcTreeNode* m = tree_->search(k);
-      const bool was_scored = m->scoreQuantized() != TravOcTreeNode::kNoScore;
-      m->clearTraversability();
-      m->clearHeightStats();
-      if (was_scored) last_changed_.push_back(k);
+      if (node) {
+        TravOcTreeNode* m = tree_->search(k);
+        const bool was_scored = m->scoreQuantized() != TravOcTreeNode::kNoScore;
+        m->clearTraversability();
+        m->clearHeightStats();
+        if (was_scored) last_changed_.push_back(k);
+      }
+    } else {
+      // Not occupied, before or now (a hit that left a free voxel free, as where rays pass
+      // through a doorway or the ground's edge): estimates read occupied voxels only, so nothing
+      // depends on it. On the two_storey scans at 0.05 m, up to half of a scan's keys.
+      changed.pop_back();
+      ++last_unchanged_;
     }
   }
   for (const auto& k : changed) {

@@ -251,5 +251,41 @@ TEST(IncrementalUpdate, RecomputedCountDependsOnTheChangeNotOnTheMapSize) {
   EXPECT_EQ(counts[0], counts[1]);
 }
 
+// A hit that leaves a free voxel free (the ray of a far point through a doorway, the edge of
+// the ground) changes nothing an estimate reads: estimates read occupied voxels only. It is
+// counted as unchanged and recomputes nothing; the same hit in unknown space makes the voxel
+// occupied, and the floor around it is recomputed.
+TEST(IncrementalUpdate, AHitThatLeavesAFreeVoxelFreeRecomputesNothing) {
+  for (const bool made_free : {true, false}) {
+    TraversabilityMap map(testParams(0.05));
+    addEndpoints(map,
+                 sampleSurface(-1.0, 1.0, -1.0, 1.0, 0.025, [](double, double) { return 0.012; }));
+    const octomap::point3d above(0.2f, 0.1f, 0.32f);  // in the floor voxels' clearance
+    TravOcTree& tree = map.mutableTree();
+    octomap::OcTreeKey k;
+    ASSERT_TRUE(tree.coordToKeyChecked(above, k));
+    if (made_free) {
+      for (int i = 0; i < 20; ++i) tree.updateNode(k, false);
+      ASSERT_FALSE(tree.isNodeOccupied(tree.search(k)));
+    }
+    octomap::Pointcloud pc;
+    pc.push_back(above);
+    const octomap::point3d origin(0.2f, 0.1f, 1.0f);
+    auto r = map.insertScanWorld(pc, origin);
+    ASSERT_TRUE(r.isOk()) << r.status().message();
+    const TravOcTreeNode* node = tree.search(k);
+    ASSERT_NE(node, nullptr);
+    EXPECT_EQ(tree.isNodeOccupied(node), !made_free);
+    if (made_free) {
+      EXPECT_EQ(r->voxels_changed, r->voxels_unchanged);
+      EXPECT_EQ(r->voxels_recomputed, 0u);
+    } else {
+      EXPECT_GT(r->voxels_changed, r->voxels_unchanged);
+      EXPECT_GT(r->voxels_recomputed, 100u);
+    }
+    expectEqualToFullRecompute(map);
+  }
+}
+
 }  // namespace
 }  // namespace octotrav
