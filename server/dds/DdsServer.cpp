@@ -186,11 +186,14 @@ struct DdsServer::Impl {
           stats->condition(), clear->condition(), stop_guard.get()}) {
       ddsCheck(dds_waitset_attach(request_waitset.get(), c, c), "dds_waitset_attach");
     }
-    // The refreshes the service makes by itself (idle input, before a save) are published like
-    // a scan's change, from whichever thread made them.
+    // Every change is published from the listener, which the service calls in revision order
+    // whichever thread made the change (a scan on the input thread against a clear on the
+    // request thread): a subscriber that applies updates as they come keeps the map's order.
+    // The threads that call the service publish the status after their calls; the service's
+    // own refreshes (idle input, before a save, autosave) have nobody else to do it.
     service.setChangeListener([this](const MapChange& c) {
       publishUpdate(c);
-      publishStatus();
+      if (c.by_service) publishStatus();
     });
   }
 
@@ -245,17 +248,16 @@ struct DdsServer::Impl {
             [&](const auto& m) { changed |= !service.setPose(toPoseStamped(m)).isOk(); });
         flippers.drain<octotrav_msgs_msg_dds__FlipperState_>(
             [&](const auto& m) { changed |= !service.setFlippers(toFlippers(m)).isOk(); });
+        // Their changes are published by the service's listener.
         tactile.drain<octotrav_msgs_msg_dds__TactileFrame_>([&](const auto& m) {
-          auto r = service.insertTactile(toTactile(m));
-          if (r) publishUpdate(r.value());
+          (void)service.insertTactile(toTactile(m));
           changed = true;
         });
         scan.drain<octotrav_msgs_msg_dds__Scan_>([&](const auto& m) {
-          auto r = service.insertScan(toScan(m));
-          if (r) publishUpdate(r.value());
+          (void)service.insertScan(toScan(m));
           changed = true;
         });
-        changed |= ros2->pollInputs([&](const MapChange& c) { publishUpdate(c); });
+        changed |= ros2->pollInputs([](const MapChange&) {});
         if (changed || n > 0) publishStatus();
         // Published through the listener, status included.
         if (Status s = service.refreshIfIdle(); !s.isOk()) {
@@ -410,8 +412,7 @@ struct DdsServer::Impl {
         if (r) {
           uint64_t surface = 0;
           for (const auto& v : r->changed) surface += v.found ? 1 : 0;
-          fresh.surface_voxels = surface;
-          publishUpdate(r.value());
+          fresh.surface_voxels = surface;  // the change is published by the listener
         }
         load_cache.put(req.client_guid_, req.sequence_number_, fresh);
         publishStatus();
@@ -432,7 +433,6 @@ struct DdsServer::Impl {
         fresh.status = code(r.status());
         fresh.message = r.status().message();
         fresh.revision = service.revision();
-        if (r) publishUpdate(r.value());
         clear_cache.put(req.client_guid_, req.sequence_number_, fresh);
         publishStatus();
         c = &fresh;

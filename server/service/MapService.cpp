@@ -153,7 +153,11 @@ Status MapService::checkPoint(const TraversabilityMap& map, double x, double y, 
 
 Result<MapChange> MapService::applyChange(const LeftRightMap::Change& change,
                                           bool report_all_surface_before,
-                                          const std::function<void()>& on_applied) {
+                                          const std::function<void()>& on_applied,
+                                          bool by_service) {
+  // Held from the change to its report: changes from other threads (a scan against a clear, an
+  // idle refresh against a save) reach the listener in the order of their revisions.
+  auto hold = map_.holdChanges();
   std::vector<octomap::OcTreeKey> before;
   if (report_all_surface_before) {
     before = map_.read([](const TraversabilityMap& m, uint64_t) { return surfaceKeys(m); });
@@ -192,6 +196,8 @@ Result<MapChange> MapService::applyChange(const LeftRightMap::Change& change,
     if (on_applied) on_applied();
   });
   if (!s.isOk()) return s;
+  out.by_service = by_service;
+  report(out);
   return out;
 }
 
@@ -487,7 +493,7 @@ Result<std::optional<MapChange>> MapService::refreshPending() {
         map->refreshTraversability();
         return Status::ok();
       },
-      false);
+      false, {}, true);
   if (!r) {
     if (r.status().message() == kNothingPending) return std::optional<MapChange>();
     return r.status();
@@ -509,9 +515,8 @@ std::optional<std::chrono::milliseconds> MapService::untilIdleRefresh() const {
 Status MapService::refreshIfIdle() {
   const auto until = untilIdleRefresh();
   if (!until || until->count() > 0) return Status::ok();
-  auto r = refreshPending();
+  auto r = refreshPending();  // the change goes to the listener
   if (!r) return r.status();
-  if (r.value()) report(*r.value());
   return Status::ok();
 }
 
@@ -544,10 +549,9 @@ Result<std::string> MapService::save(const std::string& path) {
   // A loaded map keeps its stored scores: the file must have current ones, so pending scans
   // are folded in first, and no scan may come in before the file is written.
   auto hold = map_.holdChanges();
+  // The refresh goes to the listener like every change.
   auto refreshed = refreshPending();
   if (!refreshed) return refuse("save_failed", refreshed.status());
-  // Reported under the hold: no later scan's update can be published before this one.
-  if (refreshed.value()) report(*refreshed.value());
   Status s = map_.read([&](const TraversabilityMap& m, uint64_t) { return m.save(target); });
   if (!s.isOk()) return refuse("save_failed", s);
   return target;

@@ -26,10 +26,11 @@ namespace octotrav::server {
 /// concurrently with a change and read the last completed revision (see LeftRightMap).
 class MapService {
  public:
-  /// Gets the changes the service makes by itself, which no caller gets as a return value: the
-  /// traversability refresh before a save and after idle input. Called after the change, never
-  /// under a lock queries wait for (a save calls it while holding other changes off, so that
-  /// its update is published before any later scan's); it must not change the map.
+  /// Gets every change that made a new revision, in revision order, whichever thread made it:
+  /// the calls' (scans, touches, load, clear: also returned to the caller) and the service's
+  /// own (the traversability refresh after idle input and before a save, `by_service`). Called
+  /// while other changes are held off, so that a publisher that sends what it gets keeps the
+  /// revisions in order; never under a lock queries wait for. It must not change the map.
   using ChangeListener = std::function<void(const MapChange&)>;
 
   /// @throws std::invalid_argument when params do not validate or config.refresh_every is 0
@@ -95,9 +96,11 @@ class MapService {
                     const char* what) const;
   /// Applies a change to the map; on_applied runs before readers can see the new revision
   /// (so that counters and revision agree for every reader).
+  /// The change goes to the listener before another can be made.
   Result<MapChange> applyChange(const LeftRightMap::Change& change, bool report_all_surface_before,
-                                const std::function<void()>& on_applied = {});
-  /// Hands a change of the service's own to the listener.
+                                const std::function<void()>& on_applied = {},
+                                bool by_service = false);
+  /// Hands a change to the listener.
   void report(const MapChange& change);
 
   RobotParams params_;

@@ -47,6 +47,9 @@ struct MapChange {
   uint64_t revision = 0;
   double resolution = 0;
   std::vector<VoxelAnswer> changed;  ///< found == false: no longer a surface voxel
+  /// The service made it by itself (the traversability refresh after idle input or before a
+  /// save), not a call that returned it.
+  bool by_service = false;
 };
 
 struct VoxelList {

@@ -48,6 +48,11 @@ octotrav_add_test(dds_map_service_refresh_test PREFIX dds
   SOURCES MapServiceRefreshTest.cpp
   LIBS octotrav::octotrav_map_service)
 
+# Changes from several threads reach the listener (MapUpdate) in revision order, without DDS.
+octotrav_add_test(dds_map_service_change_order_test PREFIX dds
+  SOURCES MapServiceChangeOrderTest.cpp
+  LIBS octotrav::octotrav_map_service)
+
 # The second copy of the service's map taking the first's estimates, without DDS.
 octotrav_add_test(dds_map_service_estimate_share_test PREFIX dds
   SOURCES MapServiceEstimateShareTest.cpp

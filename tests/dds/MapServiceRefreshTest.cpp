@@ -100,7 +100,13 @@ TEST(MapServiceRefresh, IdleInputFoldsPendingScansInThroughTheListener) {
   service.setChangeListener([&](const MapChange& c) { heard.push_back(c); });
   EXPECT_FALSE(service.untilIdleRefresh().has_value());  // nothing pending
   const auto inserted = std::chrono::steady_clock::now();
-  ASSERT_TRUE(service.insertScan(floorPatch(-0.5, 1.0)));
+  auto scan = service.insertScan(floorPatch(-0.5, 1.0));
+  ASSERT_TRUE(scan);
+  // The scan's own change is heard too, as a call's (its scores are still pending).
+  ASSERT_EQ(heard.size(), 1u);
+  EXPECT_FALSE(heard[0].by_service);
+  EXPECT_EQ(heard[0].revision, scan->revision);
+  heard.clear();
   auto until = service.untilIdleRefresh();
   ASSERT_TRUE(until.has_value());
   EXPECT_LE(until->count(), 100);
@@ -117,6 +123,7 @@ TEST(MapServiceRefresh, IdleInputFoldsPendingScansInThroughTheListener) {
   EXPECT_GE(std::chrono::steady_clock::now() - inserted, std::chrono::milliseconds(100));
   EXPECT_TRUE(service.refreshIfIdle().isOk());
   ASSERT_EQ(heard.size(), 1u);
+  EXPECT_TRUE(heard[0].by_service);
   EXPECT_TRUE(anyScored(heard[0]));
   EXPECT_EQ(heard[0].revision, service.revision());
   EXPECT_EQ(service.pendingScans(), 0u);
@@ -136,7 +143,9 @@ TEST(MapServiceRefresh, TheIdleRefreshOffLeavesScansPending) {
 TEST(MapServiceRefresh, ASaveFoldsPendingScansInFirstAndReportsIt) {
   MapService service(RobotParams(), everyFive());
   std::vector<MapChange> heard;
-  service.setChangeListener([&](const MapChange& c) { heard.push_back(c); });
+  service.setChangeListener([&](const MapChange& c) {
+    if (c.by_service) heard.push_back(c);
+  });
   ASSERT_TRUE(service.insertScan(floorPatch(-0.5, 1.0)));
   const uint64_t rev = service.revision();
   const std::string path = ::testing::TempDir() + "octotrav_service_refresh.ot";
