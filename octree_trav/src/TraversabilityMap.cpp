@@ -697,7 +697,10 @@ void TraversabilityMap::insertRaysFast(const octomap::Pointcloud& cloud,
   // One sorted batch: a voxel hit in this scan is not freed by it (occupied wins).
   auto& batch = s.batch;
   batch.clear();
-  batch.reserve(hit_updates.size() + misses.size());
+  // With room to spare: reserving the exact size reallocated the batch (fresh pages to fault in,
+  // 9 MB a scan at 0.05 m) whenever a scan was a little larger than the largest so far.
+  const std::size_t need = hit_updates.size() + misses.size();
+  if (batch.capacity() < need) batch.reserve(need + need / 2);
   std::size_t h = 0;
   for (const KeyUpdate& m : misses) {
     while (h < hit_updates.size() && hit_updates[h].morton < m.morton) {
