@@ -34,8 +34,16 @@ uint64_t packKey(const octomap::OcTreeKey& k) {
 // flags and touches. Equal inputs give equal estimates, here and around it.
 bool sameEstimatorInput(const IndexedVoxel& a, const IndexedVoxel& b, int n_sat) {
   const auto eff = [n_sat](uint16_t n) { return std::min<int>(n, n_sat); };
-  return a.z == b.z && eff(a.n) == eff(b.n) && (a.n > 0) == (b.n > 0) &&
-         (a.flags & ~kFlagSurface) == (b.flags & ~kFlagSurface) && a.touches == b.touches;
+  const bool same_but_count = a.z == b.z &&
+                              (a.flags & ~kFlagSurface) == (b.flags & ~kFlagSurface) &&
+                              a.touches == b.touches;
+  // An estimate weighs a voxel by its endpoint count only where the voxel supports it (a
+  // surface voxel): below another voxel the count changes nothing (a wall's voxels, re-measured
+  // scan after scan). `a` is the voxel as the index held it, surface bit included; a voxel that
+  // becomes a surface voxel in this scan does so through a change just above it, which
+  // recomputes its readers anyway.
+  if (!a.surface()) return same_but_count;
+  return same_but_count && eff(a.n) == eff(b.n) && (a.n > 0) == (b.n > 0);
 }
 
 void configureTree(TravOcTree& tree, const RobotParams& p) {
