@@ -250,15 +250,17 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
     d2_prev = static_cast<int>(std::floor((r / res_) * (r / res_) + 1e-9));
     if (first) blocked_foot = blocked;
     // A sparse support (fewer voxels than a quarter of the disc's columns: rings, not a
-    // surface) with unobserved sectors also grows; a dense one-sided support does not.
+    // surface) with two or more unobserved sectors grows whatever its plane, so its size (the
+    // voxels of positive weight, as the accumulator counts them) decides that before any fit;
+    // a dense one-sided support does not grow.
     const int missing = 8 - static_cast<int>(std::count(covered.begin(), covered.end(), true));
     const double disc_columns = kPi * (r / res_) * (r / res_);
     const bool last = r >= r_max - 1e-9;
-    if (!first && !last && missing > 1) {
-      // Grows whatever the plane, if sparse: the support's size (the neighbours of positive
-      // weight, as the accumulator counts them) decides it before any fit.
-      int count = 0;
-      for (const Neighbour& nb : nbrs) count += kernelAt(level, r, nb) * nb.w_count > 0.0;
+    if (!last && missing > 1) {
+      int count = first ? acc0.count() : 0;
+      if (!first) {
+        for (const Neighbour& nb : nbrs) count += kernelAt(level, r, nb) * nb.w_count > 0.0;
+      }
       if (count < 0.25 * disc_columns) {
         r = std::min(2.0 * r, r_max);
         continue;
@@ -277,15 +279,9 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
       }
     }
     support = acc.count();
-    const bool sparse = support < 0.25 * disc_columns;
-    if (sparse && missing > 1 && !last) {
-      // Grows whatever the plane: no fit needed.
-      r = std::min(2.0 * r, r_max);
-      continue;
-    }
     ok =
         support >= p_.min_support_voxels && acc.solve(fit) && fit.wellConditioned(kWellConditioned);
-    if ((ok && !(sparse && missing > 1)) || last) break;
+    if (ok || last) break;
     r = std::min(2.0 * r, r_max);
   }
   blocked = blocked_foot;
