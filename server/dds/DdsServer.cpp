@@ -257,7 +257,7 @@ struct DdsServer::Impl {
           (void)service.insertScan(toScan(m));
           changed = true;
         });
-        changed |= ros2->pollInputs([](const MapChange&) {});
+        changed |= ros2->pollInputs();
         if (changed || n > 0) publishStatus();
         // Published through the listener, status included.
         if (Status s = service.refreshIfIdle(); !s.isOk()) {

@@ -183,7 +183,7 @@ struct Ros2Bridge::Impl {
                                              " s: " + why);
   }
 
-  bool poll(const std::function<void(const server::MapChange&)>& on_change) {
+  bool poll() {
     int taken = tf_static.drain<tf2_msgs_msg_dds__TFMessage_>(
         [&](const auto& m) { addTransforms(m, true); });
     taken +=
@@ -203,8 +203,7 @@ struct Ros2Bridge::Impl {
           scan.stamp_s = c.stamp_s;
           scan.sensor_pose = {T.t.x(), T.t.y(), T.t.z(), T.q.w(), T.q.x(), T.q.y(), T.q.z()};
           scan.xyz = std::move(c.xyz);
-          auto r = service.insertScan(scan);
-          if (r) on_change(r.value());
+          (void)service.insertScan(scan);  // its change goes to the service's listener
           inserted = true;
         },
         [&](ros2::PendingCloud&& c, const std::string& why) { refuseCloud(c, why); });
@@ -291,9 +290,7 @@ std::vector<dds_entity_t> Ros2Bridge::conditions() const {
   return out;
 }
 
-bool Ros2Bridge::pollInputs(const std::function<void(const server::MapChange&)>& on_change) {
-  return impl_->poll(on_change);
-}
+bool Ros2Bridge::pollInputs() { return impl_->poll(); }
 
 bool Ros2Bridge::waiting() const { return !impl_->pending.empty(); }
 

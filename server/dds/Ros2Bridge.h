@@ -28,10 +28,11 @@ class Ros2Bridge {
 
   /// Read conditions of the input readers, for the input thread's waitset.
   std::vector<dds_entity_t> conditions() const;
-  /// Takes transforms, poses and clouds; inserts every cloud whose transform is known, refuses
+  /// Takes transforms, poses and clouds; inserts every cloud whose transform is known (its
+  /// change goes to the service's listener, as every change does), refuses
   /// (and counts) clouds that cannot be read or whose transform did not come within the wait.
   /// @return true when something was taken or refused (the status is worth publishing)
-  bool pollInputs(const std::function<void(const server::MapChange&)>& on_change);
+  bool pollInputs();
   /// Clouds are waiting for their transform (the input thread should come back soon).
   bool waiting() const;
   /// Publishes the grids and the markers that are due and whose map revision is new.
