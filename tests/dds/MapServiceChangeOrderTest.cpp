@@ -9,23 +9,12 @@
 #include <thread>
 #include <vector>
 
+#include "FloorPatchScan.h"
 #include "octree_trav/RobotParams.h"
 #include "server/service/MapService.h"
 
 namespace octotrav::server {
 namespace {
-
-ScanIn floorPatch(double x0, double stamp_s) {
-  ScanIn scan;
-  scan.stamp_s = stamp_s;
-  scan.sensor_pose.z = 1.0;
-  for (double x = x0; x <= x0 + 0.6 + 1e-9; x += 0.05) {
-    for (double y = -0.6; y <= 0.6 + 1e-9; y += 0.05) {
-      scan.xyz.insert(scan.xyz.end(), {static_cast<float>(x), static_cast<float>(y), -1.0f});
-    }
-  }
-  return scan;
-}
 
 TEST(MapServiceChangeOrder, EveryChangeReachesTheListenerOnceInRevisionOrder) {
   MapServiceConfig config;
@@ -43,7 +32,7 @@ TEST(MapServiceChangeOrder, EveryChangeReachesTheListenerOnceInRevisionOrder) {
   std::vector<uint64_t> returned_scans, returned_clears;
   std::thread scans([&] {
     for (int i = 0; i < 40; ++i) {
-      auto r = service.insertScan(floorPatch(-1.0 + 0.05 * (i % 20), i));
+      auto r = service.insertScan(test::floorPatch(-1.0 + 0.05 * (i % 20), i, 0.6, 0.6, 0.05));
       ASSERT_TRUE(r) << r.status().message();
       returned_scans.push_back(r->revision);
       ASSERT_TRUE(service.refreshIfIdle().isOk());

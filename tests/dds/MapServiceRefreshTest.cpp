@@ -10,24 +10,14 @@
 #include <thread>
 #include <vector>
 
+#include "FloorPatchScan.h"
 #include "octree_trav/RobotParams.h"
 #include "server/service/MapService.h"
 
 namespace octotrav::server {
 namespace {
 
-/// A floor patch x in [x0, x0 + 1], y in [-1, 1] at z = 0, seen from 1 m above the origin.
-ScanIn floorPatch(double x0, double stamp_s) {
-  ScanIn scan;
-  scan.stamp_s = stamp_s;
-  scan.sensor_pose.z = 1.0;
-  for (double x = x0; x <= x0 + 1.0 + 1e-9; x += 0.025) {
-    for (double y = -1.0; y <= 1.0 + 1e-9; y += 0.025) {
-      scan.xyz.insert(scan.xyz.end(), {static_cast<float>(x), static_cast<float>(y), -1.0f});
-    }
-  }
-  return scan;
-}
+using test::floorPatch;
 
 MapServiceConfig everyFive(unsigned idle_ms = 0) {
   MapServiceConfig c;
