@@ -571,15 +571,28 @@ void TraversabilityMap::insertRaysExact(const octomap::Pointcloud& cloud,
     const TravOcTreeNode* after = tree_->updateNode(key, false);
     if (was_occ && !(after && tree_->isNodeOccupied(after))) changed.push_back(key);
   }
-  for (const auto& key : occupied_cells) {
-    tree_->updateNode(key, true);
-    changed.push_back(key);
-  }
+  // Each hit gets its height samples (in cloud order) right after its update: added after all
+  // the hits, they could find eight voxels first hit in this scan already pruned into one coarse
+  // node (none had a payload yet to keep them apart) and land on it, and a later expansion would
+  // copy them, and the scores that followed, to all eight.
+  std::unordered_map<octomap::OcTreeKey, std::vector<float>, octomap::OcTreeKey::KeyHash> samples;
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     const octomap::point3d& p = cloud[i];
     if ((p - origin).norm() > max_range) continue;
-    TravOcTreeNode* node = tree_->search(p);
-    if (node) node->addHeightSample(p.z());
+    octomap::OcTreeKey key;
+    if (tree_->coordToKeyChecked(p, key)) samples[key].push_back(p.z());
+  }
+  const unsigned above_leaves = tree_->getTreeDepth() - 1;
+  for (const auto& key : occupied_cells) {
+    tree_->updateNode(key, true);
+    // The voxel's own leaf: an update that pruned its group anyway (seven siblings with no
+    // payload, from a map written before this rule) returns the coarse node, which must not
+    // take the samples.
+    TravOcTreeNode* node = tree_->search(key);
+    if (node && node != tree_->search(key, above_leaves)) {
+      for (const float z : samples[key]) node->addHeightSample(z);
+    }
+    changed.push_back(key);
   }
 }
 

@@ -299,5 +299,35 @@ TEST(FastInsertion, MatchesExactInsertionOnAScan) {
   EXPECT_NEAR(double(free_a), double(free_b), 0.05 * double(free_b));
 }
 
+// Eight voxels of one aligned group, all first hit in the same scan: each keeps a leaf of its
+// own with its own endpoint, both ways. (Exact insertion used to add the samples after all the
+// hits, when the eight equal voxels without payload had already been pruned into one coarse
+// node, which took all eight samples.)
+TEST(ExactInsertion, VoxelsFirstHitTogetherKeepTheirOwnLeaves) {
+  for (const InsertionMode mode : {InsertionMode::kExact, InsertionMode::kFast}) {
+    TraversabilityMap map(test::testParams(0.1));
+    map.setInsertionMode(mode);
+    const TravOcTree& tree = map.tree();
+    octomap::Pointcloud pc;
+    std::vector<octomap::OcTreeKey> keys;
+    for (int i = 0; i < 8; ++i) {
+      const octomap::OcTreeKey k(static_cast<uint16_t>(32768 + (i & 1)),
+                                 static_cast<uint16_t>(32768 + ((i >> 1) & 1)),
+                                 static_cast<uint16_t>(32768 + ((i >> 2) & 1)));
+      keys.push_back(k);
+      pc.push_back(tree.keyToCoord(k));
+    }
+    ASSERT_TRUE(map.insertScanWorld(pc, octomap::point3d(0.1f, 0.1f, 2.0f)).isOk());
+    for (const auto& k : keys) {
+      const TravOcTreeNode* leaf = tree.search(k);
+      ASSERT_NE(leaf, nullptr);
+      EXPECT_NE(leaf, tree.search(k, tree.getTreeDepth() - 1))
+          << "pruned into a coarse node, mode " << static_cast<int>(mode);
+      EXPECT_TRUE(tree.isNodeOccupied(leaf));
+      EXPECT_EQ(leaf->pointCount(), 1u) << "mode " << static_cast<int>(mode);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace octotrav
