@@ -94,7 +94,15 @@ def test_publish_inputs_and_refusals(client):
     client.publish_tactile("ff:ff:ff:ff:ff:ff", np.zeros((15, 15)), stamp=1.0)
     client.publish_pose((0, 0, 0, 2.0, 0, 0, 0), stamp=1.1)  # not a unit quaternion
     client.publish_pose(SENSOR_POSE, stamp=1.2)
-    s = wait_until(client, lambda st: st["poses"] >= 2)
+    # The topics arrive independently: wait for every input to be counted, not the poses alone
+    # (the tactile frame can come in after the last pose).
+    s = wait_until(
+        client,
+        lambda st: st["poses"] >= 2
+        and st["flipper_states"] >= 1
+        and st["refused"].get("unknown_module", 0) >= 1
+        and st["refused"].get("bad_quaternion", 0) >= 1,
+    )
     assert s["poses"] == 2
     assert s["flipper_states"] == 1
     assert s["refused"]["unknown_module"] == 1
