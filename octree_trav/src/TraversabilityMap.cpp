@@ -1,7 +1,6 @@
 #include "octree_trav/TraversabilityMap.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -536,6 +535,8 @@ void TraversabilityMap::insertRaysExact(const octomap::Pointcloud& cloud,
   // this, rays grazing the ground on their way to farther points wear away the ground voxels
   // they pass through (the surface lies inside the voxel, the ray above it).
   octomap::KeySet free_cells, occupied_cells;
+  // Each hit's height samples, in cloud order, for its leaf right after its update (below).
+  std::unordered_map<octomap::OcTreeKey, std::vector<float>, octomap::OcTreeKey::KeyHash> samples;
   octomap::KeyRay ray;
   const double half_res = 0.5 * tree_->getResolution();
   for (std::size_t i = 0; i < cloud.size(); ++i) {
@@ -544,7 +545,10 @@ void TraversabilityMap::insertRaysExact(const octomap::Pointcloud& cloud,
     const bool hit = (p - origin).norm() <= max_range;
     if (hit) {
       octomap::OcTreeKey key;
-      if (tree_->coordToKeyChecked(p, key)) occupied_cells.insert(key);
+      if (tree_->coordToKeyChecked(p, key)) {
+        occupied_cells.insert(key);
+        samples[key].push_back(p.z());
+      }
     } else {
       end = origin + (p - origin).normalized() * static_cast<float>(max_range);
     }
@@ -571,17 +575,10 @@ void TraversabilityMap::insertRaysExact(const octomap::Pointcloud& cloud,
     const TravOcTreeNode* after = tree_->updateNode(key, false);
     if (was_occ && !(after && tree_->isNodeOccupied(after))) changed.push_back(key);
   }
-  // Each hit gets its height samples (in cloud order) right after its update: added after all
-  // the hits, they could find eight voxels first hit in this scan already pruned into one coarse
-  // node (none had a payload yet to keep them apart) and land on it, and a later expansion would
-  // copy them, and the scores that followed, to all eight.
-  std::unordered_map<octomap::OcTreeKey, std::vector<float>, octomap::OcTreeKey::KeyHash> samples;
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    const octomap::point3d& p = cloud[i];
-    if ((p - origin).norm() > max_range) continue;
-    octomap::OcTreeKey key;
-    if (tree_->coordToKeyChecked(p, key)) samples[key].push_back(p.z());
-  }
+  // Each hit gets its height samples right after its update: added after all the hits, they
+  // could find eight voxels first hit in this scan already pruned into one coarse node (none had
+  // a payload yet to keep them apart) and land on it, and a later expansion would copy them, and
+  // the scores that followed, to all eight.
   const unsigned above_leaves = tree_->getTreeDepth() - 1;
   for (const auto& key : occupied_cells) {
     tree_->updateNode(key, true);
@@ -902,28 +899,20 @@ std::vector<VoxelAnswer> TraversabilityMap::queryPoints(
   // while the other did most of the work). Each answer goes to its own slot, so the result does
   // not depend on the schedule.
   constexpr std::size_t kPredictionGrain = 32;
-  std::atomic<std::size_t> next{0};
-  parallelFor(
-      shares, shares,
-      [&](std::size_t) {
-        ColumnInference inference(estimator_, index_, params_.resolution_m, cache);
-        for (;;) {
-          const std::size_t a = next.fetch_add(kPredictionGrain, std::memory_order_relaxed);
-          if (a >= pending.size()) return;
-          const std::size_t b = std::min(pending.size(), a + kPredictionGrain);
-          for (std::size_t j = a; j < b; ++j) {
-            const Item& it = *pending[j];
-            VoxelAnswer inferred = inference.infer(it.key, points[it.i][2], res);
-            if (!inferred.found) continue;
-            const octomap::point3d c = tree_->keyToCoord(inferred.key);
-            inferred.x = c.x();
-            inferred.y = c.y();
-            inferred.z = c.z();
-            out[it.i] = inferred;
-          }
-        }
+  parallelForBalancedWith(
+      pending.size(), shares,
+      [&] { return ColumnInference(estimator_, index_, params_.resolution_m, cache); },
+      [&](ColumnInference& inference, std::size_t j) {
+        const Item& it = *pending[j];
+        VoxelAnswer inferred = inference.infer(it.key, points[it.i][2], res);
+        if (!inferred.found) return;
+        const octomap::point3d c = tree_->keyToCoord(inferred.key);
+        inferred.x = c.x();
+        inferred.y = c.y();
+        inferred.z = c.z();
+        out[it.i] = inferred;
       },
-      1);
+      kPredictionGrain, 1);
   return out;
 }
 
