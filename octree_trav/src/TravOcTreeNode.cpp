@@ -154,13 +154,10 @@ void TravOcTreeNode::setHeightStats(float z_mean, uint16_t n) {
   z_run_q_ = 0;
 }
 
-void TravOcTreeNode::setScore(float t) {
-  if (std::isnan(t)) {
-    t_q_ = kNoScore;
-    return;
-  }
+uint16_t TravOcTreeNode::quantiseScore(float t) {
+  if (std::isnan(t)) return kNoScore;
   const float c = std::clamp(t, 0.f, 1.f);
-  t_q_ = static_cast<uint16_t>(std::lround(c * 65534.f));
+  return static_cast<uint16_t>(std::lround(c * 65534.f));
 }
 
 }  // namespace octotrav

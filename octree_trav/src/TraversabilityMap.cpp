@@ -133,6 +133,7 @@ IndexedVoxel TraversabilityMap::indexedFrom(const octomap::OcTreeKey& key,
   v.touches = node.touchCount();
   v.t_q = node.scoreQuantized();
   v.sigma2 = node.sigma2();
+  v.node_surface = node.isSurfaceFlag() ? 1 : 0;
   return v;
 }
 
@@ -176,6 +177,20 @@ void TraversabilityMap::rebuildIndex() {
 }
 
 bool TraversabilityMap::writeEstimate(IndexedVoxel* v, const VoxelEstimate& e) {
+  // Non-surface voxels read only their own column (the voxel above): reach 0.
+  const double r_vox = e.surface ? e.support_radius_m / tree_->getResolution() : 0.0;
+  const uint16_t reach = static_cast<uint16_t>(std::min(65534.0, std::ceil(r_vox - 1e-6)));
+  // The index entry mirrors what the node holds (set from it when indexed, and on each write
+  // here): an estimate that would leave the node as it is needs no tree look-up. Most of a
+  // scan's estimates come out as they were (the change was at the edge of their support).
+  const uint16_t t_q = e.surface ? TravOcTreeNode::quantiseScore(e.t) : TravOcTreeNode::kNoScore;
+  const uint16_t s_q =
+      e.surface ? TravOcTreeNode::quantiseSigma2(e.sigma2) : TravOcTreeNode::kNoSigma2;
+  if (v->node_surface == (e.surface ? 1 : 0) && v->t_q == t_q &&
+      TravOcTreeNode::quantiseSigma2(v->sigma2) == s_q) {
+    v->reach = reach;
+    return false;
+  }
   const octomap::OcTreeKey key = v->key();
   TravOcTreeNode* node = tree_->search(key);
   if (!node) return false;
@@ -189,13 +204,10 @@ bool TraversabilityMap::writeEstimate(IndexedVoxel* v, const VoxelEstimate& e) {
   } else {
     node->clearTraversability();
   }
-  if (v) {
-    v->t_q = node->scoreQuantized();
-    v->sigma2 = node->sigma2();
-    // Non-surface voxels read only their own column (the voxel above): reach 0.
-    const double r_vox = e.surface ? e.support_radius_m / tree_->getResolution() : 0.0;
-    v->reach = static_cast<uint16_t>(std::min(65534.0, std::ceil(r_vox - 1e-6)));
-  }
+  v->t_q = node->scoreQuantized();
+  v->sigma2 = node->sigma2();
+  v->node_surface = node->isSurfaceFlag() ? 1 : 0;
+  v->reach = reach;
   const bool same_sigma =
       (std::isnan(old_s) && std::isnan(node->sigma2())) || old_s == node->sigma2();
   return old_t != node->scoreQuantized() || !same_sigma || old_f != node->flags();

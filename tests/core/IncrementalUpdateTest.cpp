@@ -83,6 +83,17 @@ void expectEqualToFullRecompute(const TraversabilityMap& inc) {
   }
   EXPECT_GT(surface, 100u);
   EXPECT_GT(compared, surface);
+  // The index's copy of what each node holds, by which an unchanged estimate skips its write.
+  std::size_t mirrored = 0;
+  inc.index().forEach([&](const IndexedVoxel& v) {
+    const TravOcTreeNode* n = inc.tree().search(v.key());
+    ASSERT_NE(n, nullptr);
+    ASSERT_EQ(v.t_q, n->scoreQuantized());
+    ASSERT_EQ(TravOcTreeNode::quantiseSigma2(v.sigma2), n->sigma2Quantized());
+    ASSERT_EQ(v.node_surface != 0, n->isSurfaceFlag());
+    ++mirrored;
+  });
+  EXPECT_GE(mirrored, surface);
 }
 
 class IncrementalUpdateModes : public ::testing::TestWithParam<InsertionMode> {};

@@ -117,7 +117,9 @@ class TravOcTreeNode : public octomap::OcTreeNode {
                             : static_cast<float>(t_q_) / 65534.f;
   }
   uint16_t scoreQuantized() const { return t_q_; }
-  void setScore(float t);
+  void setScore(float t) { t_q_ = quantiseScore(t); }
+  /// t's 16-bit code: t clamped to [0, 1] in steps of 1/65534, kNoScore for NaN.
+  static uint16_t quantiseScore(float t);
   /// Variance of t as stored (see quantiseSigma2); NaN when not a surface voxel.
   float sigma2() const { return dequantiseSigma2(sigma2_q_); }
   void setSigma2(float v) { sigma2_q_ = quantiseSigma2(v); }

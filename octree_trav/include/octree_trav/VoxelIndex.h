@@ -27,12 +27,16 @@ struct IndexedVoxel {
   uint16_t t_q = 0xFFFF;    ///< quantised score, as in the node
   uint16_t reach = 0xFFFF;  ///< support radius of the last estimate [voxel edges, rounded up]:
                             ///< changes farther away cannot change it (0xFFFF: not estimated)
-  float sigma2 = 0.f;       ///< variance, as in the node (NaN when not a surface voxel)
+  /// The node's own surface flag, as the last estimate wrote it (with t_q and sigma2, what
+  /// the node holds: an estimate that leaves them as they are is not written).
+  uint8_t node_surface = 0;
+  float sigma2 = 0.f;  ///< variance, as in the node (NaN when not a surface voxel)
 
   bool surface() const { return flags & 0x02; }
 
   octomap::OcTreeKey key() const { return octomap::OcTreeKey(kx, ky, kz); }
 };
+static_assert(sizeof(IndexedVoxel) == 24, "an index entry fills 24 bytes (node_surface: padding)");
 
 /// A spatial index of the occupied leaf voxels of the tree, in cells of 8 x 8 columns. A cell
 /// keeps its voxels column by column (sorted by (ky, kx, kz)) with the offset of each column, so
@@ -179,6 +183,25 @@ void VoxelIndex::forEachColumnInDisc(int kx, int ky, double r_vox, int kz_lo, in
   const int x0 = std::max(0, kx - r), x1 = std::min(65535, kx + r);
   const int y0 = std::max(0, ky - r), y1 = std::min(65535, ky + r);
   const uint64_t levels = levelMask(kz_lo, kz_hi);
+  // Each row's half-widths, isqrt(r2i - dy^2) and isqrt(d2_min - dy^2) (-1: no inner part),
+  // once per row offset (a row meets several cells); integer steps from the widest row in.
+  constexpr int kTabulated = 255;
+  std::array<int16_t, kTabulated + 1> half_w, half_wi;
+  const bool tabulated = r <= kTabulated;
+  if (tabulated) {
+    int w = r, wi = d2_min >= 0 ? isqrt(d2_min) : -1;
+    for (int a = 0; a <= r; ++a) {
+      while (w > 0 && w * w > r2i - a * a) --w;
+      half_w[a] = static_cast<int16_t>(w);
+      const int inner = d2_min - a * a;
+      if (inner < 0) {
+        wi = -1;
+      } else {
+        while (wi * wi > inner) --wi;
+      }
+      half_wi[a] = static_cast<int16_t>(wi);
+    }
+  }
   for (int cy = y0 >> kCellBits; cy <= (y1 >> kCellBits); ++cy) {
     const int ya = std::max(y0, cy << kCellBits), yb = std::min(y1, (cy << kCellBits) + 7);
     for (int cx = x0 >> kCellBits; cx <= (x1 >> kCellBits); ++cx) {
@@ -194,14 +217,14 @@ void VoxelIndex::forEachColumnInDisc(int kx, int ky, double r_vox, int kz_lo, in
         const int rest = r2i - dy * dy;
         if (rest < 0) continue;
         // Columns of this row inside the disc: |dx| <= w.
-        const int w = isqrt(rest);
+        const int w = tabulated ? half_w[std::abs(dy)] : isqrt(rest);
         const int lo = std::max(xa, kx - w), hi = std::min(xb, kx + w);
         if (lo > hi) continue;
         bits &= rowBits(lo - base_x, hi - base_x);
         // Columns at d2 <= d2_min were read by the smaller disc: |dx| <= wi.
         const int inner = d2_min - dy * dy;
         if (inner >= 0) {
-          const int wi = isqrt(inner);
+          const int wi = tabulated ? half_wi[std::abs(dy)] : isqrt(inner);
           const int ilo = std::max(lo, kx - wi), ihi = std::min(hi, kx + wi);
           if (ilo <= ihi) bits &= ~rowBits(ilo - base_x, ihi - base_x);
         }
