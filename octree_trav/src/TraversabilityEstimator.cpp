@@ -45,6 +45,7 @@ TraversabilityEstimator::TraversabilityEstimator(const RobotParams& params, doub
   if (!st) throw std::invalid_argument(st.message());
   if (!(resolution > 0.0)) throw std::invalid_argument("TraversabilityEstimator: resolution <= 0");
   radius_vox_ = p_.footprint_radius_m / res_;
+  tan_slope_critical_ = std::tan(p_.slope_critical_rad);
   rmax_vox_ = std::max(p_.support_radius_max_m, p_.footprint_radius_m) / res_;
   band_k_ = static_cast<int>(std::ceil(p_.neighbour_band_m / res_)) + 1;
   up_k_ = std::max(static_cast<int>(std::ceil(p_.clearance_height_m / res_)) + 1, band_k_ + 1);
@@ -57,6 +58,8 @@ TraversabilityEstimator::TraversabilityEstimator(const RobotParams& params, doub
       const float d = static_cast<float>(std::sqrt(static_cast<double>(d2)) * res_);
       table[d2] = sparseKernel(d, r + 0.5 * res_);
     }
+    kernel_positive_.push_back(
+        std::all_of(table.begin(), table.end(), [](double k) { return k > 0.0; }));
     kernel_tables_.push_back(std::move(table));
     if (r >= r_max - 1e-9) break;
   }
@@ -123,7 +126,9 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
   const int foot_w = 2 * foot_r + 1;
   const int kz_lo = static_cast<int>(v.kz) - band_k_;
   const int kz_band_hi = static_cast<int>(v.kz) + band_k_;
-  foot.masks.assign(static_cast<std::size_t>(foot_w) * foot_w, 0u);
+  // Cleared in place (assign() is a loop, not a memset).
+  foot.masks.resize(static_cast<std::size_t>(foot_w) * foot_w);
+  std::fill(foot.masks.begin(), foot.masks.end(), uint64_t{0});
   foot.tops.clear();
   const bool foot_masks = 2 * band_k_ + 1 <= 64;
   std::array<bool, 8> covered{};
@@ -137,7 +142,7 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
   PlaneFitAccumulator acc0;
   double W0 = 0.0;
   double h_geom = 0.0;  // max |dz| - d tan(s*) over the footprint's neighbours
-  const double tan_s = std::tan(p_.slope_critical_rad);
+  const double tan_s = tan_slope_critical_;
   // A pseudo-observation stands for the area of one voxel, so that the variance of a fully seen
   // floor does not depend on the resolution: measurement_variance is per 0.1 m x 0.1 m.
   const double area_scale = res_ * res_ / 0.01;
@@ -259,7 +264,13 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
     if (!last && missing > 1) {
       int count = first ? acc0.count() : 0;
       if (!first) {
-        for (const Neighbour& nb : nbrs) count += kernelAt(level, r, nb) * nb.w_count > 0.0;
+        // Every neighbour has a count; where the kernel is positive over the whole disc, every
+        // one of them has a weight.
+        if (level < kernel_positive_.size() && kernel_positive_[level]) {
+          count = static_cast<int>(nbrs.size());
+        } else {
+          for (const Neighbour& nb : nbrs) count += kernelAt(level, r, nb) * nb.w_count > 0.0;
+        }
       }
       if (count < 0.25 * disc_columns) {
         r = std::min(2.0 * r, r_max);

@@ -14,6 +14,7 @@
 #include "octree_trav/MortonKey.h"
 #include "octree_trav/MortonSort.h"
 #include "octree_trav/ParallelFor.h"
+#include "octree_trav/TreePathCursor.h"
 
 namespace octotrav {
 
@@ -176,7 +177,8 @@ void TraversabilityMap::rebuildIndex() {
   for (const auto& k : keys) updateSurfaceBit(k);
 }
 
-bool TraversabilityMap::writeEstimate(IndexedVoxel* v, const VoxelEstimate& e) {
+bool TraversabilityMap::writeEstimate(IndexedVoxel* v, const VoxelEstimate& e,
+                                      TreePathCursor& nodes) {
   // Non-surface voxels read only their own column (the voxel above): reach 0.
   const double r_vox = e.surface ? e.support_radius_m / tree_->getResolution() : 0.0;
   const uint16_t reach = static_cast<uint16_t>(std::min(65534.0, std::ceil(r_vox - 1e-6)));
@@ -191,8 +193,7 @@ bool TraversabilityMap::writeEstimate(IndexedVoxel* v, const VoxelEstimate& e) {
     v->reach = reach;
     return false;
   }
-  const octomap::OcTreeKey key = v->key();
-  TravOcTreeNode* node = tree_->search(key);
+  TravOcTreeNode* node = nodes.search(v->key());
   if (!node) return false;
   const uint16_t old_t = node->scoreQuantized();
   const float old_s = node->sigma2();
@@ -296,19 +297,22 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
   // Each estimate is written as soon as it is made, on its thread: writing touches only the
   // voxel's own node and index entry, which no estimate reads (they read heights, counts and
   // flags), and the tree look-up of each node is a chain of cache misses worth sharing out.
+  // The todo list runs cell by cell: consecutive look-ups share most of their path.
   std::vector<uint8_t> answer_changed(todo.size(), 0);
-  const auto write = [&](std::size_t i) {
-    answer_changed[i] = writeEstimate(const_cast<IndexedVoxel*>(todo[i]), results[i]);
+  const auto cursor = [this] { return TreePathCursor(*tree_); };
+  const auto write = [&](TreePathCursor& nodes, std::size_t i) {
+    answer_changed[i] = writeEstimate(const_cast<IndexedVoxel*>(todo[i]), results[i], nodes);
   };
   if (replayed) {
-    parallelForBalanced(todo.size(), threads_, write);
+    parallelForBalancedWith(todo.size(), threads_, cursor, write);
   } else {
     if (replay_) ++replay_->mismatches_;
     results.resize(todo.size());
-    parallelForBalanced(todo.size(), threads_, [&](std::size_t i) {
-      results[i] = estimator_.estimate(index_, *todo[i]);
-      write(i);
-    });
+    parallelForBalancedWith(todo.size(), threads_, cursor,
+                            [&](TreePathCursor& nodes, std::size_t i) {
+                              results[i] = estimator_.estimate(index_, *todo[i]);
+                              write(nodes, i);
+                            });
   }
   if (record_) {
     EstimateLog::Batch b;
@@ -366,10 +370,12 @@ void TraversabilityMap::indexChanges(const std::vector<octomap::OcTreeKey>& keys
   last_unchanged_ = 0;
   std::vector<octomap::OcTreeKey> changed;
   changed.reserve(keys.size());
+  // Nothing below creates or deletes a node.
+  TreePathCursor nodes(*tree_);
   for (const auto& k : keys) {
     if (!unique && !seen.insert(packKey(k)).second) continue;
     changed.push_back(k);
-    const TravOcTreeNode* node = tree_->search(k);
+    TravOcTreeNode* node = nodes.search(k);
     if (node && tree_->isNodeOccupied(node)) {
       const IndexedVoxel fresh = indexedFrom(k, *node);
       IndexedVoxel* old = index_.findMutable(k);
@@ -384,10 +390,9 @@ void TraversabilityMap::indexChanges(const std::vector<octomap::OcTreeKey>& keys
     } else if (index_.erase(k)) {
       // A voxel that stopped being occupied: it no longer answers anything.
       if (node) {
-        TravOcTreeNode* m = tree_->search(k);
-        const bool was_scored = m->scoreQuantized() != TravOcTreeNode::kNoScore;
-        m->clearTraversability();
-        m->clearHeightStats();
+        const bool was_scored = node->scoreQuantized() != TravOcTreeNode::kNoScore;
+        node->clearTraversability();
+        node->clearHeightStats();
         if (was_scored) last_changed_.push_back(k);
       }
     } else {
@@ -416,9 +421,10 @@ std::size_t TraversabilityMap::recomputeAll() {
   std::vector<VoxelEstimate> results(all.size());
   parallelForBalanced(all.size(), threads_,
                       [&](std::size_t i) { results[i] = estimator_.estimate(index_, *all[i]); });
+  TreePathCursor nodes(*tree_);
   for (std::size_t i = 0; i < all.size(); ++i) {
     IndexedVoxel* v = const_cast<IndexedVoxel*>(all[i]);
-    if (writeEstimate(v, results[i])) last_changed_.push_back(v->key());
+    if (writeEstimate(v, results[i], nodes)) last_changed_.push_back(v->key());
   }
   ++revision_;
   return all.size();

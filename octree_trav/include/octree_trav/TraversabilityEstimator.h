@@ -86,7 +86,9 @@ class TraversabilityEstimator {
   double radius_vox_;                               // footprint radius in voxel edges
   double rmax_vox_;                                 // largest support radius in voxel edges
   std::vector<std::vector<double>> kernel_tables_;  // per growth level, by squared distance
-  std::vector<float> dist_table_;                   // horizontal distance [m] by squared distance
+  std::vector<bool> kernel_positive_;               // per growth level: no zero in its table
+  double tan_slope_critical_ = 0;
+  std::vector<float> dist_table_;  // horizontal distance [m] by squared distance
   /// A footprint column's constants for the first gather, by offset (row major, the square of
   /// half side isqrt(discD2(radius_vox_))).
   struct FootColumn {

@@ -18,6 +18,7 @@
 #include "octree_trav/Status.h"
 #include "octree_trav/TravOcTree.h"
 #include "octree_trav/TraversabilityEstimator.h"
+#include "octree_trav/TreePathCursor.h"
 #include "octree_trav/VoxelAnswer.h"
 #include "octree_trav/VoxelIndex.h"
 
@@ -185,7 +186,7 @@ class TraversabilityMap {
   /// The update of pending_, adding to last_changed_ (part of the change that calls it).
   std::size_t updatePending();
   /// Writes an estimate to the node and the index entry v; returns whether the answer changed.
-  bool writeEstimate(IndexedVoxel* v, const VoxelEstimate& e);
+  bool writeEstimate(IndexedVoxel* v, const VoxelEstimate& e, TreePathCursor& nodes);
   VoxelAnswer answerFrom(const IndexedVoxel& v) const;
   /// The surface voxel of key's column nearest to height z within the clearance (bottom up, the
   /// first of equally near ones), or null: the voxel a point query answers with.
