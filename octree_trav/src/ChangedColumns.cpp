@@ -63,9 +63,13 @@ bool ChangedColumns::anyWithinDisc(int kx, int ky, int r) const {
   if (sat_.empty()) return false;
   if (shift_ > 0 || r <= 0) return anyWithin(kx, ky, r);
   if (!anyWithin(kx, ky, r)) return false;
-  for (int dy = -r; dy <= r; ++dy) {
-    const int w = static_cast<int>(std::sqrt(static_cast<double>(r * r - dy * dy)) + 1e-9);
+  // Rows from the middle out (a change near the voxel is found first), each row's half-width
+  // floor(sqrt(r^2 - dy^2)) by integer steps down from the last.
+  int w = r;
+  for (int dy = 0; dy <= r; ++dy) {
+    while (w * w > r * r - dy * dy) --w;
     if (anyInBins(kx - w, kx + w, ky + dy, ky + dy)) return true;
+    if (dy > 0 && anyInBins(kx - w, kx + w, ky - dy, ky - dy)) return true;
   }
   return false;
 }

@@ -238,48 +238,78 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
   // from any of its columns to any changed column. A voxel whose last estimate read only
   // within `reach` of itself cannot be changed by anything farther (its growth decisions were
   // taken on that data alone), so only voxels with reach >= that bound are recomputed.
-  struct Dirty {
-    int lo, hi, dist;
-  };
-  std::unordered_map<uint32_t, Dirty> dirty_cells;
+  const int side = 2 * reach + 1;
+  std::vector<int> cell_dist(static_cast<std::size_t>(side) * side);
+  for (int dy = -reach; dy <= reach; ++dy) {
+    for (int dx = -reach; dx <= reach; ++dx) {
+      const int gx = std::max(0, std::abs(dx) - 1) * cell,
+                gy = std::max(0, std::abs(dy) - 1) * cell;
+      cell_dist[static_cast<std::size_t>(dy + reach) * side + (dx + reach)] =
+          static_cast<int>(std::floor(std::sqrt(double(gx) * gx + double(gy) * gy)));
+    }
+  }
+  dirty_.clear();
   for (const auto& kv : changed_cells) {
     const int cx = static_cast<int>(kv.first >> 16), cy = static_cast<int>(kv.first & 0xFFFF);
-    const Range r{kv.second.lo - estimator_.upKeys(), kv.second.hi + estimator_.bandKeys()};
+    const int lo = kv.second.lo - estimator_.upKeys(), hi = kv.second.hi + estimator_.bandKeys();
     for (int dy = -reach; dy <= reach; ++dy) {
       for (int dx = -reach; dx <= reach; ++dx) {
-        const int x = cx + dx, y = cy + dy;
-        if (x < 0 || y < 0 || x > 0xFFFF || y > 0xFFFF) continue;
-        const int gx = std::max(0, std::abs(dx) - 1) * cell,
-                  gy = std::max(0, std::abs(dy) - 1) * cell;
-        const int dist = static_cast<int>(std::floor(std::sqrt(double(gx) * gx + double(gy) * gy)));
-        const uint32_t key = (static_cast<uint32_t>(x) << 16) | static_cast<uint32_t>(y);
-        auto it = dirty_cells.find(key);
-        if (it == dirty_cells.end()) {
-          dirty_cells.emplace(key, Dirty{r.lo, r.hi, dist});
-        } else {
-          it->second.lo = std::min(it->second.lo, r.lo);
-          it->second.hi = std::max(it->second.hi, r.hi);
-          it->second.dist = std::min(it->second.dist, dist);
-        }
+        dirty_.add(cx + dx, cy + dy, lo, hi,
+                   cell_dist[static_cast<std::size_t>(dy + reach) * side + (dx + reach)]);
       }
     }
   }
   // Then, per voxel, whether a changed column lies within its own reach.
   const ChangedColumns columns(changed);
+  struct DirtyCell {
+    int cx, cy;
+    DirtyCells::Range range;
+  };
+  std::vector<DirtyCell> cells;
+  dirty_.forEach([&](int cx, int cy, const DirtyCells::Range& r) {
+    cells.push_back(DirtyCell{cx, cy, r});
+  });
+  // The cells in contiguous shares, one per thread, each into a list of its own; the lists are
+  // joined in share order, so the order is the cells' whatever the threads.
+  const std::size_t shares =
+      std::max<std::size_t>(1, std::min<std::size_t>(threads_, cells.size() / 256));
+  std::vector<std::vector<const IndexedVoxel*>> parts(shares);
+  parallelFor(
+      shares, static_cast<unsigned>(shares),
+      [&](std::size_t k) {
+        std::vector<const IndexedVoxel*>& out = parts[k];
+        const std::size_t a = cells.size() * k / shares, b = cells.size() * (k + 1) / shares;
+        for (std::size_t c = a; c < b; ++c) {
+          const DirtyCell& dc = cells[c];
+          const int dist = dc.range.dist;
+          // A column's voxels come together and mostly share their reach: one disc test each.
+          int last_x = -1, last_y = -1, last_r = -1;
+          bool last_hit = false;
+          index_.forEachInCell(dc.cx, dc.cy, dc.range.lo, dc.range.hi, [&](const IndexedVoxel& v) {
+            // The estimate read columns within v.reach of v (a disc): only a change inside
+            // that disc can change it.
+            const int r = static_cast<int>(v.reach);
+            if (r + 1 < dist) return;
+            if (v.reach != 0xFFFF && (v.kx != last_x || v.ky != last_y || r != last_r)) {
+              last_x = v.kx;
+              last_y = v.ky;
+              last_r = r;
+              last_hit = columns.anyWithinDisc(v.kx, v.ky, r);
+            }
+            if (v.reach == 0xFFFF || last_hit) out.push_back(&v);
+          });
+        }
+      },
+      1);
   // Pointers into the index: nothing is inserted or erased until the estimates are written.
   std::vector<const IndexedVoxel*> todo;
-  for (const auto& kv : dirty_cells) {
-    const int dist = kv.second.dist;
-    index_.forEachInCell(static_cast<int>(kv.first >> 16), static_cast<int>(kv.first & 0xFFFF),
-                         kv.second.lo, kv.second.hi, [&](const IndexedVoxel& v) {
-                           // The estimate read columns within v.reach of v (a disc): only a
-                           // change inside that disc can change it.
-                           const int r = static_cast<int>(v.reach);
-                           if (r + 1 < dist) return;
-                           if (v.reach == 0xFFFF || columns.anyWithinDisc(v.kx, v.ky, r)) {
-                             todo.push_back(&v);
-                           }
-                         });
+  if (shares == 1) {
+    todo = std::move(parts[0]);
+  } else {
+    std::size_t total = 0;
+    for (const auto& p : parts) total += p.size();
+    todo.reserve(total);
+    for (const auto& p : parts) todo.insert(todo.end(), p.begin(), p.end());
   }
   std::vector<VoxelEstimate> results;
   bool replayed = false;

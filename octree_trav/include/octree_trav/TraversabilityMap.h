@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "octree_trav/DirtyCells.h"
 #include "octree_trav/EstimateLog.h"
 #include "octree_trav/FastInsertScratch.h"
 #include "octree_trav/Grid2D.h"
@@ -196,6 +197,7 @@ class TraversabilityMap {
   std::unique_ptr<TravOcTree> tree_;
   TraversabilityEstimator estimator_;
   VoxelIndex index_;
+  DirtyCells dirty_;  // the update's cells to look at (its tiles kept from update to update)
   uint64_t revision_ = 0;
   std::vector<octomap::OcTreeKey> last_changed_;
   std::size_t last_unchanged_ = 0;           // voxels the last refreshKeys found unchanged
