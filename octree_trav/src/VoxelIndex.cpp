@@ -12,6 +12,7 @@ void VoxelIndex::upsert(const IndexedVoxel& v) {
     *it = v;
     return;
   }
+  c.kz.insert(c.kz.begin() + (it - c.voxels.begin()), v.kz);
   c.voxels.insert(it, v);
   for (int k = col + 1; k <= kCellColumns; ++k) ++c.begin[k];
   c.columns |= uint64_t{1} << col;
@@ -30,6 +31,7 @@ bool VoxelIndex::erase(const octomap::OcTreeKey& key) {
   auto it = std::lower_bound(b, e, static_cast<int>(key[2]),
                              [](const IndexedVoxel& a, int z) { return a.kz < z; });
   if (it == e || it->kz != key[2]) return false;
+  c.kz.erase(c.kz.begin() + (it - c.voxels.begin()));
   c.voxels.erase(it);
   for (int k = col + 1; k <= kCellColumns; ++k) --c.begin[k];
   if (c.begin[col] == c.begin[col + 1]) c.columns &= ~(uint64_t{1} << col);

@@ -110,6 +110,9 @@ class VoxelIndex {
  private:
   struct Cell {
     std::vector<IndexedVoxel> voxels;  ///< column by column, each column bottom up
+    /// voxels[i].kz, packed: a read finds its height range in a column among 2-byte keys, not
+    /// 24-byte entries (a 3.2 m disc reads hundreds of cells, mostly out of cache)
+    std::vector<uint16_t> kz;
     /// voxels of column c (c = (ky & 7) * 8 + (kx & 7)) are [begin[c], begin[c + 1])
     std::array<uint32_t, kCellColumns + 1> begin{};
     /// bit c set: column c holds voxels (a wide disc over a sparse map skips the empty ones
@@ -146,17 +149,18 @@ class VoxelIndex {
   /// The voxels of column col of cell c with kz in [kz_lo, kz_hi].
   static void columnRange(const Cell& c, int col, int kz_lo, int kz_hi, const IndexedVoxel*& first,
                           const IndexedVoxel*& last) {
-    const IndexedVoxel* b = c.voxels.data() + c.begin[col];
-    const IndexedVoxel* e = c.voxels.data() + c.begin[col + 1];
+    const uint16_t* z = c.kz.data();
+    const uint16_t* b = z + c.begin[col];
+    const uint16_t* e = z + c.begin[col + 1];
     if (e - b > 8) {
-      b = std::lower_bound(b, e, kz_lo, [](const IndexedVoxel& v, int z) { return v.kz < z; });
+      b = std::lower_bound(b, e, kz_lo, [](uint16_t k, int lo) { return k < lo; });
     } else {
-      while (b != e && b->kz < kz_lo) ++b;
+      while (b != e && *b < kz_lo) ++b;
     }
-    const IndexedVoxel* x = b;
-    while (x != e && x->kz <= kz_hi) ++x;
-    first = b;
-    last = x;
+    const uint16_t* x = b;
+    while (x != e && *x <= kz_hi) ++x;
+    first = c.voxels.data() + (b - z);
+    last = c.voxels.data() + (x - z);
   }
 
   SparseCellGrid<Cell> cells_;
