@@ -237,7 +237,34 @@ void FreeSpaceCaster::mergeFrom(const FreeSpaceCaster& other) {
   crossings_ += other.crossings_;
 }
 
+std::size_t FreeSpaceCaster::freedCount() const {
+  std::size_t n = 0;
+  for (const Block& b : blocks_) {
+    const uint64_t* freed = words_.data() + b.offset + words_per_bitset_;
+    for (std::size_t w = 0; w < words_per_bitset_; ++w) {
+      n += static_cast<std::size_t>(__builtin_popcountll(freed[w]));
+    }
+  }
+  return n;
+}
+
 void FreeSpaceCaster::collect(std::vector<KeyUpdate>& out) const {
+  forEachFreed([&out](const KeyUpdate& u) { out.push_back(u); });
+}
+
+void FreeSpaceCaster::collectWith(const std::vector<KeyUpdate>& hits,
+                                  std::vector<KeyUpdate>& out) const {
+  std::size_t h = 0;
+  forEachFreed([&](const KeyUpdate& m) {
+    while (h < hits.size() && hits[h].morton < m.morton) out.push_back(hits[h++]);
+    if (h < hits.size() && hits[h].morton == m.morton) return;
+    out.push_back(m);
+  });
+  while (h < hits.size()) out.push_back(hits[h++]);
+}
+
+template <typename F>
+void FreeSpaceCaster::forEachFreed(F&& f) const {
   std::vector<std::pair<uint64_t, std::size_t>> order;
   order.reserve(blocks_.size());
   for (std::size_t i = 0; i < blocks_.size(); ++i) {
@@ -274,7 +301,7 @@ void FreeSpaceCaster::collect(std::vector<KeyUpdate>& out) const {
         u.key = octomap::OcTreeKey(static_cast<uint16_t>(word_key[0] | kLow[bit][0]),
                                    static_cast<uint16_t>(word_key[1] | kLow[bit][1]),
                                    static_cast<uint16_t>(word_key[2] | kLow[bit][2]));
-        out.push_back(u);
+        f(u);
       }
     }
   }

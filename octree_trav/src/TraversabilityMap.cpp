@@ -756,26 +756,16 @@ void TraversabilityMap::insertRaysFast(const octomap::Pointcloud& cloud,
       1);
   FreeSpaceCaster& caster = *s.casters[0];
   for (std::size_t t = 1; t < n_threads; ++t) caster.mergeFrom(*s.casters[t]);
-  auto& misses = s.misses;
-  misses.clear();
-  caster.collect(misses);
 
-  // One sorted batch: a voxel hit in this scan is not freed by it (occupied wins).
+  // One sorted batch, the misses merged in as they are collected: a voxel hit in this scan is
+  // not freed by it (occupied wins).
   auto& batch = s.batch;
   batch.clear();
   // With room to spare: reserving the exact size reallocated the batch (fresh pages to fault in,
   // 9 MB a scan at 0.05 m) whenever a scan was a little larger than the largest so far.
-  const std::size_t need = hit_updates.size() + misses.size();
+  const std::size_t need = hit_updates.size() + caster.freedCount();
   if (batch.capacity() < need) batch.reserve(need + need / 2);
-  std::size_t h = 0;
-  for (const KeyUpdate& m : misses) {
-    while (h < hit_updates.size() && hit_updates[h].morton < m.morton) {
-      batch.push_back(hit_updates[h++]);
-    }
-    if (h < hit_updates.size() && hit_updates[h].morton == m.morton) continue;
-    batch.push_back(m);
-  }
-  while (h < hit_updates.size()) batch.push_back(hit_updates[h++]);
+  caster.collectWith(hit_updates, batch);
   tree_->applyKeyUpdates(batch, heights, changed, threads_);
 }
 

@@ -32,7 +32,7 @@ struct FastInsertScratch {
   std::vector<octomap::point3d> truncated;  // rays cut at max range
   std::vector<octomap::point3d> ray_ends;   // the rays cast, one per voxel
   std::vector<double> ray_cost;             // running sum of their lengths
-  std::vector<KeyUpdate> hit_updates, misses, batch;
+  std::vector<KeyUpdate> hit_updates, batch;
   std::vector<float> heights;
 };
 

@@ -63,10 +63,19 @@ class FreeSpaceCaster {
 
   /// Appends every freed voxel as a miss, in Morton order.
   void collect(std::vector<KeyUpdate>& out) const;
+  /// The number of voxels collect() would append.
+  std::size_t freedCount() const;
+  /// Appends the union of `hits` (sorted by Morton code) and the freed voxels as misses, in
+  /// Morton order; a freed voxel that is also hit is left out (occupied wins). The batch a scan
+  /// applies, without a list of the misses on their own.
+  void collectWith(const std::vector<KeyUpdate>& hits, std::vector<KeyUpdate>& out) const;
 
   std::size_t crossings() const { return crossings_; }
 
  private:
+  /// Calls f(const KeyUpdate&) for every freed voxel, as a miss, in Morton order.
+  template <typename F>
+  void forEachFreed(F&& f) const;
   struct Block {
     uint32_t bx, by, bz;
     std::size_t offset;    // of its words in words_: candidate bits, then freed bits
