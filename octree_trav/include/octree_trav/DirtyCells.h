@@ -12,7 +12,9 @@ namespace octotrav {
 /// The index cells (8 x 8 columns, (cx, cy) in [0, 2^13)^2) an update must look at, each with
 /// the kz range that may depend on a change and a lower bound of its distance to one. Each
 /// changed cell marks the few hundred cells within reach of it, so the marks go into dense
-/// tiles of 64 x 64 cells (no hashing per mark); the tiles are kept for the next update.
+/// tiles of 16 x 16 cells (no hashing per mark; 3 KiB a tile, so that changes scattered over a
+/// large map cost little more than a hash map of their cells); the tiles are kept for the next
+/// update.
 class DirtyCells {
  public:
   struct Range {
@@ -33,6 +35,7 @@ class DirtyCells {
     if (static_cast<unsigned>(cx) >> kSideBits || static_cast<unsigned>(cy) >> kSideBits) return;
     const std::size_t t = (static_cast<std::size_t>(cy >> kTileBits) << kTopBits) |
                           static_cast<std::size_t>(cx >> kTileBits);
+    if (top_.empty()) top_.assign(std::size_t{1} << (2 * kTopBits), 0u);
     uint32_t& slot = top_[t];
     if (slot == 0) {
       if (used_ == tiles_.size()) tiles_.emplace_back();
@@ -70,7 +73,7 @@ class DirtyCells {
   }
 
  private:
-  static constexpr int kTileBits = 6;  // 64 x 64 cells a tile
+  static constexpr int kTileBits = 4;  // 16 x 16 cells a tile
   static constexpr int kTopBits = kSideBits - kTileBits;
   static constexpr int kMask = (1 << kTileBits) - 1;
   struct Tile {
@@ -79,8 +82,7 @@ class DirtyCells {
   };
   std::vector<Tile> tiles_;  // [0, used_) in use
   std::size_t used_ = 0;
-  std::vector<uint32_t> top_ =
-      std::vector<uint32_t>(std::size_t{1} << (2 * kTopBits), 0u);  // tile + 1
+  std::vector<uint32_t> top_;  // per tile of the key range: its index in tiles_ + 1 (0: none)
 };
 
 }  // namespace octotrav
