@@ -18,14 +18,14 @@ std::vector<Mark> marks(const DirtyCells& d) {
   return out;
 }
 
-TEST(DirtyCells, MergesMarksOfACellAndListsThemTileByTile) {
+TEST(DirtyCells, MergesMarksOfACellAndListsTilesThenRowsInOrder) {
   DirtyCells d;
-  d.add(70, 1, 10, 12, 5);  // tile (4, 0)
-  d.add(3, 64, 0, 1, 9);    // tile (0, 4)
-  d.add(5, 2, 7, 9, 4);     // tile (0, 0)
-  d.add(63, 1, 3, 3, 8);    // tile (3, 0)
+  d.add(70, 1, 10, 12, 5);  // tile (1, 0)
+  d.add(3, 64, 0, 1, 9);    // tile (0, 1)
+  d.add(5, 2, 7, 9, 4);     // tile (0, 0), row 2
+  d.add(63, 1, 3, 3, 8);    // tile (0, 0), row 1
   d.add(5, 2, 2, 8, 6);     // the same cell again: range widened, distance kept at its least
-  const std::vector<Mark> expected = {Mark{5, 2, 2, 9, 4}, Mark{63, 1, 3, 3, 8},
+  const std::vector<Mark> expected = {Mark{63, 1, 3, 3, 8}, Mark{5, 2, 2, 9, 4},
                                       Mark{70, 1, 10, 12, 5}, Mark{3, 64, 0, 1, 9}};
   EXPECT_EQ(marks(d), expected);
 }
