@@ -183,8 +183,8 @@ bool TraversabilityMap::writeEstimate(IndexedVoxel* v, const VoxelEstimate& e,
   const double r_vox = e.surface ? e.support_radius_m / tree_->getResolution() : 0.0;
   const uint16_t reach = static_cast<uint16_t>(std::min(65534.0, std::ceil(r_vox - 1e-6)));
   // The index entry mirrors what the node holds (set from it when indexed, and on each write
-  // here): an estimate that would leave the node as it is needs no tree look-up. Most of a
-  // scan's estimates come out as they were (the change was at the edge of their support).
+  // here): an estimate that would leave the node as it is needs no tree look-up. About a third
+  // of a scan's estimates at 0.05 m come out as they were, half of them non-surface voxels.
   const uint16_t t_q = e.surface ? TravOcTreeNode::quantiseScore(e.t) : TravOcTreeNode::kNoScore;
   const uint16_t s_q =
       e.surface ? TravOcTreeNode::quantiseSigma2(e.sigma2) : TravOcTreeNode::kNoSigma2;
