@@ -1,5 +1,6 @@
 #include "ScanFile.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -53,6 +54,9 @@ Status writeScanFile(const std::string& path, const std::vector<RecordedScan>& s
 Result<std::vector<RecordedScan>> readScanFile(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   if (!f) return Status::io("readScanFile: cannot open '" + path + "'");
+  f.seekg(0, std::ios::end);
+  const std::streamoff file_size = f.tellg();
+  f.seekg(0, std::ios::beg);
   char magic[8];
   uint64_t count = 0;
   if (!f.read(magic, sizeof(magic)) || std::memcmp(magic, kMagic, sizeof(kMagic)) != 0 ||
@@ -60,24 +64,31 @@ Result<std::vector<RecordedScan>> readScanFile(const std::string& path) {
     return Status::invalid("readScanFile: '" + path + "' is not a scan file (bad header)");
   }
   std::vector<RecordedScan> scans;
+  // octomap::Pointcloud has no move constructor and copies point by point: each scan is built in
+  // place, so that growing the list never copies one (a bad count only caps the reservation).
+  scans.reserve(static_cast<std::size_t>(std::min<uint64_t>(count, uint64_t{1} << 16)));
   for (uint64_t k = 0; k < count; ++k) {
-    RecordedScan s;
+    RecordedScan& s = scans.emplace_back();
     double v[7];
     uint32_t n = 0;
-    if (!get(f, s.stamp_s)) break;
-    bool ok = true;
+    bool ok = get(f, s.stamp_s);
     for (double& x : v) ok = ok && get(f, x);
-    if (!ok || !get(f, n)) break;
+    // A point count the rest of the file cannot hold is a damaged file, not an allocation.
+    if (!ok || !get(f, n) || std::streamoff{n} * 12 > file_size - f.tellg()) {
+      scans.pop_back();
+      break;
+    }
     s.T_W_S =
         octomap::pose6d(octomap::point3d(float(v[0]), float(v[1]), float(v[2])),
                         octomath::Quaternion(float(v[3]), float(v[4]), float(v[5]), float(v[6])));
     std::vector<float> xyz(3 * std::size_t{n});
-    if (!f.read(reinterpret_cast<char*>(xyz.data()), std::streamsize(xyz.size() * sizeof(float))))
+    if (!f.read(reinterpret_cast<char*>(xyz.data()), std::streamsize(xyz.size() * sizeof(float)))) {
+      scans.pop_back();
       break;
+    }
     s.points_sensor.reserve(n);
     for (uint32_t i = 0; i < n; ++i)
       s.points_sensor.push_back(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
-    scans.push_back(std::move(s));
   }
   if (scans.size() != count) {
     return Status::invalid("readScanFile: '" + path + "' ends after " +

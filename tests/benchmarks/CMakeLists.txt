@@ -31,6 +31,12 @@ if(TARGET octotrav_bench_make_scans AND TARGET octotrav_bench_ingest)
            COMMAND octotrav_bench_ingest --engine ours --scans ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
   set_tests_properties(benchmarks.ingest_refuses_bad_input PROPERTIES LABELS benchmarks
                        PASS_REGULAR_EXPRESSION "is not a scan file")
+  # A file cut inside its first scan's points: the count it claims is refused, not allocated.
+  add_test(NAME benchmarks.ingest_refuses_truncated_file
+           COMMAND sh -c "head -c 1000 '${_scans}' > '${CMAKE_CURRENT_BINARY_DIR}/cut.scans' && exec '$<TARGET_FILE:octotrav_bench_ingest>' --engine ours --scans '${CMAKE_CURRENT_BINARY_DIR}/cut.scans'")
+  set_tests_properties(benchmarks.ingest_refuses_truncated_file PROPERTIES LABELS benchmarks
+                       FIXTURES_REQUIRED bench_scans
+                       PASS_REGULAR_EXPRESSION "ends after 0 of its 3 scans")
 endif()
 if(TARGET octotrav_bench_kernels)
   add_test(NAME benchmarks.kernels
