@@ -2,6 +2,7 @@
 # AbstractOcTree::read finds the type in every program that links it.
 octotrav_library(octotrav_core SHARED SOURCES
   src/NodePool.cpp
+  src/WorkerPool.cpp
   src/TravOcTreeNode.cpp
   src/TravOcTree.cpp
   src/TravOcTreeBatchUpdate.cpp

@@ -1,9 +1,10 @@
 #include <algorithm>
+#include <atomic>
 #include <limits>
-#include <thread>
 
 #include "octree_trav/MortonKey.h"
 #include "octree_trav/TravOcTree.h"
+#include "octree_trav/WorkerPool.h"
 
 namespace octotrav {
 
@@ -160,16 +161,23 @@ void TravOcTree::applyKeyUpdatesRecurs(TravOcTreeNode* node, bool just_created, 
     BatchContext first = ctx, second{ctx.heights,   changed_second, ctx.hit_log, ctx.miss_log,
                                      ctx.clamp_min, ctx.clamp_max,  1u};
     first.threads = 1;
-    std::thread worker([&] {
-      for (std::size_t i = split; i < n_runs; ++i) {
-        counter.applyKeyUpdatesRecurs(children[i], created[i], depth + 1, runs[i].begin,
-                                      runs[i].end, second);
+    // The two halves go to whichever thread takes them (both to this one if no helper is free).
+    std::atomic<int> next_half{0};
+    WorkerPool::shared().run(1, [&] {
+      for (int half; (half = next_half.fetch_add(1, std::memory_order_relaxed)) < 2;) {
+        if (half == 0) {
+          for (std::size_t i = 0; i < split; ++i) {
+            applyKeyUpdatesRecurs(children[i], created[i], depth + 1, runs[i].begin, runs[i].end,
+                                  first);
+          }
+        } else {
+          for (std::size_t i = split; i < n_runs; ++i) {
+            counter.applyKeyUpdatesRecurs(children[i], created[i], depth + 1, runs[i].begin,
+                                          runs[i].end, second);
+          }
+        }
       }
     });
-    for (std::size_t i = 0; i < split; ++i) {
-      applyKeyUpdatesRecurs(children[i], created[i], depth + 1, runs[i].begin, runs[i].end, first);
-    }
-    worker.join();
     tree_size += counter.tree_size;  // modulo 2^64: a net loss of nodes adds up right
     counter.tree_size = 0;
     if (counter.size_changed) size_changed = true;

@@ -3,14 +3,16 @@
 #include <algorithm>
 #include <atomic>
 #include <cstddef>
-#include <thread>
-#include <vector>
+
+#include "octree_trav/WorkerPool.h"
 
 namespace octotrav {
 
-/// Runs f(i) for i in [0, n) on up to `threads` threads, each taking one contiguous share: no
-/// lock and no shared write in the loop (f writes only its own slot). Small batches run on the
-/// calling thread, where a thread start would cost more than it saves.
+/// Runs f(i) for i in [0, n) on up to `threads` threads (the calling one and WorkerPool's
+/// helpers), in `threads` contiguous shares: no lock and no shared write in the loop (f writes
+/// only its own slot). A share goes to whichever thread takes it first, and a thread that finds
+/// no helper free does them all. Small batches run on the calling thread, where waking a helper
+/// would cost more than it saves.
 template <typename F>
 void parallelFor(std::size_t n, unsigned threads, F&& f, std::size_t min_per_thread = 512) {
   const std::size_t t = std::max<std::size_t>(
@@ -19,17 +21,16 @@ void parallelFor(std::size_t n, unsigned threads, F&& f, std::size_t min_per_thr
     for (std::size_t i = 0; i < n; ++i) f(i);
     return;
   }
-  std::vector<std::thread> pool;
-  pool.reserve(t - 1);
   const std::size_t share = (n + t - 1) / t;
-  for (std::size_t k = 1; k < t; ++k) {
-    pool.emplace_back([&, k] {
+  std::atomic<std::size_t> next{0};
+  WorkerPool::shared().run(static_cast<unsigned>(t - 1), [&] {
+    for (;;) {
+      const std::size_t k = next.fetch_add(1, std::memory_order_relaxed);
+      if (k >= t) return;
       const std::size_t a = k * share, b = std::min(n, a + share);
       for (std::size_t i = a; i < b; ++i) f(i);
-    });
-  }
-  for (std::size_t i = 0; i < std::min(n, share); ++i) f(i);
-  for (auto& th : pool) th.join();
+    }
+  });
 }
 
 /// parallelFor for items of very uneven cost (an estimate whose support grew to 3.2 m costs 20
@@ -73,11 +74,7 @@ void parallelForBalancedWith(std::size_t n, unsigned threads, Make&& make, F&& f
     if (n > 0) work();
     return;
   }
-  std::vector<std::thread> pool;
-  pool.reserve(t - 1);
-  for (std::size_t k = 1; k < t; ++k) pool.emplace_back(work);
-  work();
-  for (auto& th : pool) th.join();
+  WorkerPool::shared().run(static_cast<unsigned>(t - 1), work);
 }
 
 }  // namespace octotrav
