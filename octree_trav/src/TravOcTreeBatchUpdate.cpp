@@ -11,6 +11,7 @@ namespace octotrav {
 struct TravOcTree::BatchContext {
   const std::vector<float>& heights;
   std::vector<octomap::OcTreeKey>& changed;
+  std::vector<TravOcTreeNode>* leaves;  // null: not asked for
   float hit_log, miss_log, clamp_min, clamp_max;
   unsigned threads;  // 2: may split a subtree between two threads; 1: inside such a split
 };
@@ -22,10 +23,12 @@ constexpr std::ptrdiff_t kMinUpdatesPerThread = 2048;
 
 void TravOcTree::applyKeyUpdates(const std::vector<KeyUpdate>& updates,
                                  const std::vector<float>& heights,
-                                 std::vector<octomap::OcTreeKey>& changed, unsigned threads) {
+                                 std::vector<octomap::OcTreeKey>& changed, unsigned threads,
+                                 std::vector<TravOcTreeNode>* changed_leaves) {
   if (updates.empty()) return;
   BatchContext ctx{heights,
                    changed,
+                   changed_leaves,
                    prob_hit_log,
                    prob_miss_log,
                    clamping_thres_min,
@@ -52,9 +55,13 @@ void TravOcTree::applyKeyUpdatesRecurs(TravOcTreeNode* node, bool just_created, 
         leaf->addHeightSample(ctx.heights[u.sample_begin + i]);
       }
       ctx.changed.push_back(u.key);
+      if (ctx.leaves) ctx.leaves->push_back(*leaf);
     } else {
       updateNodeLogOdds(leaf, ctx.miss_log);
-      if (was_occupied && !isNodeOccupied(leaf)) ctx.changed.push_back(u.key);
+      if (was_occupied && !isNodeOccupied(leaf)) {
+        ctx.changed.push_back(u.key);
+        if (ctx.leaves) ctx.leaves->push_back(*leaf);
+      }
     }
   };
   // After the children: prune, or take the children's maximum (OctoMap's
@@ -158,8 +165,16 @@ void TravOcTree::applyKeyUpdatesRecurs(TravOcTreeNode* node, bool just_created, 
     counter.setClampingThresMax(getClampingThresMax());
     counter.setOccupancyThres(getOccupancyThres());
     std::vector<octomap::OcTreeKey> changed_second;
-    BatchContext first = ctx, second{ctx.heights,   changed_second, ctx.hit_log, ctx.miss_log,
-                                     ctx.clamp_min, ctx.clamp_max,  1u};
+    std::vector<TravOcTreeNode> leaves_second;
+    BatchContext first = ctx;
+    BatchContext second{ctx.heights,
+                        changed_second,
+                        ctx.leaves ? &leaves_second : nullptr,
+                        ctx.hit_log,
+                        ctx.miss_log,
+                        ctx.clamp_min,
+                        ctx.clamp_max,
+                        1u};
     first.threads = 1;
     // The two halves go to whichever thread takes them (both to this one if no helper is free).
     std::atomic<int> next_half{0};
@@ -182,6 +197,8 @@ void TravOcTree::applyKeyUpdatesRecurs(TravOcTreeNode* node, bool just_created, 
     counter.tree_size = 0;
     if (counter.size_changed) size_changed = true;
     ctx.changed.insert(ctx.changed.end(), changed_second.begin(), changed_second.end());
+    if (ctx.leaves)
+      ctx.leaves->insert(ctx.leaves->end(), leaves_second.begin(), leaves_second.end());
   }
   finish();
 }

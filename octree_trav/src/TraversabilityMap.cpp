@@ -389,9 +389,11 @@ std::size_t TraversabilityMap::updatePending() {
   return n;
 }
 
-void TraversabilityMap::indexChanges(const std::vector<octomap::OcTreeKey>& keys) {
+void TraversabilityMap::indexChanges(const std::vector<octomap::OcTreeKey>& keys,
+                                     const std::vector<TravOcTreeNode>* leaves) {
   // The insertion hands its keys over in strictly increasing Morton order: each once, no set
   // needed to drop repeats. Other callers' keys may repeat.
+  if (leaves && leaves->size() != keys.size()) leaves = nullptr;  // not this batch's: search
   bool unique = true;
   for (std::size_t i = 1; i < keys.size() && unique; ++i) {
     unique = mortonOf(keys[i - 1]) < mortonOf(keys[i]);
@@ -402,10 +404,13 @@ void TraversabilityMap::indexChanges(const std::vector<octomap::OcTreeKey>& keys
   changed.reserve(keys.size());
   // Nothing below creates or deletes a node.
   TreePathCursor nodes(*tree_);
-  for (const auto& k : keys) {
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const octomap::OcTreeKey& k = keys[i];
     if (!unique && !seen.insert(packKey(k)).second) continue;
     changed.push_back(k);
-    TravOcTreeNode* node = nodes.search(k);
+    // The batch's copy of the leaf spares a search: a tree look-up here was mostly cache misses.
+    TravOcTreeNode* searched = leaves ? nullptr : nodes.search(k);
+    const TravOcTreeNode* node = leaves ? &(*leaves)[i] : searched;
     if (node && tree_->isNodeOccupied(node)) {
       const IndexedVoxel fresh = indexedFrom(k, *node);
       IndexedVoxel* old = index_.findMutable(k);
@@ -419,10 +424,10 @@ void TraversabilityMap::indexChanges(const std::vector<octomap::OcTreeKey>& keys
       index_.upsert(fresh);
     } else if (index_.erase(k)) {
       // A voxel that stopped being occupied: it no longer answers anything.
-      if (node) {
-        const bool was_scored = node->scoreQuantized() != TravOcTreeNode::kNoScore;
-        node->clearTraversability();
-        node->clearHeightStats();
+      if (TravOcTreeNode* leaf = leaves ? nodes.search(k) : searched) {
+        const bool was_scored = leaf->scoreQuantized() != TravOcTreeNode::kNoScore;
+        leaf->clearTraversability();
+        leaf->clearHeightStats();
         if (was_scored) last_changed_.push_back(k);
       }
     } else {
@@ -560,7 +565,7 @@ Result<ScanInsertStats> TraversabilityMap::insertScanWorld(const octomap::Pointc
   const auto t1 = Clock::now();
   last_changed_.clear();
   st.voxels_changed = changed.size();
-  indexChanges(changed);
+  indexChanges(changed, mode_ == InsertionMode::kExact ? nullptr : &scratch_->changed_leaves);
   if (refresh_every_ > 0 && ++pending_scans_ >= refresh_every_) {
     st.voxels_recomputed = updatePending();
     st.traversability_updated = true;
@@ -761,12 +766,13 @@ void TraversabilityMap::insertRaysFast(const octomap::Pointcloud& cloud,
   // not freed by it (occupied wins).
   auto& batch = s.batch;
   batch.clear();
+  s.changed_leaves.clear();
   // With room to spare: reserving the exact size reallocated the batch (fresh pages to fault in,
   // 9 MB a scan at 0.05 m) whenever a scan was a little larger than the largest so far.
   const std::size_t need = hit_updates.size() + caster.freedCount();
   if (batch.capacity() < need) batch.reserve(need + need / 2);
   caster.collectWith(hit_updates, batch);
-  tree_->applyKeyUpdates(batch, heights, changed, threads_);
+  tree_->applyKeyUpdates(batch, heights, changed, threads_, &s.changed_leaves);
 }
 
 Result<TouchStats> TraversabilityMap::applyTouches(const std::vector<TouchObservation>& contacts) {

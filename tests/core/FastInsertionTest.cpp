@@ -237,10 +237,18 @@ TEST_P(TravOcTreeBatch, EqualsUpdatingOneKeyAtATime) {
     std::sort(ups.begin(), ups.end(),
               [](const KeyUpdate& a, const KeyUpdate& b) { return a.morton < b.morton; });
     std::vector<octomap::OcTreeKey> changed;
-    batch_tree.applyKeyUpdates(ups, heights, changed, threads);
+    std::vector<TravOcTreeNode> leaves;
+    batch_tree.applyKeyUpdates(ups, heights, changed, threads, &leaves);
     for (const KeyUpdate& up : ups) {
       seq_tree.updateNode(up.key, up.hit);
       if (up.hit) seq_tree.search(up.key)->addHeightSample(heights[up.sample_begin]);
+    }
+    // Each changed key's leaf copy is the leaf the tree holds after the batch.
+    ASSERT_EQ(leaves.size(), changed.size());
+    for (std::size_t i = 0; i < changed.size(); ++i) {
+      const TravOcTreeNode* now = batch_tree.search(changed[i]);
+      ASSERT_NE(now, nullptr);
+      ASSERT_TRUE(leaves[i] == *now) << "changed key " << i;
     }
     const auto hits = static_cast<std::size_t>(
         std::count_if(ups.begin(), ups.end(), [](const KeyUpdate& x) { return x.hit; }));

@@ -9,6 +9,7 @@
 
 #include "octree_trav/FreeSpaceCaster.h"
 #include "octree_trav/KeyUpdate.h"
+#include "octree_trav/TravOcTreeNode.h"
 
 namespace octotrav {
 
@@ -34,6 +35,7 @@ struct FastInsertScratch {
   std::vector<double> ray_cost;             // running sum of their lengths
   std::vector<KeyUpdate> hit_updates, batch;
   std::vector<float> heights;
+  std::vector<TravOcTreeNode> changed_leaves;  // the batch's changed leaves, as it left them
 };
 
 }  // namespace octotrav

@@ -50,8 +50,12 @@ class TravOcTree : public octomap::OccupancyOcTreeBase<TravOcTreeNode> {
   /// same pruning), but each inner node on the way is visited, pruned and refreshed once.
   /// Appends to `changed` the hits and the misses that turned an occupied voxel free, in batch
   /// order. With threads = 2, disjoint subtrees are updated on two threads (same result).
+  /// With `changed_leaves`, also appends, for each key appended to `changed`, a copy of its
+  /// leaf as the batch left it (the node's value, no children): the caller reads the changed
+  /// leaves without a search, each taken while the batch had it in cache.
   void applyKeyUpdates(const std::vector<KeyUpdate>& updates, const std::vector<float>& heights,
-                       std::vector<octomap::OcTreeKey>& changed, unsigned threads = 1);
+                       std::vector<octomap::OcTreeKey>& changed, unsigned threads = 1,
+                       std::vector<TravOcTreeNode>* changed_leaves = nullptr);
 
   /// Reads the node data after the header, refusing what OctoMap's reader silently accepts:
   /// a stream that ends early, a node deeper than the tree, more nodes than expectedNodes()

@@ -181,8 +181,9 @@ class TraversabilityMap {
   IndexedVoxel indexedFrom(const octomap::OcTreeKey& key, const TravOcTreeNode& node) const;
   void updateSurfaceBit(const octomap::OcTreeKey& key);
   /// Brings the index in step with the tree for these keys; what changed for the estimator
-  /// joins pending_.
-  void indexChanges(const std::vector<octomap::OcTreeKey>& keys);
+  /// joins pending_. `leaves` (or null: searched for) holds each key's leaf as it is now.
+  void indexChanges(const std::vector<octomap::OcTreeKey>& keys,
+                    const std::vector<TravOcTreeNode>* leaves = nullptr);
   std::size_t recomputeDirty(const std::vector<octomap::OcTreeKey>& changed);
   /// The update of pending_, adding to last_changed_ (part of the change that calls it).
   std::size_t updatePending();
