@@ -333,16 +333,23 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
   const auto write = [&](TreePathCursor& nodes, std::size_t i) {
     answer_changed[i] = writeEstimate(const_cast<IndexedVoxel*>(todo[i]), results[i], nodes);
   };
+  if (!replayed && replay_) ++replay_->mismatches_;
   if (replayed) {
     parallelForBalancedWith(todo.size(), threads_, cursor, write);
-  } else {
-    if (replay_) ++replay_->mismatches_;
+  } else if (record_) {
     results.resize(todo.size());
     parallelForBalancedWith(todo.size(), threads_, cursor,
                             [&](TreePathCursor& nodes, std::size_t i) {
                               results[i] = estimator_.estimate(index_, *todo[i]);
                               write(nodes, i);
                             });
+  } else {
+    // Nothing keeps the estimates: each is written and dropped (no list of them to fill).
+    parallelForBalancedWith(
+        todo.size(), threads_, cursor, [&](TreePathCursor& nodes, std::size_t i) {
+          answer_changed[i] = writeEstimate(const_cast<IndexedVoxel*>(todo[i]),
+                                            estimator_.estimate(index_, *todo[i]), nodes);
+        });
   }
   if (record_) {
     EstimateLog::Batch b;
