@@ -5,6 +5,10 @@
 namespace octotrav {
 
 namespace {
+// The ray parameter's fixed point: 2^32 units per metre, capped far beyond any ray (an axis the
+// ray does not move along, or barely) so that steps never overflow.
+constexpr double kFixedPerMetre = 4294967296.0;
+constexpr double kFixedCap = 1e8;  // [m]
 // Blocks of the box table at most: the table is cleared per scan, so it must stay small.
 constexpr std::size_t kMaxTableEntries = std::size_t{1} << 21;
 }  // namespace
@@ -118,19 +122,31 @@ void FreeSpaceCaster::cast(const octomap::point3d& origin, const octomap::point3
   if (key[0] == end_key[0] && key[1] == end_key[1] && key[2] == end_key[2]) return;
   if (!(length > 0)) return;
 
+  // The ray parameter t [m along the ray] in fixed point (2^-32 m): the walk's critical path
+  // is the choice of the nearest border and the step of its t, one to two cycles each in
+  // integers held in registers, against a floating-point add and a store-to-load round trip
+  // per step through an array indexed by axis. The rounding (below 1e-7 m over a 30 m ray)
+  // only matters where a ray passes that close to a voxel edge.
   int step[3];
-  double t_max[3], t_delta[3];
+  int64_t t_max[3], t_delta[3];
+  const auto fixed = [](double t) {
+    return t < kFixedCap ? static_cast<int64_t>(std::llround(t * kFixedPerMetre))
+                         : static_cast<int64_t>(kFixedCap * kFixedPerMetre);
+  };
   for (int i = 0; i < 3; ++i) {
     const double u = d[i] / length;
     step[i] = u > 0 ? 1 : (u < 0 ? -1 : 0);
     if (step[i] != 0) {
       const double border = coord(key[i]) + step[i] * 0.5 * res_;
-      t_max[i] = (border - o[i]) / u;
-      t_delta[i] = res_ / std::abs(u);
+      t_max[i] = fixed((border - o[i]) / u);
+      t_delta[i] = fixed(res_ / std::abs(u));
     } else {
-      t_max[i] = t_delta[i] = std::numeric_limits<double>::max();
+      t_max[i] = t_delta[i] = fixed(kFixedCap);
     }
   }
+  const int64_t length_fixed = fixed(length);
+  int64_t tx = t_max[0], ty = t_max[1], tz = t_max[2];
+  const int64_t dtx = t_delta[0], dty = t_delta[1], dtz = t_delta[2];
   const double pass_margin = 0.25 * res_;
   const int mask = static_cast<int>((1u << shift_) - 1u);
   const uint32_t* spread = spread_.data();
@@ -169,13 +185,18 @@ void FreeSpaceCaster::cast(const octomap::point3d& origin, const octomap::point3
   const long steps_to_end =
       std::abs(end_key[0] - key[0]) + std::abs(end_key[1] - key[1]) + std::abs(end_key[2] - key[2]);
   long to_end = steps_to_end;
-  // The axis of the nearest border (ties to the lowest axis), chosen without branches, which
-  // the rays' directions would make hard to predict.
+  // The axis of the nearest border (ties to the lowest axis) and its t, chosen without
+  // branches, which the rays' directions would make hard to predict.
+  int dim = 0;
+  int64_t t_near = 0;
   const auto nearest = [&] {
-    const int a = t_max[1] < t_max[0] ? 1 : 0;
-    return t_max[2] < t_max[a] ? 2 : a;
+    const bool y = ty < tx;
+    const int64_t t_xy = y ? ty : tx;
+    const bool z = tz < t_xy;
+    dim = z ? 2 : (y ? 1 : 0);
+    t_near = z ? tz : t_xy;
   };
-  int dim = nearest();
+  nearest();
   for (;;) {
     // Visit key.
     if (inside) {
@@ -196,7 +217,9 @@ void FreeSpaceCaster::cast(const octomap::point3d& origin, const octomap::point3
       }
     }
     // Step to the next voxel.
-    t_max[dim] += t_delta[dim];
+    tx += dim == 0 ? dtx : 0;
+    ty += dim == 1 ? dty : 0;
+    tz += dim == 2 ? dtz : 0;
     const uint32_t moved = ((bit & axis_bits[dim]) - decrement[dim]) & axis_bits[dim];
     bit = (bit & ~axis_bits[dim]) | moved;
     if (moved == wrap_bits[dim] && inside) {
@@ -216,8 +239,8 @@ void FreeSpaceCaster::cast(const octomap::point3d& origin, const octomap::point3
       break;
     }
     // The next step's axis: its border is the nearest, past the end the ray is done.
-    dim = nearest();
-    if (t_max[dim] > length) break;
+    nearest();
+    if (t_near > length_fixed) break;
   }
   // One visit per step.
   crossings_ += static_cast<std::size_t>(steps_to_end - to_end);
