@@ -71,6 +71,10 @@ uint32_t FreeSpaceCaster::blockSlot(uint32_t bx, uint32_t by, uint32_t bz, bool 
                                 static_cast<uint16_t>(lo[2] + mask));
     scratch_.clear();
     surfaces_(lo, hi, scratch_);
+    // The surfaces' bits, then their heights straight to their rank among the bits (no sort:
+    // a block's surfaces come column by column, not in bit order). A voxel given twice: the
+    // first counts.
+    uint64_t* cand = words_.data() + b.offset;
     scratch_bits_.clear();
     for (const SurfaceVoxel& s : scratch_) {
       if ((uint32_t{s.key[0]} >> shift_) != bx || (uint32_t{s.key[1]} >> shift_) != by ||
@@ -79,22 +83,22 @@ uint32_t FreeSpaceCaster::blockSlot(uint32_t bx, uint32_t by, uint32_t bz, bool 
       }
       const uint32_t bit = spread_[s.key[0] & mask] | (spread_[s.key[1] & mask] << 1) |
                            (spread_[s.key[2] & mask] << 2);
-      scratch_bits_.emplace_back(bit, s.z);
-    }
-    std::sort(scratch_bits_.begin(), scratch_bits_.end(),
-              [](const auto& a, const auto& c) { return a.first < c.first; });
-    uint64_t* cand = words_.data() + b.offset;
-    for (const auto& [bit, zs] : scratch_bits_) {
       const uint64_t m = uint64_t{1} << (bit & 63);
-      if (cand[bit >> 6] & m) continue;  // a voxel given twice: the first counts
+      if (cand[bit >> 6] & m) continue;
       cand[bit >> 6] |= m;
-      surface_z_.push_back(zs);
+      scratch_bits_.emplace_back(bit, s.z);
     }
     uint32_t* rank = rank_.data() + blocks_.size() * words_per_bitset_;
     uint32_t r = 0;
     for (std::size_t w = 0; w < words_per_bitset_; ++w) {
       rank[w] = r;
       r += static_cast<uint32_t>(__builtin_popcountll(cand[w]));
+    }
+    surface_z_.resize(b.surfaces + r);
+    float* zs = surface_z_.data() + b.surfaces;
+    for (const auto& [bit, z] : scratch_bits_) {
+      const uint64_t below = cand[bit >> 6] & ((uint64_t{1} << (bit & 63)) - 1);
+      zs[rank[bit >> 6] + static_cast<uint32_t>(__builtin_popcountll(below))] = z;
     }
   }
   blocks_.push_back(b);
