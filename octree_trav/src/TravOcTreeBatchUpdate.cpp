@@ -102,6 +102,14 @@ void TravOcTree::applyKeyUpdatesRecurs(TravOcTreeNode* node, bool just_created, 
   if (depth + 1 == tree_depth) {
     // The leaves' parent: each update is a child of its own, in child order (no runs to find,
     // no thread split at this size, no call per leaf).
+    // The leaves first asked for together: each is a cache miss of its own, and the updates
+    // below would otherwise wait for them one after the other.
+    if (nodeHasChildren(node)) {
+      for (const KeyUpdate* u = begin; u != end; ++u) {
+        const unsigned ci = static_cast<unsigned>(u->morton & 7u);
+        if (nodeChildExists(node, ci)) __builtin_prefetch(getNodeChild(node, ci));
+      }
+    }
     for (const KeyUpdate* u = begin; u != end; ++u) {
       const unsigned ci = static_cast<unsigned>(u->morton & 7u);
       const bool created = !nodeChildExists(node, ci);
@@ -129,6 +137,13 @@ void TravOcTree::applyKeyUpdatesRecurs(TravOcTreeNode* node, bool just_created, 
                                      });
     runs[n_runs++] = Run{mortonChildAt(run->morton, depth, tree_depth), run, run_end};
     run = run_end;
+  }
+  // The existing children, asked for together before the descent reaches each.
+  if (nodeHasChildren(node)) {
+    for (unsigned i = 0; i < n_runs; ++i) {
+      if (nodeChildExists(node, runs[i].child))
+        __builtin_prefetch(getNodeChild(node, runs[i].child));
+    }
   }
   const auto child = [&](const Run& r, bool& created) {
     created = !nodeChildExists(node, r.child);
