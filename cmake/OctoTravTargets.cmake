@@ -22,6 +22,9 @@ function(octotrav_library name)
     add_library(${name} STATIC ${ARG_SOURCES})
   else()
     add_library(${name} SHARED ${ARG_SOURCES})
+    # Calls inside the library bind to its own functions (no PLT, and they may be inlined):
+    # nothing is meant to interpose them, and the estimator's inner loops call across files.
+    target_compile_options(${name} PRIVATE -fno-semantic-interposition)
   endif()
   add_library(octotrav::${name} ALIAS ${name})
   octotrav_set_warnings(${name})
