@@ -142,9 +142,13 @@ def main():
         # With the 0.1 m map the DDS section serves: its 10,000-point batch answered in process.
         kcmd = [b("octotrav_bench_kernels"), "--site-m", "20" if a.quick else "50",
                 "--map", os.path.join(tmp, "map_0.1.ot"), "--x0", "-10", "--y0", "-10",
-                "--size", "20", "--benchmark_format=json", "--benchmark_min_time=0.2"]
+                "--size", "20", "--benchmark_format=json", "--benchmark_min_time=0.2",
+                # The median of five: a single 0.2 s window of these memory-bound loops moved
+                # between 0.9 and 2.6 ms with the machine's other load.
+                "--benchmark_repetitions=5", "--benchmark_report_aggregates_only=true"]
         k = json.loads(subprocess.run(kcmd, check=True, capture_output=True, text=True).stdout)
-        bm = {x["name"]: x for x in k["benchmarks"]}
+        bm = {x["name"].removesuffix("_median"): x for x in k["benchmarks"]
+              if x.get("aggregate_name", "median") == "median"}
         site = "20 x 20" if a.quick else "50 x 50"
         q = bm["BM_PointQueries10k/real_time"]
         table.add("10,000 point queries in process [ms]", f"{q['real_time']:.2f}", "-", "-",
