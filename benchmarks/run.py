@@ -175,10 +175,10 @@ def main():
             env["CYCLONEDDS_URI"] = "file://" + cfg
             print("running the DDS queries and ddsperf", file=sys.stderr)
 
-            def ours():
+            def ours(extra=()):
                 srv = subprocess.Popen([server, "--map", os.path.join(tmp, "map_0.1.ot"),
                                         "--save-to", os.path.join(tmp, "served.ot"), "--domain",
-                                        "230"], env=env, stdout=subprocess.DEVNULL,
+                                        "230", *extra], env=env, stdout=subprocess.DEVNULL,
                                        stderr=subprocess.DEVNULL)
                 try:
                     return json.loads(subprocess.run(
@@ -227,6 +227,15 @@ def main():
             table.add("one-point query p99 while scans stream at 10 Hz vs idle [ms]",
                       f"{d['streaming_p99_ms']:.2f}", f"{d['one_point_p99_ms']:.2f}", f"{r2:.1f}x",
                       "<= 2x", yes(r2 <= 2))
+            # The same with the scans on one thread (server --threads 1): the request thread
+            # has a core of its own while a scan is inserted. Median of the rounds' ratios.
+            one = sorted(((x["streaming_p99_ms"] / x["one_point_p99_ms"], x)
+                          for x in (ours(["--threads", "1"]) for _ in range(1 if a.quick else 3))),
+                         key=lambda r: r[0])
+            r3, d1 = one[len(one) // 2]
+            table.add("the same, server --threads 1 (a core left to queries) [ms]",
+                      f"{d1['streaming_p99_ms']:.2f}", f"{d1['one_point_p99_ms']:.2f}",
+                      f"{r3:.1f}x", "<= 2x", yes(r3 <= 2))
 
         # Scenario scores, fast insertion against exact per-ray casting.
         sc = b("octotrav_bench_scenarios")

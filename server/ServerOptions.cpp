@@ -11,7 +11,7 @@ namespace octotrav::server {
 const char* ServerOptions::usage() {
   return "usage: octotrav-server [--robot CONFIG] [--map MAP.ot] [--save-to MAP.ot]\n"
          "                       [--autosave SECONDS] [--domain N] [--refresh-every N]\n"
-         "                       [--refresh-idle-ms MS] [--cloud-topic NAME]\n"
+         "                       [--refresh-idle-ms MS] [--threads N] [--cloud-topic NAME]\n"
          "                       [--map-frame NAME] [--floors NAME:HEIGHT[,...]] [...]\n"
          "  --robot CONFIG      robot YAML (default: the shipped tracked_rescue.yaml)\n"
          "  --map MAP.ot        TravOcTree map loaded at start\n"
@@ -23,6 +23,9 @@ const char* ServerOptions::usage() {
          "                      yet; every save folds the pending scans in first\n"
          "  --refresh-idle-ms MS  fold pending scans in once MS milliseconds passed since the\n"
          "                      last scan (default 200, 0: off; at most 600000)\n"
+         "  --threads N         threads of a scan's insertion and traversability update\n"
+         "                      (default 2, 1..64); the request thread answers queries beside\n"
+         "                      them, so fewer than the cores keeps one free for queries\n"
          "ROS 2 robots (standard messages, see docs/ros2.md):\n"
          "  --cloud-topic NAME  sensor_msgs/PointCloud2 input, ROS name without rt/ (e.g.\n"
          "                      velodyne_points); sensor pose from rt/tf and rt/tf_static\n"
@@ -77,9 +80,10 @@ Result<ServerOptions> ServerOptions::parse(const std::vector<std::string>& args)
       continue;
     }
     static const std::set<std::string> kWithValue = {
-        "--robot",       "--map",       "--save-to",     "--autosave",      "--domain",
-        "--cloud-topic", "--map-frame", "--pose-topic",  "--pose-frame",    "--tf-wait",
-        "--floors",      "--grid-rate", "--marker-rate", "--refresh-every", "--refresh-idle-ms"};
+        "--robot",       "--map",           "--save-to",         "--autosave",
+        "--domain",      "--cloud-topic",   "--map-frame",       "--pose-topic",
+        "--pose-frame",  "--tf-wait",       "--floors",          "--grid-rate",
+        "--marker-rate", "--refresh-every", "--refresh-idle-ms", "--threads"};
     if (kWithValue.count(a) == 0) {
       return Status::invalid("octotrav-server: unknown option '" + a + "'");
     }
@@ -108,6 +112,11 @@ Result<ServerOptions> ServerOptions::parse(const std::vector<std::string>& args)
       }
       if (Status s = parseWhole(a, v, 1, 1000000, "a whole number of scans in [1, 1000000]",
                                 o.refresh_every);
+          !s.isOk()) {
+        return s;
+      }
+    } else if (a == "--threads") {
+      if (Status s = parseWhole(a, v, 1, 64, "a whole number of threads in [1, 64]", o.threads);
           !s.isOk()) {
         return s;
       }

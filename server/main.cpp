@@ -67,6 +67,7 @@ int main(int argc, char** argv) {
     config.save_to = opts->save_to;
     config.refresh_every = opts->refresh_every;
     config.refresh_idle_ms = opts->refresh_idle_ms;
+    config.threads = opts->threads;
     server::MapService service(params.value(), config);
     if (!opts->map.empty()) {
       auto loaded = service.load(opts->map);

@@ -941,7 +941,7 @@ std::vector<VoxelAnswer> TraversabilityMap::queryPoints(
     if (za != zb) return za < zb;
     return a->cell != b->cell ? a->cell < b->cell : a->i < b->i;
   });
-  const unsigned shares = pending.size() >= 256 ? threads_ : 1u;
+  const unsigned shares = pending.size() >= 256 ? query_threads_ : 1u;
   // The cache's tables cost more than a few predictions save: small batches go without.
   const bool cache = pending.size() >= 32;
   // A prediction costs from a few bounds tests (nothing around it: most points off the map) to a

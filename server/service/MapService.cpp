@@ -70,6 +70,7 @@ Result<std::unique_ptr<TraversabilityMap>> copyMap(const TraversabilityMap& map,
 /// The same settings for every copy of the map (the copies must stay equal).
 void configure(TraversabilityMap& map, const MapServiceConfig& config) {
   map.setRefreshEvery(config.refresh_every);
+  map.setThreads(config.threads);
 }
 
 std::unique_ptr<TraversabilityMap> makeMap(const RobotParams& params,

@@ -19,6 +19,9 @@ struct MapServiceConfig {
   unsigned refresh_every = 1;
   /// Scans still pending when no scan came for this long are folded in (0: never).
   unsigned refresh_idle_ms = 200;
+  /// Threads of a scan's insertion and traversability update (the result is the same on any
+  /// number; at least 1).
+  unsigned threads = 2;
 
   std::string print() const {
     std::ostringstream s;
@@ -26,7 +29,7 @@ struct MapServiceConfig {
       << "\ngrid_max_cells: " << grid_max_cells << "\nquery_max_points: " << query_max_points
       << "\nstamp_backwards_tolerance_s: " << stamp_backwards_tolerance_s
       << "\nquaternion_tolerance: " << quaternion_tolerance << "\nrefresh_every: " << refresh_every
-      << "\nrefresh_idle_ms: " << refresh_idle_ms << "\n";
+      << "\nrefresh_idle_ms: " << refresh_idle_ms << "\nthreads: " << threads << "\n";
     return s.str();
   }
 };

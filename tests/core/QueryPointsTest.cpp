@@ -55,7 +55,7 @@ void expectBatchEqualsSingle(double res, unsigned seed) {
   pts.push_back({1e9, 0.0, 0.0});
   // A large batch (cached predictions, two threads) and a small one (neither).
   for (unsigned threads : {1u, 2u, 0u}) {
-    map.setThreads(std::max(1u, threads));
+    map.setQueryThreads(std::max(1u, threads));
     if (threads == 0) pts.resize(40);
     const std::vector<VoxelAnswer> batch = map.queryPoints(pts);
     ASSERT_EQ(batch.size(), pts.size());

@@ -37,6 +37,23 @@ TEST(ServerOptions, RefreshEveryScanAndAfterIdleInputByDefault) {
   EXPECT_EQ(m->refresh_idle_ms, 600000u);
 }
 
+TEST(ServerOptions, ThreadsTwoByDefaultOneToSixtyFour) {
+  auto d = ServerOptions::parse({});
+  ASSERT_TRUE(d) << d.status().message();
+  EXPECT_EQ(d->threads, 2u);
+  auto one = ServerOptions::parse({"--threads", "1"});
+  ASSERT_TRUE(one) << one.status().message();
+  EXPECT_EQ(one->threads, 1u);
+  auto most = ServerOptions::parse({"--threads", "64"});
+  ASSERT_TRUE(most) << most.status().message();
+  EXPECT_EQ(most->threads, 64u);
+  for (const char* bad : {"0", "65", "-1", "two", "1.5", ""}) {
+    auto o = ServerOptions::parse({"--threads", bad});
+    ASSERT_FALSE(o) << bad;
+    EXPECT_NE(o.status().message().find("--threads"), std::string::npos) << o.status().message();
+  }
+}
+
 TEST(ServerOptions, RefusesBadOptionsNamingThem) {
   auto expectRefused = [](std::vector<std::string> args, const std::string& needle) {
     auto o = ServerOptions::parse(args);

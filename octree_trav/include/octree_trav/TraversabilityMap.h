@@ -101,6 +101,11 @@ class TraversabilityMap {
   /// depend on the count). Default 2.
   void setThreads(unsigned threads) { threads_ = std::max(1u, threads); }
   unsigned threads() const { return threads_; }
+  /// Threads of a batch of point queries' predictions (queryPoints; the answers do not depend
+  /// on the count). Default 2. Apart from setThreads, so that a server can leave a core to its
+  /// queries while scans stream in and still answer a large batch on two.
+  void setQueryThreads(unsigned threads) { query_threads_ = std::max(1u, threads); }
+  unsigned queryThreads() const { return query_threads_; }
 
   /// The traversability update of inserted scans runs once every `scans` scans: 1 (the
   /// default) after each scan, 0 only when refreshTraversability() is called. In between, the
@@ -209,6 +214,7 @@ class TraversabilityMap {
   EstimateLog* replay_ = nullptr;  // replayEstimatesFrom
   InsertionMode mode_ = InsertionMode::kFast;
   unsigned threads_ = 2;
+  unsigned query_threads_ = 2;
   std::unique_ptr<FastInsertScratch> scratch_;  // kept from scan to scan by the fast insertion
 };
 
