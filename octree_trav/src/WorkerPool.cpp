@@ -14,6 +14,11 @@ std::size_t WorkerPool::helperCount() const {
   return helpers_.size();
 }
 
+std::size_t WorkerPool::openJobs() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return jobs_.size();
+}
+
 void WorkerPool::run(unsigned helpers, const std::function<void()>& task) {
   helpers = std::min(helpers, kMaxHelpers);
   if (helpers == 0) {
@@ -36,12 +41,19 @@ void WorkerPool::run(unsigned helpers, const std::function<void()>& task) {
   } else if (job.open == 1) {
     work_.notify_one();
   }
+  // However the caller's share ends (an exception included), no helper may take the job from
+  // then on and the ones inside it are waited for: the job lives on this stack.
+  struct Close {
+    WorkerPool& pool;
+    Job& job;
+    ~Close() {
+      std::unique_lock<std::mutex> lock(pool.mutex_);
+      pool.jobs_.erase(std::remove(pool.jobs_.begin(), pool.jobs_.end(), &job), pool.jobs_.end());
+      job.open = 0;
+      pool.done_.wait(lock, [this] { return job.running == 0; });
+    }
+  } close{*this, job};
   task();
-  std::unique_lock<std::mutex> lock(mutex_);
-  // No helper may take the job from now on; the ones inside it are waited for.
-  jobs_.erase(std::remove(jobs_.begin(), jobs_.end(), &job), jobs_.end());
-  job.open = 0;
-  done_.wait(lock, [&job] { return job.running == 0; });
 }
 
 void WorkerPool::helperLoop() {

@@ -7,6 +7,7 @@
 #include <mutex>
 #include <numeric>
 #include <set>
+#include <stdexcept>
 #include <thread>
 #include <vector>
 
@@ -60,6 +61,26 @@ TEST(WorkerPool, EveryItemOnceWhateverJoins) {
       EXPECT_EQ(std::count(balanced.begin(), balanced.end(), 1), static_cast<long>(n))
           << threads << " " << n;
     }
+  }
+}
+
+TEST(WorkerPool, AnExceptionInTheCallersShareLeavesThePoolUsable) {
+  const std::thread::id caller = std::this_thread::get_id();
+  for (int round = 0; round < 20; ++round) {
+    EXPECT_THROW(WorkerPool::shared().run(1,
+                                          [&] {
+                                            if (std::this_thread::get_id() == caller) {
+                                              throw std::runtime_error("caller's share failed");
+                                            }
+                                          }),
+                 std::runtime_error);
+    // The job left the pool with its caller (a helper woken late must not find it), and the
+    // next loop runs every item once.
+    ASSERT_EQ(WorkerPool::shared().openJobs(), 0u);
+    std::vector<int> hits(5000, 0);
+    parallelFor(
+        hits.size(), 2, [&](std::size_t i) { ++hits[i]; }, 1);
+    ASSERT_EQ(std::count(hits.begin(), hits.end(), 1), 5000);
   }
 }
 

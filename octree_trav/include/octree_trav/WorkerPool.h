@@ -30,6 +30,8 @@ class WorkerPool {
 
   /// Helper threads started so far.
   std::size_t helperCount() const;
+  /// Jobs that helpers may still take (0 whenever no run() is in progress).
+  std::size_t openJobs() const;
 
   WorkerPool(const WorkerPool&) = delete;
   WorkerPool& operator=(const WorkerPool&) = delete;
