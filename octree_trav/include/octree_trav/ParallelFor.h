@@ -33,10 +33,7 @@ void parallelFor(std::size_t n, unsigned threads, F&& f, std::size_t min_per_thr
   });
 }
 
-/// parallelFor for items of very uneven cost (an estimate whose support grew to 3.2 m costs 20
-/// times one that did not, and such voxels lie together): the threads take chunks of `grain`
-/// items from a shared counter as they finish, so none idles while another has a long run
-/// left. f(i) still writes only its own slot, so the result does not depend on the schedule.
+/// parallelForBalanced (below) with state per thread; defined after it.
 template <typename Make, typename F>
 void parallelForBalancedWith(std::size_t n, unsigned threads, Make&& make, F&& f,
                              std::size_t grain = 64, std::size_t min_per_thread = 512);
