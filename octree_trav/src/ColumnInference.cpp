@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <stdexcept>
 
 #include "octree_trav/PlaneFit.h"
 #include "octree_trav/SparseKernel.h"
@@ -17,6 +18,13 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kWellConditioned = 0.04;  // as the estimator's: an area, not a LiDAR ring
 constexpr std::size_t kMaxCachedCells = 1u << 16;
+constexpr uint64_t kEmptySlot = ~uint64_t{0};  // no cell and kz window has this key
+
+/// The home slot of a key in a table of 2^bits slots: the product's top bits, which every bit of
+/// the key reaches.
+std::size_t slotOf(uint64_t key, int bits) {
+  return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> (64 - bits));
+}
 
 /// The columns VoxelIndex::forEachInDisc visits for a radius of r_vox voxel edges around
 /// (kx, ky): those at a squared distance of at most VoxelIndex::discD2(r_vox).
@@ -32,6 +40,8 @@ struct Disc {
         cx1(std::min(65535, x + r) >> VoxelIndex::kCellBits),
         y0(std::max(0, y - r)),
         y1(std::min(65535, y + r)) {}
+  /// For any column of the key space, the distance test alone decides (|dx| and |dy| <= r
+  /// follow from it): the per-offset tables of a batch rely on that.
   bool holds(int ux, int uy) const {
     const int dx = ux - kx, dy = uy - ky;
     const int cx = ux >> VoxelIndex::kCellBits;
@@ -107,7 +117,9 @@ ColumnInference::ColumnInference(const TraversabilityEstimator& estimator, const
       index_(index),
       res_(res),
       use_cache_(cache),
-      table_r_(static_cast<int>(estimator.readRadiusVoxels()) + 2) {
+      table_r_(static_cast<int>(estimator.readRadiusVoxels()) + 2),
+      r_first_(
+          std::min(estimator.params().footprint_radius_m, estimator.readRadiusVoxels() * res)) {
   if (!use_cache_) return;
   const int w = 2 * table_r_ + 1;
   sectors_.resize(static_cast<std::size_t>(w) * w);
@@ -116,6 +128,19 @@ ColumnInference::ColumnInference(const TraversabilityEstimator& estimator, const
       sectors_[static_cast<std::size_t>(iy + table_r_) * w + (ix + table_r_)] =
           static_cast<int8_t>(sectorOf(ix, iy, ix * res_, iy * res_));
     }
+  }
+  // grow()'s discs from the footprint on; an offset past the last is in none of them.
+  const double r_max = estimator.readRadiusVoxels() * res_;
+  std::vector<int> r2;
+  for (double q = r_first_; q < r_max - 1e-9;) {
+    q = std::min(2.0 * q, r_max);
+    r2.push_back(VoxelIndex::discD2(q / res_));
+  }
+  level_by_d2_.resize(static_cast<std::size_t>(2 * table_r_ * table_r_) + 1);
+  for (std::size_t d2 = 0; d2 < level_by_d2_.size(); ++d2) {
+    std::size_t l = 0;
+    while (l < r2.size() && static_cast<int>(d2) > r2[l]) ++l;
+    level_by_d2_[d2] = static_cast<uint8_t>(l);
   }
 }
 
@@ -153,7 +178,8 @@ void ColumnInference::classify(const IndexedVoxel& u, double z_hint, Out&& out) 
   const bool candidate = u.surface() && std::abs(u.z - z_hint) <= p.clearance_height_m &&
                          n_eff > 0 && u.t_q != TravOcTreeNode::kNoScore;
   out(Obstacle{u.kx, u.ky, u.z},
-      candidate ? Candidate{u.kx, u.ky, u.z, u.t_q, static_cast<uint16_t>(n_eff), 0} : Candidate{},
+      candidate ? Candidate{u.kx, u.ky, u.z, u.t_q, static_cast<uint16_t>(n_eff), 0, 0}
+                : Candidate{},
       candidate);
 }
 
@@ -161,17 +187,45 @@ const ColumnInference::Slice& ColumnInference::slice(int cx, int cy, int kz_lo, 
                                                      double z_hint) {
   uint64_t z_bits;
   std::memcpy(&z_bits, &z_hint, sizeof z_bits);
-  if (z_bits != cache_z_ || cells_.size() > kMaxCachedCells) {
-    cells_.clear();
+  if (z_bits != cache_z_ || slices_.size() >= kMaxCachedCells || slot_keys_.empty()) {
+    slices_.clear();
+    slot_keys_.assign(std::max<std::size_t>(slot_keys_.size(), 1024), kEmptySlot);
+    slot_of_.resize(slot_keys_.size());
     cache_z_ = z_bits;
   }
   const uint64_t key = (static_cast<uint64_t>(VoxelIndex::cellOf(cx << VoxelIndex::kCellBits,
                                                                  cy << VoxelIndex::kCellBits))
                         << 32) |
                        (static_cast<uint64_t>(kz_lo) << 16) | static_cast<uint64_t>(kz_hi);
-  auto it = cells_.find(key);
-  if (it != cells_.end()) return it->second;
-  Slice& out = cells_[key];
+  int bits = __builtin_ctzll(slot_keys_.size());
+  std::size_t mask = slot_keys_.size() - 1;
+  std::size_t at = slotOf(key, bits);
+  while (slot_keys_[at] != kEmptySlot) {
+    if (slot_keys_[at] == key) return slices_[slot_of_[at]];
+    at = (at + 1) & mask;
+  }
+  // At most half full: the table doubles before it would pass that.
+  if (2 * (slices_.size() + 1) > slot_keys_.size()) {
+    std::vector<uint64_t> keys(2 * slot_keys_.size(), kEmptySlot);
+    std::vector<uint32_t> of(keys.size());
+    mask = keys.size() - 1;
+    ++bits;
+    for (std::size_t i = 0; i < slot_keys_.size(); ++i) {
+      if (slot_keys_[i] == kEmptySlot) continue;
+      std::size_t j = slotOf(slot_keys_[i], bits);
+      while (keys[j] != kEmptySlot) j = (j + 1) & mask;
+      keys[j] = slot_keys_[i];
+      of[j] = slot_of_[i];
+    }
+    slot_keys_.swap(keys);
+    slot_of_.swap(of);
+    at = slotOf(key, bits);
+    while (slot_keys_[at] != kEmptySlot) at = (at + 1) & mask;
+  }
+  slot_keys_[at] = key;
+  slot_of_[at] = static_cast<uint32_t>(slices_.size());
+  slices_.emplace_back();
+  Slice& out = slices_.back();
   index_.forEachInCell(cx, cy, kz_lo, kz_hi, [&](const IndexedVoxel& u) {
     classify(u, z_hint, [&](const Obstacle& o, const Candidate& c, bool candidate) {
       out.other.push_back(o);
@@ -202,7 +256,7 @@ void ColumnInference::gather(const octomap::OcTreeKey& ck, double r, int kz_lo, 
   };
   const auto candidate = [&](Candidate c) {
     const int ix = static_cast<int>(c.kx) - ck[0], iy = static_cast<int>(c.ky) - ck[1];
-    c.sector = sectorAt(ix, iy);
+    c.sector = static_cast<int8_t>(sectorAt(ix, iy));
     cand_.push_back(c);
   };
   if (!use_cache_) {
@@ -219,6 +273,10 @@ void ColumnInference::gather(const octomap::OcTreeKey& ck, double r, int kz_lo, 
   const int lo = std::clamp(kz_lo, 0, 65535), hi = std::min(kz_hi, 65535);
   if (hi < lo) return;
   const Disc disc(ck[0], ck[1], r / res_);
+  // The tables reach past the largest disc: every candidate's offset is in them.
+  if (disc.r > table_r_) throw std::logic_error("ColumnInference: a disc wider than its tables");
+  const int w = 2 * table_r_ + 1;
+  const int8_t* sectors = sectors_.data() + static_cast<std::ptrdiff_t>(table_r_) * w + table_r_;
   const double foot_vox = r_foot / res_ + 1.0;
   const double foot_r2 = foot_vox * foot_vox;
   for (int cy = disc.y0 >> VoxelIndex::kCellBits; cy <= (disc.y1 >> VoxelIndex::kCellBits); ++cy) {
@@ -236,23 +294,34 @@ void ColumnInference::gather(const octomap::OcTreeKey& ck, double r, int kz_lo, 
           if (disc.holds(o.kx, o.ky)) obstacle(o);
         }
       }
+      // The candidates' bounds beyond the disc: none of them is in it (a corner of the square).
+      if (s.cand.empty()) continue;
+      {
+        const int nx_c = std::clamp(static_cast<int>(ck[0]), s.x0, s.x1) - ck[0];
+        const int ny_c = std::clamp(static_cast<int>(ck[1]), s.y0, s.y1) - ck[1];
+        if (nx_c * nx_c + ny_c * ny_c > disc.r2i) continue;
+      }
       // A cell wholly inside the disc needs no test per voxel.
       const int fx = std::max(std::abs((cx << VoxelIndex::kCellBits) - ck[0]),
                               std::abs((cx << VoxelIndex::kCellBits) + 7 - ck[0]));
       const int fy = std::max(std::abs((cy << VoxelIndex::kCellBits) - ck[1]),
                               std::abs((cy << VoxelIndex::kCellBits) + 7 - ck[1]));
       const bool inside = fx * fx + fy * fy <= disc.r2i && fy <= disc.r && fx <= disc.r;
-      const int w = 2 * table_r_ + 1;
-      const int8_t* sectors =
-          sectors_.data() + static_cast<std::ptrdiff_t>(table_r_) * w + table_r_;
+      // Written through a pointer: push_back reloaded the vector's end at every candidate.
+      const std::size_t base = cand_.size();
+      cand_.resize(base + s.cand.size());
+      Candidate* out = cand_.data() + base;
       for (const Candidate& c : s.cand) {
-        if (!inside && !disc.holds(c.kx, c.ky)) continue;
         const int ix = static_cast<int>(c.kx) - ck[0], iy = static_cast<int>(c.ky) - ck[1];
-        cand_.push_back(c);
-        cand_.back().sector = (std::abs(ix) <= table_r_ && std::abs(iy) <= table_r_)
-                                  ? sectors[static_cast<std::ptrdiff_t>(iy) * w + ix]
-                                  : sectorAt(ix, iy);
+        const int d2 = ix * ix + iy * iy;
+        // Disc::holds is its distance test for any column of the key space.
+        if (!inside && d2 > disc.r2i) continue;
+        *out = c;
+        out->sector = sectors[static_cast<std::ptrdiff_t>(iy) * w + ix];
+        out->level = level_by_d2_[static_cast<std::size_t>(d2)];
+        ++out;
       }
+      cand_.resize(static_cast<std::size_t>(out - cand_.data()));
     }
   }
 }
@@ -274,6 +343,11 @@ bool ColumnInference::mightSurround(const octomap::OcTreeKey& ck, double r_max, 
       if (nx * nx + ny * ny > disc.r2i) continue;  // no candidate of the cell in the disc
       count += s.cand.size();
       markSectors(x0, x1, y0, y1, possible);
+      // Both tests only become true as cells are added: the rest cannot change the answer.
+      if (count >= static_cast<std::size_t>(est_.params().min_support_voxels) &&
+          std::count(possible.begin(), possible.end(), false) <= 1) {
+        return true;
+      }
     }
   }
   return count >= static_cast<std::size_t>(est_.params().min_support_voxels) &&
@@ -323,17 +397,20 @@ bool ColumnInference::grow(const octomap::OcTreeKey& ck, double& r, double r_max
   std::array<std::size_t, kMaxLevels> near_at;
   near_dz.fill(std::numeric_limits<double>::infinity());
   near_at.fill(cand_.size());
-  first_.resize(cand_.size());
+  const bool levels_given = use_cache_ && r == r_first_;  // the gather's, from the same discs
   for (std::size_t i = 0; i < cand_.size(); ++i) {
-    const Candidate& c = cand_[i];
-    // The first disc by distance alone, then the full test (it differs only where a disc's
-    // radius lies just below an integer, see Disc).
-    const int ix = static_cast<int>(c.kx) - ck[0], iy = static_cast<int>(c.ky) - ck[1];
-    const int d2 = ix * ix + iy * iy;
+    Candidate& c = cand_[i];
     int l = 0;
-    while (l < levels && d2 > discs[l].r2i) ++l;
-    while (l < levels && !discs[l].holds(c.kx, c.ky)) ++l;
-    first_[i] = static_cast<uint8_t>(l);
+    if (levels_given) {
+      l = std::min<int>(c.level, levels);
+    } else {
+      // The first disc by distance alone, then the full test (the same, see Disc::holds).
+      const int ix = static_cast<int>(c.kx) - ck[0], iy = static_cast<int>(c.ky) - ck[1];
+      const int d2 = ix * ix + iy * iy;
+      while (l < levels && d2 > discs[l].r2i) ++l;
+      while (l < levels && !discs[l].holds(c.kx, c.ky)) ++l;
+      c.level = static_cast<uint8_t>(l);
+    }
     if (l == levels) continue;
     const double dz = std::abs(c.z - z_hint);
     if (near_at[l] == cand_.size() || dz < near_dz[l]) {
@@ -363,7 +440,7 @@ bool ColumnInference::grow(const octomap::OcTreeKey& ck, double& r, double r_max
   for (std::size_t i = 0; i < cand_.size(); ++i) {
     const Candidate& c = cand_[i];
     const double z = c.z;
-    const int first = first_[i];
+    const int first = c.level;
     if (first == levels) continue;
     if (same_on[first]) {
       const bool in = std::abs(z - z_ref[first]) <= band;
@@ -392,7 +469,9 @@ bool ColumnInference::grow(const octomap::OcTreeKey& ck, double& r, double r_max
     r = radii[l];
     sup_.clear();
     for (std::size_t i = 0; i < cand_.size(); ++i) {
-      if (first_[i] <= l && std::abs(cand_[i].z - z_ref[l]) <= band) sup_.push_back(&cand_[i]);
+      if (cand_[i].level <= l && std::abs(cand_[i].z - z_ref[l]) <= band) {
+        sup_.push_back(&cand_[i]);
+      }
     }
     return true;
   }

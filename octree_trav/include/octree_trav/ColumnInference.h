@@ -9,7 +9,8 @@
 
 #include <array>
 #include <cstdint>
-#include <unordered_map>
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include "octree_trav/TraversabilityEstimator.h"
@@ -46,7 +47,8 @@ class ColumnInference {
     float z;
     uint16_t t_q;    // quantised score
     uint16_t n_eff;  // min(n, n_sat), n_sat for a filled voxel
-    int sector;
+    int8_t sector;
+    uint8_t level;  // with the cache, in the largest disc: the first of grow()'s discs holding it
   };
   /// Any voxel in the height window: an obstacle when it lies in the footprint.
   struct Obstacle {
@@ -85,16 +87,42 @@ class ColumnInference {
   const VoxelIndex& index_;
   double res_;
   bool use_cache_;
-  std::unordered_map<uint64_t, Slice> cells_;  // (cell, kz window) -> slice, for cache_z_
-  uint64_t cache_z_ = 0;                       // bits of the query height the cache holds
-  std::vector<Candidate> cand_;
+  // (cell, kz window) -> slice, for cache_z_: open addressing (a prediction reads about 80 cells,
+  // twice; a node-based map's look-ups were a quarter of a batch's time).
+  std::vector<uint64_t> slot_keys_;  // kEmptySlot where free; size a power of two
+  std::vector<uint32_t> slot_of_;    // index into slices_
+  std::vector<Slice> slices_;
+  uint64_t cache_z_ = 0;  // bits of the query height the cache holds
+  /// Leaves the elements that resize() adds uninitialised: the gather writes each before use.
+  template <typename T>
+  struct NoInitAllocator : std::allocator<T> {
+    template <typename U>
+    struct rebind {
+      using other = NoInitAllocator<U>;
+    };
+    NoInitAllocator() = default;
+    template <typename U>
+    NoInitAllocator(const NoInitAllocator<U>&) noexcept {}
+    template <typename U>
+    void construct(U* p) noexcept {
+      ::new (static_cast<void*>(p)) U;
+    }
+    template <typename U, typename... Args>
+    void construct(U* p, Args&&... args) {
+      ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+    }
+  };
+  std::vector<Candidate, NoInitAllocator<Candidate>> cand_;
   std::vector<Obstacle> obstacles_;
   std::vector<const Candidate*> sup_;
-  std::vector<uint8_t> first_;  // per candidate: the first radius of grow() whose disc holds it
-  std::vector<double> kernel_, scores_;       // per support of the prediction
-  std::vector<double> count_weights_;         // min(n, n_sat) / n_sat by n
-  int table_r_;                               // half-width of the tables [voxel edges]
-  std::vector<int8_t> sectors_;               // by offset (filled with the cache)
+  std::vector<double> kernel_, scores_;  // per support of the prediction
+  std::vector<double> count_weights_;    // min(n, n_sat) / n_sat by n
+  int table_r_;                          // half-width of the tables [voxel edges]
+  double r_first_;                       // the growth's first radius: the footprint [m]
+  std::vector<int8_t> sectors_;          // by offset (filled with the cache)
+  // By squared offset: the first of grow()'s discs that holds it (filled with the cache). The
+  // growth always starts at the footprint, so its discs are the same for every prediction.
+  std::vector<uint8_t> level_by_d2_;
   std::vector<double> kernel_radii_;          // the radii kernels_ holds, in order of first use
   std::vector<std::vector<double>> kernels_;  // by (|iy|, |ix|)
   std::array<bool, 8> covered_{};
