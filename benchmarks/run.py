@@ -223,19 +223,23 @@ def main():
                           f"{mq['real_time']:.1f}", "-", "-", "-", "-")
             table.add("one-point queries per second, 4 clients at once", f"{d['clients4_qps']:.0f}",
                       "-", "-", ">= 5000", yes(d["clients4_qps"] >= 5000))
-            r2 = d["streaming_p99_ms"] / d["one_point_p99_ms"]
-            table.add("one-point query p99 while scans stream at 10 Hz vs idle [ms]",
-                      f"{d['streaming_p99_ms']:.2f}", f"{d['one_point_p99_ms']:.2f}", f"{r2:.1f}x",
-                      "<= 2x", yes(r2 <= 2))
-            # The same with the scans on one thread (server --threads 1): the request thread
-            # has a core of its own while a scan is inserted. Median of the rounds' ratios.
-            one = sorted(((x["streaming_p99_ms"] / x["one_point_p99_ms"], x)
-                          for x in (ours(["--threads", "1"]) for _ in range(1 if a.quick else 3))),
+            # One round's p99 is a handful of queries: the median of the rounds' ratios.
+            streams = sorted(((x["streaming_p99_ms"] / x["one_point_p99_ms"], x)
+                              for _, x in rounds), key=lambda r: r[0])
+            r2, d2 = streams[len(streams) // 2]
+            table.add("one-point query p99 while scans stream at 10 Hz vs idle [ms]"
+                      + (f" (median of {len(streams)} rounds)" if len(streams) > 1 else ""),
+                      f"{d2['streaming_p99_ms']:.2f}", f"{d2['one_point_p99_ms']:.2f}",
+                      f"{r2:.1f}x", "<= 2x", yes(r2 <= 2))
+            # The server's default (--threads auto) takes one thread for the scans while one keeps
+            # up; the same with both cores on every scan, for comparison.
+            two = sorted(((x["streaming_p99_ms"] / x["one_point_p99_ms"], x)
+                          for x in (ours(["--threads", "2"]) for _ in range(1 if a.quick else 3))),
                          key=lambda r: r[0])
-            r3, d1 = one[len(one) // 2]
-            table.add("the same, server --threads 1 (a core left to queries) [ms]",
-                      f"{d1['streaming_p99_ms']:.2f}", f"{d1['one_point_p99_ms']:.2f}",
-                      f"{r3:.1f}x", "<= 2x", yes(r3 <= 2))
+            r3, d3 = two[len(two) // 2]
+            table.add("the same, server --threads 2 (both cores to every scan) [ms]",
+                      f"{d3['streaming_p99_ms']:.2f}", f"{d3['one_point_p99_ms']:.2f}",
+                      f"{r3:.1f}x", "-", "-")
 
         # Scenario scores, fast insertion against exact per-ray casting.
         sc = b("octotrav_bench_scenarios")

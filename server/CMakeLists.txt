@@ -1,6 +1,7 @@
 # octotrav-server: MapService (no DDS) <- the DDS adapter <- main.cpp.
 # The service is a library of its own so that other programs and tests can use it without DDS.
-octotrav_library(octotrav_map_service SHARED SOURCES service/MapService.cpp service/TactileInput.cpp)
+octotrav_library(octotrav_map_service SHARED SOURCES service/MapService.cpp
+  service/ScanThreadPolicy.cpp service/TactileInput.cpp)
 target_include_directories(octotrav_map_service PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(octotrav_map_service PUBLIC octotrav::octotrav_core)
 if(TARGET octotrav::octotrav_tactile)

@@ -23,9 +23,10 @@ const char* ServerOptions::usage() {
          "                      yet; every save folds the pending scans in first\n"
          "  --refresh-idle-ms MS  fold pending scans in once MS milliseconds passed since the\n"
          "                      last scan (default 200, 0: off; at most 600000)\n"
-         "  --threads N         threads of a scan's insertion and traversability update\n"
-         "                      (default 2, 1..64); the request thread answers queries beside\n"
-         "                      them, so fewer than the cores keeps one free for queries\n"
+         "  --threads N|auto    threads of a scan's insertion and traversability update\n"
+         "                      (1..64, default auto: one while one keeps up with the scans\n"
+         "                      with room to spare, leaving a core to the queries; two when\n"
+         "                      one would be busy more than half the time between scans)\n"
          "ROS 2 robots (standard messages, see docs/ros2.md):\n"
          "  --cloud-topic NAME  sensor_msgs/PointCloud2 input, ROS name without rt/ (e.g.\n"
          "                      velodyne_points); sensor pose from rt/tf and rt/tf_static\n"
@@ -116,8 +117,11 @@ Result<ServerOptions> ServerOptions::parse(const std::vector<std::string>& args)
         return s;
       }
     } else if (a == "--threads") {
-      if (Status s = parseWhole(a, v, 1, 64, "a whole number of threads in [1, 64]", o.threads);
-          !s.isOk()) {
+      if (v == "auto") {
+        o.threads = 0;
+      } else if (Status s = parseWhole(a, v, 1, 64, "auto or a whole number of threads in [1, 64]",
+                                       o.threads);
+                 !s.isOk()) {
         return s;
       }
     } else if (a == "--refresh-idle-ms") {

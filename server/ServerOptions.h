@@ -18,7 +18,7 @@ struct ServerOptions {
   double autosave_s = 0;           ///< --autosave SECONDS, 0: off
   unsigned refresh_every = 1;      ///< --refresh-every N: traversability update every N scans
   unsigned refresh_idle_ms = 200;  ///< --refresh-idle-ms M: pending scans folded in, 0: off
-  unsigned threads = 2;            ///< --threads N: threads of a scan's insertion and update
+  unsigned threads = 0;            ///< --threads N|auto: a scan's insertion and update; 0 auto
   std::optional<uint32_t> domain;  ///< --domain N (wins over the Cyclone configuration)
   std::string map_frame = "map";   ///< --map-frame: frame of the map in outgoing samples and TF
   ros2::Ros2Options ros2;          ///< --cloud-topic, --floors, ... (ROS 2 robots)

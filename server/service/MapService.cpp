@@ -70,7 +70,8 @@ Result<std::unique_ptr<TraversabilityMap>> copyMap(const TraversabilityMap& map,
 /// The same settings for every copy of the map (the copies must stay equal).
 void configure(TraversabilityMap& map, const MapServiceConfig& config) {
   map.setRefreshEvery(config.refresh_every);
-  map.setThreads(config.threads);
+  // Chosen per scan when 0; until the first scan, as many as the choice allows.
+  map.setThreads(config.threads == 0 ? MapServiceConfig::kAutoMaxThreads : config.threads);
 }
 
 std::unique_ptr<TraversabilityMap> makeMap(const RobotParams& params,
@@ -220,8 +221,12 @@ Result<MapChange> MapService::insertScan(const ScanIn& scan) {
       octomath::Quaternion(static_cast<float>(p.qw), static_cast<float>(p.qx),
                            static_cast<float>(p.qy), static_cast<float>(p.qz)));
   ScanInsertStats stats;
+  const bool choose_threads = config_.threads == 0;
+  const int64_t arrival_ns = steadyNowNs();
+  const unsigned threads = choose_threads ? scan_threads_.threadsFor(arrival_ns) : config_.threads;
   auto r = applyChange(
       [&](std::unique_ptr<TraversabilityMap>& map, bool first) {
+        if (choose_threads) map->setThreads(threads);
         auto ins = map->insertScan(cloud, T_W_S);
         if (!ins) return ins.status();
         if (first) stats = ins.value();
@@ -230,7 +235,9 @@ Result<MapChange> MapService::insertScan(const ScanIn& scan) {
       false, [&] { counters_.accepted(InputCounters::kScan); });
   if (!r) return refuse("scan_refused", r.status());
   // From the end of the insertion: a scan that took long is not followed by a refresh at once.
-  last_scan_ns_.store(steadyNowNs());
+  const int64_t done_ns = steadyNowNs();
+  last_scan_ns_.store(done_ns);
+  if (choose_threads) scan_threads_.finished(threads, done_ns - arrival_ns);
   if (stats.dropped_nonfinite > 0) {
     counters_.refused("nonfinite_point",
                       "scan: " + std::to_string(stats.dropped_nonfinite) +

@@ -16,6 +16,7 @@
 #include "server/service/LeftRightMap.h"
 #include "server/service/MapServiceConfig.h"
 #include "server/service/MapServiceTypes.h"
+#include "server/service/ScanThreadPolicy.h"
 #include "server/service/TactileInput.h"
 
 namespace octotrav::server {
@@ -85,6 +86,8 @@ class MapService {
   }
   /// Of the changes applied so far: the traversability updates the second copy took from the
   /// first, and those it had to compute itself (never, while the copies stay equal).
+  /// With threads chosen per scan (config threads 0): the policy, to see what it measured.
+  const ScanThreadPolicy& scanThreads() const { return scan_threads_; }
   std::size_t estimatesReplayed() const { return estimate_log_.replayed(); }
   std::size_t estimateMismatches() const { return estimate_log_.mismatches(); }
 
@@ -119,6 +122,7 @@ class MapService {
   // The estimates the first copy computed in the change being applied, taken by the second copy
   // instead of computing them again (changes are serialised by the LeftRightMap's writer lock).
   EstimateLog estimate_log_;
+  ScanThreadPolicy scan_threads_{MapServiceConfig::kAutoMaxThreads};
 };
 
 }  // namespace octotrav::server

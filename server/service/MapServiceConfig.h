@@ -20,8 +20,9 @@ struct MapServiceConfig {
   /// Scans still pending when no scan came for this long are folded in (0: never).
   unsigned refresh_idle_ms = 200;
   /// Threads of a scan's insertion and traversability update (the result is the same on any
-  /// number; at least 1).
-  unsigned threads = 2;
+  /// number). 0: chosen per scan (ScanThreadPolicy), one or kAutoMaxThreads.
+  unsigned threads = 0;
+  static constexpr unsigned kAutoMaxThreads = 2;
 
   std::string print() const {
     std::ostringstream s;
@@ -29,7 +30,8 @@ struct MapServiceConfig {
       << "\ngrid_max_cells: " << grid_max_cells << "\nquery_max_points: " << query_max_points
       << "\nstamp_backwards_tolerance_s: " << stamp_backwards_tolerance_s
       << "\nquaternion_tolerance: " << quaternion_tolerance << "\nrefresh_every: " << refresh_every
-      << "\nrefresh_idle_ms: " << refresh_idle_ms << "\nthreads: " << threads << "\n";
+      << "\nrefresh_idle_ms: " << refresh_idle_ms
+      << "\nthreads: " << (threads == 0 ? std::string("auto") : std::to_string(threads)) << "\n";
     return s.str();
   }
 };

@@ -66,3 +66,8 @@ octotrav_add_test(dds_server_options_test PREFIX dds
 add_test(NAME dds.idl_matches_ros2_interfaces
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/idl/tools/idl_to_ros2.py --check)
 set_tests_properties(dds.idl_matches_ros2_interfaces PROPERTIES LABELS dds TIMEOUT 60)
+
+# The threads of a scan when the service chooses them (--threads auto), without DDS.
+octotrav_add_test(dds_scan_thread_policy_test PREFIX dds
+  SOURCES ScanThreadPolicyTest.cpp
+  LIBS octotrav::octotrav_map_service)

@@ -37,17 +37,22 @@ TEST(ServerOptions, RefreshEveryScanAndAfterIdleInputByDefault) {
   EXPECT_EQ(m->refresh_idle_ms, 600000u);
 }
 
-TEST(ServerOptions, ThreadsTwoByDefaultOneToSixtyFour) {
+TEST(ServerOptions, ThreadsAutoByDefaultOrOneToSixtyFour) {
   auto d = ServerOptions::parse({});
   ASSERT_TRUE(d) << d.status().message();
-  EXPECT_EQ(d->threads, 2u);
+  EXPECT_EQ(d->threads, 0u);  // auto
+  auto chosen = ServerOptions::parse({"--threads", "3"});
+  ASSERT_TRUE(chosen) << chosen.status().message();
+  auto back = ServerOptions::parse({"--threads", "3", "--threads", "auto"});
+  ASSERT_TRUE(back) << back.status().message();
+  EXPECT_EQ(back->threads, 0u);
   auto one = ServerOptions::parse({"--threads", "1"});
   ASSERT_TRUE(one) << one.status().message();
   EXPECT_EQ(one->threads, 1u);
   auto most = ServerOptions::parse({"--threads", "64"});
   ASSERT_TRUE(most) << most.status().message();
   EXPECT_EQ(most->threads, 64u);
-  for (const char* bad : {"0", "65", "-1", "two", "1.5", ""}) {
+  for (const char* bad : {"0", "65", "-1", "two", "1.5", "", "Auto"}) {
     auto o = ServerOptions::parse({"--threads", bad});
     ASSERT_FALSE(o) << bad;
     EXPECT_NE(o.status().message().find("--threads"), std::string::npos) << o.status().message();
