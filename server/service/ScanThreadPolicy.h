@@ -41,7 +41,7 @@ class ScanThreadPolicy {
   unsigned current_ = 1;
   int64_t last_arrival_ns_ = 0;
   bool have_arrival_ = false;
-  bool first_skipped_ = false;  // the first scan's time is not a measure of the others'
+  bool first_skipped_ = false;  // the first scan's time is no measure of the others'
 
   double period_ns_ = 0.0;  // running mean of the time between scans
   double one_ns_ = 0.0;     // running mean of a scan's time on one thread
