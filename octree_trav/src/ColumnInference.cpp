@@ -409,8 +409,8 @@ bool ColumnInference::grow(const octomap::OcTreeKey& ck, double& r, double r_max
       const int d2 = ix * ix + iy * iy;
       while (l < levels && d2 > discs[l].r2i) ++l;
       while (l < levels && !discs[l].holds(c.kx, c.ky)) ++l;
-      c.level = static_cast<uint8_t>(l);
     }
+    c.level = static_cast<uint8_t>(l);  // the passes below read it: never past `levels`
     if (l == levels) continue;
     const double dz = std::abs(c.z - z_hint);
     if (near_at[l] == cand_.size() || dz < near_dz[l]) {

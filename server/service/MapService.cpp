@@ -70,7 +70,8 @@ Result<std::unique_ptr<TraversabilityMap>> copyMap(const TraversabilityMap& map,
 /// The same settings for every copy of the map (the copies must stay equal).
 void configure(TraversabilityMap& map, const MapServiceConfig& config) {
   map.setRefreshEvery(config.refresh_every);
-  // Chosen per scan when 0; until the first scan, as many as the choice allows.
+  // Chosen per scan when 0 (other changes, an idle refresh or a tactile frame, take the last
+  // scan's); until the first scan, as many as the choice allows.
   map.setThreads(config.threads == 0 ? MapServiceConfig::kAutoMaxThreads : config.threads);
 }
 
