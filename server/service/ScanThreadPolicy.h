@@ -20,6 +20,8 @@ class ScanThreadPolicy {
   /// The two-thread speedup of a scan's insertion and update, as measured (user / real time of
   /// the 0.05 m ingestion benchmark on two cores: 1.8).
   static constexpr double kSpeedup = 1.8;
+  /// One thread's share of the time between scans above which a scan takes every thread, and
+  /// below which it goes back to one.
   static constexpr double kUpShare = 0.5;
   static constexpr double kDownShare = 0.35;
 
@@ -42,9 +44,8 @@ class ScanThreadPolicy {
   int64_t last_arrival_ns_ = 0;
   bool have_arrival_ = false;
   bool first_skipped_ = false;  // the first scan's time is no measure of the others'
-
-  double period_ns_ = 0.0;  // running mean of the time between scans
-  double one_ns_ = 0.0;     // running mean of a scan's time on one thread
+  double period_ns_ = 0.0;      // running mean of the time between scans
+  double one_ns_ = 0.0;         // running mean of a scan's time on one thread
 };
 
 }  // namespace octotrav::server
