@@ -73,8 +73,7 @@ def main():
 
         # 1-2. Ingestion and the traversability update, at 0.05 m and 0.1 m, 30 m range.
         for res in ("0.05", "0.1"):
-            r = {}
-            for engine in ("octomap", "ours", "ours5", "exact", "ours+"):
+            def ingest(engine):
                 cmd = [b("octotrav_bench_ingest"), "--engine", engine.rstrip("+5"),
                        "--resolution", res, "--max-range", "30", "--scans", scans]
                 if engine == "ours5":  # the update once every 5 scans (2 Hz at 10 Hz scans)
@@ -83,15 +82,35 @@ def main():
                     cmd += ["--full-recompute", "--io", tmp, "--save",
                             os.path.join(tmp, f"map_{res}.ot")]
                 print("running", " ".join(os.path.basename(c) for c in cmd), file=sys.stderr)
-                r[engine] = run_json(cmd)
-            o, m, e, x = r["ours"], r["octomap"], r["exact"], r["ours+"]
+                return run_json(cmd)
+
+            # The machine's speed drifts over minutes, and OctoMap's long run with it: OctoMap
+            # and ours in turns, three pairs, and the pair of the median ratio (whole process)
+            # gives the figures compared with OctoMap.
+            pairs = []
+            for _ in range(1 if a.quick else 3):
+                m_i = ingest("octomap")
+                o_i = ingest("ours")
+                pairs.append((m_i["process_s"] / o_i["process_s"], m_i, o_i))
+            in_turn = list(pairs)  # in the order they ran, for the table
+            pairs.sort(key=lambda q: q[0])
+            _, m, o = pairs[len(pairs) // 2]
+            r = {engine: ingest(engine) for engine in ("ours5", "exact", "ours+")}
+            e, x = r["exact"], r["ours+"]
+            pair_note = f", median of {len(pairs)} pairs" if len(pairs) > 1 else ""
             ratio = o["points_per_s"] / m["points_per_s"]
-            table.add(f"ingestion {res} m, points/s ({o['scans']} scans, {o['points']} points)",
+            table.add(f"ingestion {res} m, points/s ({o['scans']} scans, {o['points']} points"
+                      f"{pair_note})",
                       f"{o['points_per_s']:.0f}", f"{m['points_per_s']:.0f}", f"{ratio:.2f}x",
                       ">= 4x", yes(ratio >= 4))
             pr = m["process_s"] / o["process_s"]
             table.add(f"ingestion {res} m, whole process [s]", f"{o['process_s']:.1f}",
                       f"{m['process_s']:.1f}", f"{pr:.2f}x", ">= 4x", yes(pr >= 4))
+            if len(pairs) > 1:
+                table.add(f"ingestion {res} m, whole process, each pair in turn [s]",
+                          " / ".join(f"{q[2]['process_s']:.1f}" for q in in_turn),
+                          " / ".join(f"{q[1]['process_s']:.1f}" for q in in_turn),
+                          " / ".join(f"{q[0]:.2f}x" for q in in_turn), "-", "-")
             table.add(f"per-scan time {res} m, p95 [ms]", f"{o['scan_ms_p95']:.0f}",
                       f"{m['scan_ms_p95']:.0f}", f"{m['scan_ms_p95'] / o['scan_ms_p95']:.2f}x",
                       "<= 100 ms" if res == "0.05" else "-",
