@@ -56,6 +56,15 @@ def yes(b):
     return "yes" if b else "**no**"
 
 
+def middle(items):
+    """The item of the median first element (a ratio) among (ratio, ...) tuples."""
+    return sorted(items, key=lambda q: q[0])[len(items) // 2]
+
+
+def stream_ratio(d):
+    return d["streaming_p99_ms"] / d["one_point_p99_ms"]
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--bin", required=True)
@@ -92,9 +101,7 @@ def main():
                 m_i = ingest("octomap")
                 o_i = ingest("ours")
                 pairs.append((m_i["process_s"] / o_i["process_s"], m_i, o_i))
-            in_turn = list(pairs)  # in the order they ran, for the table
-            pairs.sort(key=lambda q: q[0])
-            _, m, o = pairs[len(pairs) // 2]
+            _, m, o = middle(pairs)
             r = {engine: ingest(engine) for engine in ("ours5", "exact", "ours+")}
             e, x = r["exact"], r["ours+"]
             pair_note = f", median of {len(pairs)} pairs" if len(pairs) > 1 else ""
@@ -108,9 +115,9 @@ def main():
                       f"{m['process_s']:.1f}", f"{pr:.2f}x", ">= 4x", yes(pr >= 4))
             if len(pairs) > 1:
                 table.add(f"ingestion {res} m, whole process, each pair in turn [s]",
-                          " / ".join(f"{q[2]['process_s']:.1f}" for q in in_turn),
-                          " / ".join(f"{q[1]['process_s']:.1f}" for q in in_turn),
-                          " / ".join(f"{q[0]:.2f}x" for q in in_turn), "-", "-")
+                          " / ".join(f"{q[2]['process_s']:.1f}" for q in pairs),
+                          " / ".join(f"{q[1]['process_s']:.1f}" for q in pairs),
+                          " / ".join(f"{q[0]:.2f}x" for q in pairs), "-", "-")
             table.add(f"per-scan time {res} m, p95 [ms]", f"{o['scan_ms_p95']:.0f}",
                       f"{m['scan_ms_p95']:.0f}", f"{m['scan_ms_p95'] / o['scan_ms_p95']:.2f}x",
                       "<= 100 ms" if res == "0.05" else "-",
@@ -226,8 +233,7 @@ def main():
             for _ in range(1 if a.quick else 3):
                 d_i = ours()
                 rounds.append((d_i["one_point_p50_ms"] / ddsperf_rtt_ms(), d_i))
-            rounds.sort(key=lambda r: r[0])
-            r1, d = rounds[len(rounds) // 2]
+            r1, d = middle(rounds)
             rtt_ms = d["one_point_p50_ms"] / r1
             table.add("one-point query round trip over DDS, p50 [ms]"
                       + (f" (median of {len(rounds)} rounds)" if len(rounds) > 1 else ""),
@@ -243,19 +249,15 @@ def main():
             table.add("one-point queries per second, 4 clients at once", f"{d['clients4_qps']:.0f}",
                       "-", "-", ">= 5000", yes(d["clients4_qps"] >= 5000))
             # One round's p99 is a handful of queries: the median of the rounds' ratios.
-            streams = sorted(((x["streaming_p99_ms"] / x["one_point_p99_ms"], x)
-                              for _, x in rounds), key=lambda r: r[0])
-            r2, d2 = streams[len(streams) // 2]
+            r2, d2 = middle([(stream_ratio(x), x) for _, x in rounds])
             table.add("one-point query p99 while scans stream at 10 Hz vs idle [ms]"
-                      + (f" (median of {len(streams)} rounds)" if len(streams) > 1 else ""),
+                      + (f" (median of {len(rounds)} rounds)" if len(rounds) > 1 else ""),
                       f"{d2['streaming_p99_ms']:.2f}", f"{d2['one_point_p99_ms']:.2f}",
                       f"{r2:.1f}x", "<= 2x", yes(r2 <= 2))
             # The server's default (--threads auto) takes one thread for the scans while one keeps
             # up; the same with both cores on every scan, for comparison.
-            two = sorted(((x["streaming_p99_ms"] / x["one_point_p99_ms"], x)
-                          for x in (ours(["--threads", "2"]) for _ in range(1 if a.quick else 3))),
-                         key=lambda r: r[0])
-            r3, d3 = two[len(two) // 2]
+            r3, d3 = middle([(stream_ratio(x), x)
+                             for x in (ours(["--threads", "2"]) for _ in range(1 if a.quick else 3))])
             table.add("the same, server --threads 2 (both cores to every scan) [ms]",
                       f"{d3['streaming_p99_ms']:.2f}", f"{d3['one_point_p99_ms']:.2f}",
                       f"{r3:.1f}x", "-", "-")
