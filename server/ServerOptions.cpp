@@ -11,8 +11,9 @@ namespace octotrav::server {
 const char* ServerOptions::usage() {
   return "usage: octotrav-server [--robot CONFIG] [--map MAP.ot] [--save-to MAP.ot]\n"
          "                       [--autosave SECONDS] [--domain N] [--refresh-every N]\n"
-         "                       [--refresh-idle-ms MS] [--threads N] [--cloud-topic NAME]\n"
-         "                       [--map-frame NAME] [--floors NAME:HEIGHT[,...]] [...]\n"
+         "                       [--refresh-idle-ms MS] [--threads N|auto]\n"
+         "                       [--cloud-topic NAME] [--map-frame NAME]\n"
+         "                       [--floors NAME:HEIGHT[,...]] [...]\n"
          "  --robot CONFIG      robot YAML (default: the shipped tracked_rescue.yaml)\n"
          "  --map MAP.ot        TravOcTree map loaded at start\n"
          "  --save-to MAP.ot    where save requests, autosave and shutdown write (default: --map)\n"
