@@ -140,6 +140,12 @@ def main():
                       "(reference)", "-")
             table.add(f"traversability update {res} m, share of a scan", f"{100 * o['trav_share']:.0f}%",
                       "-", "-", "<= 20%", yes(o["trav_share"] <= 0.2))
+            other = o["recomputed_per_scan"] - o["recomputed_footprint_per_scan"] - \
+                o["recomputed_grown_per_scan"]
+            table.add(f"traversability update {res} m, voxels recomputed per scan: surface at the "
+                      f"footprint / grown support / not surface ({o['changed_per_scan']:.0f} changed)",
+                      f"{o['recomputed_footprint_per_scan']:.0f} / "
+                      f"{o['recomputed_grown_per_scan']:.0f} / {other:.0f}", "-", "-", "-", "-")
             full_ms = 1e3 * x["full_recompute_s"]
             table.add(f"traversability update {res} m, per scan vs full recomputation [ms]",
                       f"{o['trav_ms_p50']:.1f}", f"{full_ms:.0f}",

@@ -177,7 +177,7 @@ int main(int argc, char** argv) {
 
   std::vector<double> scan_s, trav_s, insert_s;
   std::vector<double> points_n, changed_n, recomputed_n;  // per scan, for --per-scan
-  double changed_sum = 0, recomputed_sum = 0;
+  double changed_sum = 0, recomputed_sum = 0, footprint_sum = 0, grown_sum = 0;
   std::size_t points = 0;
   std::size_t index = 0;
   octotrav::bench::RecordedScan scan;
@@ -209,6 +209,8 @@ int main(int argc, char** argv) {
       insert_s.push_back(r->seconds_insert);
       changed_sum += double(r->voxels_changed - r->voxels_unchanged);
       recomputed_sum += double(r->voxels_recomputed);
+      footprint_sum += double(r->recomputed_footprint);
+      grown_sum += double(r->recomputed_grown);
       points_n.push_back(double(s->points_sensor.size()));
       changed_n.push_back(double(r->voxels_changed - r->voxels_unchanged));
       recomputed_n.push_back(double(r->voxels_recomputed));
@@ -218,6 +220,8 @@ int main(int argc, char** argv) {
     // The scans after the last update: folded in on the clock, as the last scan's.
     const auto t0 = Clock::now();
     recomputed_sum += double(map->refreshTraversability());
+    footprint_sum += double(map->lastRecomputedFootprint());
+    grown_sum += double(map->lastRecomputedGrown());
     const double w = since(t0);
     scan_s.back() += w;
     trav_s.back() += w;
@@ -245,7 +249,9 @@ int main(int argc, char** argv) {
            ",\"trav_ms_p50\":" + num(1e3 * median(trav_s)) + ",\"insert_s\":" + num(insert) +
            ",\"insert_ms_p50\":" + num(1e3 * median(insert_s)) +
            ",\"changed_per_scan\":" + num(changed_sum / double(scan_s.size())) +
-           ",\"recomputed_per_scan\":" + num(recomputed_sum / double(scan_s.size()));
+           ",\"recomputed_per_scan\":" + num(recomputed_sum / double(scan_s.size())) +
+           ",\"recomputed_footprint_per_scan\":" + num(footprint_sum / double(scan_s.size())) +
+           ",\"recomputed_grown_per_scan\":" + num(grown_sum / double(scan_s.size()));
     const auto c = map->counts();
     out += ",\"memory_bytes\":" + std::to_string(c.memory_bytes) +
            ",\"leaf_nodes\":" + std::to_string(c.leaf_nodes) +

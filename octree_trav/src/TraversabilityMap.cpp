@@ -328,10 +328,20 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
   // voxel's own node and index entry, which no estimate reads (they read heights, counts and
   // flags), and the tree look-up of each node is a chain of cache misses worth sharing out.
   // The todo list runs cell by cell: consecutive look-ups share most of their path.
+  // Per voxel: whether its answer changed (kChanged), and what kind of estimate it was.
+  constexpr uint8_t kChanged = 1, kFootprint = 2, kGrown = 4;
+  // The estimator's first support radius is the footprint's (TraversabilityEstimator).
+  const double r_first = params_.footprint_radius_m;
+  const auto outcome = [&](const VoxelEstimate& e, bool changed_answer) {
+    uint8_t o = changed_answer ? kChanged : 0;
+    if (e.surface) o |= e.support_radius_m > r_first + 1e-6 ? kGrown : kFootprint;
+    return o;
+  };
   std::vector<uint8_t> answer_changed(todo.size(), 0);
   const auto cursor = [this] { return TreePathCursor(*tree_); };
   const auto write = [&](TreePathCursor& nodes, std::size_t i) {
-    answer_changed[i] = writeEstimate(const_cast<IndexedVoxel*>(todo[i]), results[i], nodes);
+    answer_changed[i] =
+        outcome(results[i], writeEstimate(const_cast<IndexedVoxel*>(todo[i]), results[i], nodes));
   };
   if (!replayed && replay_) ++replay_->mismatches_;
   if (replayed) {
@@ -347,8 +357,9 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
     // Nothing keeps the estimates: each is written and dropped (no list of them to fill).
     parallelForBalancedWith(
         todo.size(), threads_, cursor, [&](TreePathCursor& nodes, std::size_t i) {
-          answer_changed[i] = writeEstimate(const_cast<IndexedVoxel*>(todo[i]),
-                                            estimator_.estimate(index_, *todo[i]), nodes);
+          const VoxelEstimate e = estimator_.estimate(index_, *todo[i]);
+          answer_changed[i] =
+              outcome(e, writeEstimate(const_cast<IndexedVoxel*>(todo[i]), e, nodes));
         });
   }
   if (record_) {
@@ -359,7 +370,9 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
     record_->batches_.push_back(std::move(b));
   }
   for (std::size_t i = 0; i < todo.size(); ++i) {
-    if (answer_changed[i]) last_changed_.push_back(todo[i]->key());
+    if (answer_changed[i] & kChanged) last_changed_.push_back(todo[i]->key());
+    last_footprint_ += (answer_changed[i] & kFootprint) != 0;
+    last_grown_ += (answer_changed[i] & kGrown) != 0;
   }
   return todo.size();
 }
@@ -386,6 +399,7 @@ std::size_t TraversabilityMap::refreshTraversability() {
 
 std::size_t TraversabilityMap::updatePending() {
   pending_scans_ = 0;
+  last_footprint_ = last_grown_ = 0;
   if (pending_.empty()) return 0;
   // Scans in a row change the same places (the rings move a little each scan): one key once.
   std::sort(pending_.begin(), pending_.end(),
@@ -575,6 +589,8 @@ Result<ScanInsertStats> TraversabilityMap::insertScanWorld(const octomap::Pointc
   indexChanges(changed, mode_ == InsertionMode::kExact ? nullptr : &scratch_->changed_leaves);
   if (refresh_every_ > 0 && ++pending_scans_ >= refresh_every_) {
     st.voxels_recomputed = updatePending();
+    st.recomputed_footprint = last_footprint_;
+    st.recomputed_grown = last_grown_;
     st.traversability_updated = true;
   } else if (refresh_every_ == 0) {
     ++pending_scans_;

@@ -262,6 +262,37 @@ TEST(IncrementalUpdate, RecomputedCountDependsOnTheChangeNotOnTheMapSize) {
   EXPECT_EQ(counts[0], counts[1]);
 }
 
+// The update counts its surface estimates by the support they took: on a dense floor the
+// footprint, on LiDAR rings a metre apart a support grown to span them.
+TEST(IncrementalUpdate, CountsTheRecomputedVoxelsByTheSupportTheyTook) {
+  {
+    TraversabilityMap map(testParams(0.1));
+    addEndpoints(map, sampleSurface(-2, 2, -2, 2, 0.05, [](double, double) { return 0.012; }));
+    const octomap::point3d up(0.02f, 0.02f, 0.09f);
+    const std::size_t n = addEndpoints(map, {up, up, up, up});
+    EXPECT_GT(map.lastRecomputedFootprint(), 10u);
+    EXPECT_EQ(map.lastRecomputedGrown(), 0u);
+    EXPECT_LE(map.lastRecomputedFootprint() + map.lastRecomputedGrown(), n);
+  }
+  {
+    TraversabilityMap map(testParams(0.1));
+    std::vector<octomap::point3d> rings;
+    for (const double r : {3.0, 4.0, 5.0}) {
+      for (double a = 0.0; a < 2.0 * M_PI; a += 0.005) {
+        rings.emplace_back(static_cast<float>(r * std::cos(a)), static_cast<float>(r * std::sin(a)),
+                           0.012f);
+      }
+    }
+    addEndpoints(map, rings);
+    EXPECT_GT(map.lastRecomputedGrown(), 100u);
+    // A return between two rings: the ring voxels around it grew their support over it.
+    const octomap::point3d between(4.5f, 0.0f, 0.012f);
+    const std::size_t n = addEndpoints(map, {between, between});
+    EXPECT_GT(map.lastRecomputedGrown(), 10u);
+    EXPECT_LE(map.lastRecomputedFootprint() + map.lastRecomputedGrown(), n);
+  }
+}
+
 // A hit that leaves a free voxel free (the ray of a far point through a doorway, the edge of
 // the ground) changes nothing an estimate reads: estimates read occupied voxels only. It is
 // counted as unchanged and recomputes nothing; the same hit in unknown space makes the voxel

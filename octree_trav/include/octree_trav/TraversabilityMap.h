@@ -36,9 +36,14 @@ struct ScanInsertStats {
   std::size_t voxels_changed = 0;        ///< occupied voxels created, removed or re-measured
   std::size_t voxels_unchanged = 0;      ///< of those, re-measured but the same to the estimator
   std::size_t voxels_recomputed = 0;     ///< voxels whose traversability was recomputed
-  bool traversability_updated = false;   ///< the update ran after this scan (setRefreshEvery)
-  double seconds_insert = 0.0;           ///< ray casting and tree update
-  double seconds_traversability = 0.0;   ///< the incremental traversability update
+  /// Of those, surface voxels whose support stayed at the footprint radius, and those whose
+  /// support grew past it (each reads up to the largest support disc); the rest are not
+  /// surface voxels (a look at the voxel above).
+  std::size_t recomputed_footprint = 0;
+  std::size_t recomputed_grown = 0;
+  bool traversability_updated = false;  ///< the update ran after this scan (setRefreshEvery)
+  double seconds_insert = 0.0;          ///< ray casting and tree update
+  double seconds_traversability = 0.0;  ///< the incremental traversability update
 };
 
 /// A contact the tactile layer measured, in the map frame.
@@ -119,6 +124,10 @@ class TraversabilityMap {
   /// When something was pending this is a change of its own: revision() goes up and
   /// lastChangedVoxels() is what the update changed (no voxel of the scans before it).
   std::size_t refreshTraversability();
+  /// Of the voxels the last update recomputed: the surface voxels whose support stayed at the
+  /// footprint radius, and those whose support grew past it (ScanInsertStats says the same).
+  std::size_t lastRecomputedFootprint() const { return last_footprint_; }
+  std::size_t lastRecomputedGrown() const { return last_grown_; }
   /// Scans inserted since the last traversability update.
   unsigned pendingScans() const { return pending_scans_; }
   /// Whether changes wait for the traversability update (save() refuses until it ran).
@@ -206,7 +215,8 @@ class TraversabilityMap {
   DirtyCells dirty_;  // the update's cells to look at (its tiles kept from update to update)
   uint64_t revision_ = 0;
   std::vector<octomap::OcTreeKey> last_changed_;
-  std::size_t last_unchanged_ = 0;           // voxels the last refreshKeys found unchanged
+  std::size_t last_unchanged_ = 0;                   // voxels the last refreshKeys found unchanged
+  std::size_t last_footprint_ = 0, last_grown_ = 0;  // the last update's surface estimates
   std::vector<octomap::OcTreeKey> pending_;  // changed for the estimator, not yet recomputed
   unsigned refresh_every_ = 1;
   unsigned pending_scans_ = 0;
