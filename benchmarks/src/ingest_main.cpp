@@ -32,12 +32,14 @@ const char* kUsage =
     "                             (--scans FILE | --scene NAME [--speed V]) [--max-scans N]\n"
     "                             [--robot CONFIG] [--threads N] [--refresh-every N]\n"
     "                             [--full-recompute]\n"
-    "                             [--io DIR] [--save MAP.ot]\n"
+    "                             [--io DIR] [--save MAP.ot] [--map MAP.ot] [--first-scan N]\n"
     "                             [--per-scan CSV]\n"
     "  ours     TraversabilityMap::insertScan (fast insertion + incremental update)\n"
     "  exact    the same with exact per-ray casting\n"
     "  octomap  plain octomap::OcTree::insertPointCloud, as octomap_server does per scan\n"
-    "  --refresh-every N  the traversability update once every N scans (1: each scan)\n";
+    "  --refresh-every N  the traversability update once every N scans (1: each scan)\n"
+    "  --map MAP.ot       start from a saved map (ours, exact; its resolution)\n"
+    "  --first-scan N     skip the first N scans of --scans (resume where --save stopped)\n";
 
 int usage(const std::string& why) {
   std::cerr << "octotrav_bench_ingest: " << why << "\n" << kUsage;
@@ -77,7 +79,8 @@ std::string num(double v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string engine, scans_file, scene, io_dir, per_scan_csv, robot_file, save_to;
+  std::string engine, scans_file, scene, io_dir, per_scan_csv, robot_file, save_to, start_map;
+  std::size_t first_scan = 0;
   double resolution = 0, max_range = 0, speed = 0;
   int max_scans = 0, threads = 2, refresh_every = 1;
   bool full_recompute = false;
@@ -100,6 +103,9 @@ int main(int argc, char** argv) {
       } else if (a == "--io" && value(io_dir)) {
       } else if (a == "--robot" && value(robot_file)) {
       } else if (a == "--save" && value(save_to)) {
+      } else if (a == "--map" && value(start_map)) {
+      } else if (a == "--first-scan" && value(v)) {
+        first_scan = static_cast<std::size_t>(std::stoul(v));
       } else if (a == "--per-scan" && value(per_scan_csv)) {
       } else if (a == "--resolution" && value(v)) {
         resolution = std::stod(v);
@@ -125,6 +131,8 @@ int main(int argc, char** argv) {
   if (engine != "ours" && engine != "exact" && engine != "octomap")
     return usage("--engine must be ours, exact or octomap");
   if (scans_file.empty() == scene.empty()) return usage("give one of --scans and --scene");
+  if (!start_map.empty() && engine == "octomap") return usage("--map is for ours and exact");
+  if (first_scan > 0 && scans_file.empty()) return usage("--first-scan is for --scans");
 
   if (robot_file.empty()) robot_file = octotrav::robot::defaultRobotConfigPath();
   auto robot = octotrav::robot::loadRobotConfig(robot_file);
@@ -168,7 +176,17 @@ int main(int argc, char** argv) {
     octree->setClampingThresMin(params.clamp_min);
     octree->setClampingThresMax(params.clamp_max);
   } else {
-    map = std::make_unique<octotrav::TraversabilityMap>(params);
+    if (start_map.empty()) {
+      map = std::make_unique<octotrav::TraversabilityMap>(params);
+    } else {
+      auto loaded = octotrav::TraversabilityMap::load(start_map, params);
+      if (!loaded) {
+        std::cerr << "octotrav_bench_ingest: " << loaded.status().message() << "\n";
+        return 2;
+      }
+      map = std::move(loaded.value());
+      params.resolution_m = map->resolution();
+    }
     map->setInsertionMode(engine == "exact" ? octotrav::InsertionMode::kExact
                                             : octotrav::InsertionMode::kFast);
     map->setThreads(static_cast<unsigned>(std::max(1, threads)));
@@ -179,7 +197,9 @@ int main(int argc, char** argv) {
   std::vector<double> points_n, changed_n, recomputed_n;  // per scan, for --per-scan
   double changed_sum = 0, recomputed_sum = 0, footprint_sum = 0, grown_sum = 0;
   std::size_t points = 0;
-  std::size_t index = 0;
+  std::size_t index = std::min(first_scan, recorded.size());
+  const std::size_t end_index =
+      max_scans > 0 ? std::min(recorded.size(), index + std::size_t(max_scans)) : recorded.size();
   octotrav::bench::RecordedScan scan;
   const auto t_all = Clock::now();
   for (;;) {
@@ -188,7 +208,7 @@ int main(int argc, char** argv) {
       if (!sim->next(scan)) break;
       s = &scan;
     } else {
-      if (index >= recorded.size() || (max_scans > 0 && index >= std::size_t(max_scans))) break;
+      if (index >= end_index) break;
       s = &recorded[index++];
     }
     points += s->points_sensor.size();

@@ -72,7 +72,9 @@ TraversabilityMap::TraversabilityMap(const RobotParams& params)
     : params_(params),
       tree_(makeTree(params)),
       estimator_(params, params.resolution_m),
-      scratch_(std::make_unique<FastInsertScratch>(tree_->getResolution())) {}
+      scratch_(std::make_unique<FastInsertScratch>(tree_->getResolution())) {
+  footprint_reach_ = footprintReach();
+}
 
 TraversabilityMap::TraversabilityMap(const RobotParams& params, std::unique_ptr<TravOcTree> tree)
     : params_(withResolution(params, tree->getResolution())),
@@ -80,6 +82,7 @@ TraversabilityMap::TraversabilityMap(const RobotParams& params, std::unique_ptr<
       estimator_(params_, params_.resolution_m),
       scratch_(std::make_unique<FastInsertScratch>(tree_->getResolution())) {
   configureTree(*tree_, params_);
+  footprint_reach_ = footprintReach();
   rebuildIndex();
 }
 
@@ -130,12 +133,31 @@ IndexedVoxel TraversabilityMap::indexedFrom(const octomap::OcTreeKey& key,
   const double zm = node.hasHeight() ? std::clamp<double>(node.zMean(), c - half, c + half) : c;
   const double q = tree_->getResolution() / 16.0;
   v.z = static_cast<float>(c - half + q * std::round((zm - (c - half)) / q));
-  v.flags = static_cast<uint8_t>(node.flags() & ~kFlagSurface);
+  v.flags =
+      static_cast<uint8_t>(node.flags() & ~(kFlagSurface | TravOcTreeNode::kFlagLocalSupport));
   v.touches = node.touchCount();
   v.t_q = node.scoreQuantized();
   v.sigma2 = node.sigma2();
-  v.node_surface = node.isSurfaceFlag() ? 1 : 0;
+  v.node_bits = nodeBits(node);
   return v;
+}
+
+uint8_t TraversabilityMap::nodeBits(const TravOcTreeNode& node) {
+  return static_cast<uint8_t>((node.isSurfaceFlag() ? 1 : 0) |
+                              ((node.flags() & TravOcTreeNode::kFlagLocalSupport) ? 2 : 0));
+}
+
+uint16_t TraversabilityMap::reachOf(const VoxelEstimate& e) const {
+  // Non-surface voxels read only their own column (the voxel above): reach 0.
+  const double r_vox = e.surface ? e.support_radius_m / tree_->getResolution() : 0.0;
+  return static_cast<uint16_t>(std::min(65534.0, std::ceil(r_vox - 1e-6)));
+}
+
+uint16_t TraversabilityMap::footprintReach() const {
+  VoxelEstimate e;
+  e.surface = true;
+  e.support_radius_m = static_cast<float>(params_.footprint_radius_m);
+  return reachOf(e);
 }
 
 void TraversabilityMap::updateSurfaceBit(const octomap::OcTreeKey& key) {
@@ -174,22 +196,38 @@ void TraversabilityMap::rebuildIndex() {
           keys.push_back(k);
         }
   }
-  for (const auto& k : keys) updateSurfaceBit(k);
+  // The stored estimates are current (save() refuses while scans are pending): where a node
+  // says how far its estimate read, its reach is known, and the first update after a load
+  // recomputes what a change can alter, not everything within the largest support of it. A
+  // scored surface voxel whose support grew keeps an unknown reach (recomputed by any change
+  // nearby); so does a voxel whose stored surface flag disagrees with its column.
+  for (const auto& k : keys) {
+    IndexedVoxel* v = index_.findMutable(k);
+    if (!v) continue;
+    const bool surface = TraversabilityEstimator::isSurface(index_, k);
+    v->flags = surface ? static_cast<uint8_t>(v->flags | kFlagSurface)
+                       : static_cast<uint8_t>(v->flags & ~kFlagSurface);
+    if (surface && v->node_bits == 3 && v->t_q != TravOcTreeNode::kNoScore) {
+      v->reach = footprint_reach_;
+    } else if (!surface && v->node_bits == 0 && v->t_q == TravOcTreeNode::kNoScore) {
+      v->reach = 0;
+    }
+  }
 }
 
 bool TraversabilityMap::writeEstimate(IndexedVoxel* v, const VoxelEstimate& e,
                                       TreePathCursor& nodes) {
-  // Non-surface voxels read only their own column (the voxel above): reach 0.
-  const double r_vox = e.surface ? e.support_radius_m / tree_->getResolution() : 0.0;
-  const uint16_t reach = static_cast<uint16_t>(std::min(65534.0, std::ceil(r_vox - 1e-6)));
+  const uint16_t reach = reachOf(e);
+  // A score whose support stayed at the footprint says so in its node, for a map loaded later.
+  const bool local = e.surface && reach <= footprint_reach_;
+  const uint8_t bits = static_cast<uint8_t>((e.surface ? 1 : 0) | (local ? 2 : 0));
   // The index entry mirrors what the node holds (set from it when indexed, and on each write
   // here): an estimate that would leave the node as it is needs no tree look-up. About a third
   // of a scan's estimates at 0.05 m come out as they were, half of them non-surface voxels.
   const uint16_t t_q = e.surface ? TravOcTreeNode::quantiseScore(e.t) : TravOcTreeNode::kNoScore;
   const uint16_t s_q =
       e.surface ? TravOcTreeNode::quantiseSigma2(e.sigma2) : TravOcTreeNode::kNoSigma2;
-  if (v->node_surface == (e.surface ? 1 : 0) && v->t_q == t_q &&
-      TravOcTreeNode::quantiseSigma2(v->sigma2) == s_q) {
+  if (v->node_bits == bits && v->t_q == t_q && TravOcTreeNode::quantiseSigma2(v->sigma2) == s_q) {
     v->reach = reach;
     return false;
   }
@@ -201,17 +239,22 @@ bool TraversabilityMap::writeEstimate(IndexedVoxel* v, const VoxelEstimate& e,
   if (e.surface) {
     node->setScore(e.t);
     node->setSigma2(e.sigma2);
-    node->setFlags(static_cast<uint8_t>(node->flags() | kFlagSurface));
+    const uint8_t f = static_cast<uint8_t>(node->flags() | kFlagSurface);
+    node->setFlags(local ? static_cast<uint8_t>(f | TravOcTreeNode::kFlagLocalSupport)
+                         : static_cast<uint8_t>(f & ~TravOcTreeNode::kFlagLocalSupport));
   } else {
     node->clearTraversability();
   }
   v->t_q = node->scoreQuantized();
   v->sigma2 = node->sigma2();
-  v->node_surface = node->isSurfaceFlag() ? 1 : 0;
+  v->node_bits = nodeBits(*node);
   v->reach = reach;
   const bool same_sigma =
       (std::isnan(old_s) && std::isnan(node->sigma2())) || old_s == node->sigma2();
-  return old_t != node->scoreQuantized() || !same_sigma || old_f != node->flags();
+  // The local-support bit is the map's own bookkeeping, not part of the answer.
+  const uint8_t answer_flags = static_cast<uint8_t>(~TravOcTreeNode::kFlagLocalSupport);
+  return old_t != node->scoreQuantized() || !same_sigma ||
+         (old_f & answer_flags) != (node->flags() & answer_flags);
 }
 
 std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeKey>& changed) {

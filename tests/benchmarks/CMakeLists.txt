@@ -23,6 +23,13 @@ if(TARGET octotrav_bench_make_scans AND TARGET octotrav_bench_ingest)
   set_tests_properties(benchmarks.ingest_ours PROPERTIES LABELS benchmarks
                        FIXTURES_REQUIRED bench_scans FIXTURES_SETUP bench_map
                        PASS_REGULAR_EXPRESSION "\"scans\":3,")
+  # Resumed from that map: the last of the three scans again, on the loaded map.
+  add_test(NAME benchmarks.ingest_resumed
+           COMMAND octotrav_bench_ingest --engine ours --scans ${_scans} --map ${_bench_map}
+                   --first-scan 2)
+  set_tests_properties(benchmarks.ingest_resumed PROPERTIES LABELS benchmarks
+                       FIXTURES_REQUIRED "bench_scans;bench_map"
+                       PASS_REGULAR_EXPRESSION "\"scans\":1,\"points\"")
   add_test(NAME benchmarks.ingest_simulated
            COMMAND octotrav_bench_ingest --engine ours --scene flat_floor --max-scans 2)
   set_tests_properties(benchmarks.ingest_simulated PROPERTIES LABELS benchmarks

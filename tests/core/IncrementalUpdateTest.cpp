@@ -3,6 +3,7 @@
 #include <array>
 #include <random>
 #include <set>
+#include <sstream>
 
 #include "MapTestUtils.h"
 
@@ -90,7 +91,8 @@ void expectEqualToFullRecompute(const TraversabilityMap& inc) {
     ASSERT_NE(n, nullptr);
     ASSERT_EQ(v.t_q, n->scoreQuantized());
     ASSERT_EQ(TravOcTreeNode::quantiseSigma2(v.sigma2), n->sigma2Quantized());
-    ASSERT_EQ(v.node_surface != 0, n->isSurfaceFlag());
+    ASSERT_EQ((v.node_bits & 1) != 0, n->isSurfaceFlag());
+    ASSERT_EQ((v.node_bits & 2) != 0, (n->flags() & TravOcTreeNode::kFlagLocalSupport) != 0);
     ++mirrored;
   });
   EXPECT_GE(mirrored, surface);
@@ -260,6 +262,52 @@ TEST(IncrementalUpdate, RecomputedCountDependsOnTheChangeNotOnTheMapSize) {
     EXPECT_GT(counts[i], 16u);
   }
   EXPECT_EQ(counts[0], counts[1]);
+}
+
+// A loaded map knows how far each stored estimate read where its node says so (a support that
+// stayed at the footprint, a voxel that is not a surface): the next scan recomputes what it
+// would have recomputed in the map that was saved (only the voxels whose support grew are
+// recomputed by any change nearby), and the two maps stay the same voxel for voxel.
+TEST(IncrementalUpdate, ALoadedMapRecomputesWhatTheSavedMapWould) {
+  RobotParams p = testParams(0.1);
+  p.max_range_m = 12.0;
+  TraversabilityMap saved(p);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  const std::vector<Box> boxes = {{1, 1.6, -0.5, 0.5, 0, 0.3}, {-2, -1.5, 1, 3, 0, 1.5}};
+  for (int scan = 0; scan < 6; ++scan) {
+    const octomap::point3d o(static_cast<float>(u(rng)), static_cast<float>(u(rng)), 0.6f);
+    ASSERT_TRUE(saved.insertScanWorld(castScan(o, boxes, rng, p.max_range_m), o).isOk());
+  }
+  std::stringstream s(std::ios::in | std::ios::out | std::ios::binary);
+  ASSERT_TRUE(saved.tree().write(s));
+  auto back = TravOcTree::readStream(s, "saved");
+  ASSERT_TRUE(back.isOk()) << back.status().message();
+  TraversabilityMap loaded(p, std::move(back.value()));
+  for (int scan = 0; scan < 3; ++scan) {
+    const octomap::point3d o(static_cast<float>(u(rng)), static_cast<float>(u(rng)), 0.6f);
+    const octomap::Pointcloud pc = castScan(o, boxes, rng, p.max_range_m);
+    auto a = saved.insertScanWorld(pc, o);
+    auto b = loaded.insertScanWorld(pc, o);
+    ASSERT_TRUE(a.isOk() && b.isOk());
+    EXPECT_GT(a->recomputed_footprint, 100u);
+    EXPECT_EQ(b->recomputed_footprint, a->recomputed_footprint) << "scan " << scan;
+    EXPECT_EQ(b->voxels_recomputed - b->recomputed_grown,
+              a->voxels_recomputed - a->recomputed_grown)
+        << "scan " << scan;
+    EXPECT_GE(b->recomputed_grown, a->recomputed_grown);
+  }
+  std::size_t compared = 0;
+  for (auto it = saved.tree().begin_leafs(), end = saved.tree().end_leafs(); it != end; ++it) {
+    const TravOcTreeNode* n = loaded.tree().search(it.getKey(), it.getDepth());
+    ASSERT_NE(n, nullptr);
+    ASSERT_EQ(it->scoreQuantized(), n->scoreQuantized());
+    ASSERT_EQ(it->sigma2Quantized(), n->sigma2Quantized());
+    ASSERT_EQ(it->flags(), n->flags());
+    ++compared;
+  }
+  EXPECT_GT(compared, 1000u);
+  expectEqualToFullRecompute(loaded);
 }
 
 // The update counts its surface estimates by the support they took: on a dense floor the

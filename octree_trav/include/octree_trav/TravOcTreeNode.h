@@ -48,6 +48,11 @@ class TravOcTreeNode : public octomap::OcTreeNode {
   static constexpr uint16_t kZFollowPoints = 3;
   /// The flags a node keeps (the four VoxelFlag bits).
   static constexpr uint8_t kStoredFlags = 0x0F;
+  /// A node's own use of the bit answers give kFlagInferred (no node is inferred): the stored
+  /// score's support stayed at the footprint radius, so no change farther away can alter it. A
+  /// loaded map reads it back as the voxel's reach (docs/traversability.md); answers never carry
+  /// it.
+  static constexpr uint8_t kFlagLocalSupport = 0x08;
 
   TravOcTreeNode() = default;
 
@@ -127,7 +132,7 @@ class TravOcTreeNode : public octomap::OcTreeNode {
   void clearTraversability() {
     t_q_ = kNoScore;
     sigma2_q_ = kNoSigma2;
-    setFlags(static_cast<uint8_t>(flags() & ~kFlagSurface));
+    setFlags(static_cast<uint8_t>(flags() & ~(kFlagSurface | kFlagLocalSupport)));
   }
   /// sigma2's 16-bit code: 0 for 0 (and anything below 2^-25), kNoSigma2 for NaN, else a
   /// float with 11 mantissa bits in [2^-24, 256): the value read back is within a relative

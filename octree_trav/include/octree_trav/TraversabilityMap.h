@@ -199,6 +199,12 @@ class TraversabilityMap {
   void indexChanges(const std::vector<octomap::OcTreeKey>& keys,
                     const std::vector<TravOcTreeNode>* leaves = nullptr);
   std::size_t recomputeDirty(const std::vector<octomap::OcTreeKey>& changed);
+  /// The surface and local-support flags of a node as IndexedVoxel::node_bits holds them.
+  static uint8_t nodeBits(const TravOcTreeNode& node);
+  /// How far an estimate read [voxel edges, rounded up], and that of a support that stayed at
+  /// the footprint.
+  uint16_t reachOf(const VoxelEstimate& e) const;
+  uint16_t footprintReach() const;
   /// The update of pending_, adding to last_changed_ (part of the change that calls it).
   std::size_t updatePending();
   /// Writes an estimate to the node and the index entry v; returns whether the answer changed.
@@ -217,6 +223,7 @@ class TraversabilityMap {
   std::vector<octomap::OcTreeKey> last_changed_;
   std::size_t last_unchanged_ = 0;                   // voxels the last refreshKeys found unchanged
   std::size_t last_footprint_ = 0, last_grown_ = 0;  // the last update's surface estimates
+  uint16_t footprint_reach_ = 0;                     // reachOf() a support at the footprint
   std::vector<octomap::OcTreeKey> pending_;  // changed for the estimator, not yet recomputed
   unsigned refresh_every_ = 1;
   unsigned pending_scans_ = 0;

@@ -27,16 +27,17 @@ struct IndexedVoxel {
   uint16_t t_q = 0xFFFF;    ///< quantised score, as in the node
   uint16_t reach = 0xFFFF;  ///< support radius of the last estimate [voxel edges, rounded up]:
                             ///< changes farther away cannot change it (0xFFFF: not estimated)
-  /// The node's own surface flag, as the last estimate wrote it (with t_q and sigma2, what
-  /// the node holds: an estimate that leaves them as they are is not written).
-  uint8_t node_surface = 0;
+  /// The node's own surface flag (bit 0) and local-support flag (bit 1), as the last estimate
+  /// wrote them (with t_q and sigma2, what the node holds: an estimate that leaves them as they
+  /// are is not written).
+  uint8_t node_bits = 0;
   float sigma2 = 0.f;  ///< variance, as in the node (NaN when not a surface voxel)
 
   bool surface() const { return flags & 0x02; }
 
   octomap::OcTreeKey key() const { return octomap::OcTreeKey(kx, ky, kz); }
 };
-static_assert(sizeof(IndexedVoxel) == 24, "an index entry fills 24 bytes (node_surface: padding)");
+static_assert(sizeof(IndexedVoxel) == 24, "an index entry fills 24 bytes (node_bits: padding)");
 
 /// A spatial index of the occupied leaf voxels of the tree, in cells of 8 x 8 columns. A cell
 /// keeps its voxels column by column (sorted by (ky, kx, kz)) with the offset of each column, so
