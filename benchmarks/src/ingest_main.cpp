@@ -153,6 +153,10 @@ int main(int argc, char** argv) {
       return 2;
     }
     recorded = std::move(r.value());
+    if (first_scan >= recorded.size()) {
+      return usage("--first-scan " + std::to_string(first_scan) + ": '" + scans_file + "' holds " +
+                   std::to_string(recorded.size()) + " scans");
+    }
   } else {
     auto s = octotrav::bench::SimulatedScans::open(scene, params, {max_scans, speed});
     if (!s) {
@@ -197,7 +201,7 @@ int main(int argc, char** argv) {
   std::vector<double> points_n, changed_n, recomputed_n;  // per scan, for --per-scan
   double changed_sum = 0, recomputed_sum = 0, footprint_sum = 0, grown_sum = 0;
   std::size_t points = 0;
-  std::size_t index = std::min(first_scan, recorded.size());
+  std::size_t index = first_scan;
   const std::size_t end_index =
       max_scans > 0 ? std::min(recorded.size(), index + std::size_t(max_scans)) : recorded.size();
   octotrav::bench::RecordedScan scan;
