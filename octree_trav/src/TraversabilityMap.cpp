@@ -160,14 +160,15 @@ uint16_t TraversabilityMap::footprintReach() const {
   return reachOf(e);
 }
 
-void TraversabilityMap::updateSurfaceBit(const octomap::OcTreeKey& key) {
+IndexedVoxel* TraversabilityMap::updateSurfaceBit(const octomap::OcTreeKey& key) {
   IndexedVoxel* v = index_.findMutable(key);
-  if (!v) return;
+  if (!v) return nullptr;
   if (TraversabilityEstimator::isSurface(index_, key)) {
     v->flags |= kFlagSurface;
   } else {
     v->flags = static_cast<uint8_t>(v->flags & ~kFlagSurface);
   }
+  return v;
 }
 
 void TraversabilityMap::rebuildIndex() {
@@ -202,11 +203,9 @@ void TraversabilityMap::rebuildIndex() {
   // scored surface voxel whose support grew keeps an unknown reach (recomputed by any change
   // nearby); so does a voxel whose stored surface flag disagrees with its column.
   for (const auto& k : keys) {
-    IndexedVoxel* v = index_.findMutable(k);
+    IndexedVoxel* v = updateSurfaceBit(k);
     if (!v) continue;
-    const bool surface = TraversabilityEstimator::isSurface(index_, k);
-    v->flags = surface ? static_cast<uint8_t>(v->flags | kFlagSurface)
-                       : static_cast<uint8_t>(v->flags & ~kFlagSurface);
+    const bool surface = v->surface();
     if (surface && v->node_bits == 3 && v->t_q != TravOcTreeNode::kNoScore) {
       v->reach = footprint_reach_;
     } else if (!surface && v->node_bits == 0 && v->t_q == TravOcTreeNode::kNoScore) {

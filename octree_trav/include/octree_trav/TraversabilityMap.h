@@ -193,7 +193,8 @@ class TraversabilityMap {
   void insertRaysFast(const octomap::Pointcloud& cloud, const octomap::point3d& origin,
                       std::vector<octomap::OcTreeKey>& changed);
   IndexedVoxel indexedFrom(const octomap::OcTreeKey& key, const TravOcTreeNode& node) const;
-  void updateSurfaceBit(const octomap::OcTreeKey& key);
+  /// Sets the index entry's surface bit from its column; returns the entry (null: none).
+  IndexedVoxel* updateSurfaceBit(const octomap::OcTreeKey& key);
   /// Brings the index in step with the tree for these keys; what changed for the estimator
   /// joins pending_. `leaves` (or null: searched for) holds each key's leaf as it is now.
   void indexChanges(const std::vector<octomap::OcTreeKey>& keys,
