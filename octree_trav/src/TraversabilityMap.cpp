@@ -372,11 +372,10 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
   // The todo list runs cell by cell: consecutive look-ups share most of their path.
   // Per voxel: whether its answer changed (kChanged), and what kind of estimate it was.
   constexpr uint8_t kChanged = 1, kFootprint = 2, kGrown = 4;
-  // The estimator's first support radius is the footprint's (TraversabilityEstimator).
-  const double r_first = params_.footprint_radius_m;
+  // Stayed at the footprint: the same test as the node's local-support flag (writeEstimate).
   const auto outcome = [&](const VoxelEstimate& e, bool changed_answer) {
     uint8_t o = changed_answer ? kChanged : 0;
-    if (e.surface) o |= e.support_radius_m > r_first + 1e-6 ? kGrown : kFootprint;
+    if (e.surface) o |= reachOf(e) <= footprint_reach_ ? kFootprint : kGrown;
     return o;
   };
   std::vector<uint8_t> answer_changed(todo.size(), 0);
