@@ -3,7 +3,10 @@
 //   --domain N      the server's domain
 //   --scans FILE    scans to stream at 10 Hz during the last measurement (a scan file)
 //   --x0 X --y0 Y --size M   the square the query points are drawn from (the mapped area)
-//   --count N       one-point queries per measurement (default 2000)
+//   --count N       one-point queries per measurement, at least (default 2000)
+//   --seconds S     one-point queries per measurement for S seconds, at least (default 5): the
+//                   p99 while scans stream must span many scan periods (2000 queries take about
+//                   0.2 s, two scans at 10 Hz: their p99 said mostly whether a scan fell in it)
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -40,11 +43,16 @@ oc::Point randomPoint(std::mt19937& rng, const Area& a) {
   return oc::Point{a.x0 + u(rng), a.y0 + u(rng), 0.0};
 }
 
-std::vector<double> onePointLatencies(oc::Client& c, const Area& a, int count, unsigned seed) {
+/// Round trips of one-point queries back to back: at least `count` of them, for at least
+/// `seconds`.
+std::vector<double> onePointLatencies(oc::Client& c, const Area& a, int count, double seconds,
+                                      unsigned seed) {
   std::mt19937 rng(seed);
   std::vector<double> out;
   out.reserve(static_cast<std::size_t>(count));
-  for (int i = 0; i < count; ++i) {
+  const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                        std::chrono::duration<double>(seconds));
+  for (int i = 0; i < count || Clock::now() < until; ++i) {
     const oc::Point p = randomPoint(rng, a);
     const auto t0 = Clock::now();
     c.queryPoints({p});
@@ -60,6 +68,7 @@ int main(int argc, char** argv) {
   std::string scans_file;
   Area area;
   int count = 2000;
+  double seconds = 5.0;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i], v = argv[i + 1];
     try {
@@ -75,11 +84,13 @@ int main(int argc, char** argv) {
         area.size = std::stod(v);
       else if (a == "--count")
         count = std::stoi(v);
+      else if (a == "--seconds")
+        seconds = std::stod(v);
       else
         throw std::invalid_argument(a);
     } catch (const std::exception&) {
       std::cerr << "usage: octotrav_bench_dds --domain N [--scans FILE] [--x0 X --y0 Y --size M] "
-                   "[--count N]\n";
+                   "[--count N] [--seconds S]\n";
       return 2;
     }
   }
@@ -96,8 +107,8 @@ int main(int argc, char** argv) {
       std::cerr << "octotrav_bench_dds: no server on domain " << domain << "\n";
       return 2;
     }
-    onePointLatencies(client, area, 200, 1);  // warm up discovery and caches
-    const std::vector<double> idle = onePointLatencies(client, area, count, 2);
+    onePointLatencies(client, area, 200, 0.0, 1);  // warm up discovery and caches
+    const std::vector<double> idle = onePointLatencies(client, area, count, seconds, 2);
 
     // 10,000 points in one request.
     std::mt19937 rng(3);
@@ -142,7 +153,8 @@ int main(int argc, char** argv) {
 
     // One-point queries while scans stream in at 10 Hz.
     std::vector<double> busy;
-    std::size_t streamed = 0;
+    std::atomic<std::size_t> streamed{0};
+    std::size_t streamed_during = 0;  // scans published while the queries were timed
     if (!scans_file.empty()) {
       auto scans = octotrav::bench::readScanFile(scans_file);
       if (!scans) {
@@ -173,16 +185,19 @@ int main(int argc, char** argv) {
         }
       });
       std::this_thread::sleep_for(std::chrono::milliseconds(500));
-      busy = onePointLatencies(client, area, count, 4);
+      const std::size_t before = streamed;
+      busy = onePointLatencies(client, area, count, seconds, 4);
+      streamed_during = streamed - before;
       stop = true;
       pub.join();
     }
     std::printf(
         "{\"one_point_p50_ms\":%.4f,\"one_point_p99_ms\":%.4f,\"query_10k_p50_ms\":%.3f,"
         "\"clients4_qps\":%.0f,\"streaming_p99_ms\":%.4f,\"streaming_p50_ms\":%.4f,"
-        "\"scans_streamed\":%zu}\n",
+        "\"scans_streamed\":%zu,\"scans_during_streaming_queries\":%zu,"
+        "\"idle_queries\":%zu,\"streaming_queries\":%zu}\n",
         pct(idle, 0.5), pct(idle, 0.99), pct(big, 0.5), qps, pct(busy, 0.99), pct(busy, 0.5),
-        streamed);
+        streamed.load(), streamed_during, idle.size(), busy.size());
   } catch (const std::exception& e) {
     std::cerr << "octotrav_bench_dds: " << e.what() << "\n";
     return 1;

@@ -11,4 +11,4 @@ mkdir -p "$work"
   --domain 196 >"$work/dds_smoke_server.log" 2>&1 &
 server=$!
 trap 'kill -INT $server 2>/dev/null || true; wait $server 2>/dev/null || true' EXIT
-"$bin/octotrav_bench_dds" --domain 196 --scans "$scans" --x0 -3 --y0 -3 --size 6 --count 20
+"$bin/octotrav_bench_dds" --domain 196 --scans "$scans" --x0 -3 --y0 -3 --size 6 --count 20 --seconds 0
