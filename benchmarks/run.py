@@ -254,7 +254,8 @@ def main():
                           f"{mq['real_time']:.1f}", "-", "-", "-", "-")
             table.add("one-point queries per second, 4 clients at once", f"{d['clients4_qps']:.0f}",
                       "-", "-", ">= 5000", yes(d["clients4_qps"] >= 5000))
-            # One round's p99 is a handful of queries: the median of the rounds' ratios.
+            # Each p99 spans 5 s of queries (about 50 scans); the machine's load still moves one
+            # round's: the median of the rounds' ratios.
             r2, d2 = middle([(stream_ratio(x), x) for _, x in rounds])
             table.add("one-point query p99 while scans stream at 10 Hz vs idle [ms]"
                       + (f" (median of {len(rounds)} rounds)" if len(rounds) > 1 else ""),

@@ -326,21 +326,27 @@ void ColumnInference::gather(const octomap::OcTreeKey& ck, double r, int kz_lo, 
   }
 }
 
-bool ColumnInference::mightSurround(const octomap::OcTreeKey& ck, double r_max, int kz_lo,
+bool ColumnInference::mightSurround(int qx0, int qx1, int qy0, int qy1, double r_max, int kz_lo,
                                     int kz_hi, double z_hint) {
   if (kz_hi < kz_lo) return false;
   const int lo = std::clamp(kz_lo, 0, 65535), hi = std::min(kz_hi, 65535);
   if (hi < lo) return false;
-  const Disc disc(ck[0], ck[1], r_max / res_);
+  const int r2i = VoxelIndex::discD2(r_max / res_);
+  const int r = VoxelIndex::isqrt(r2i);
+  const int cx0 = std::max(0, qx0 - r) >> VoxelIndex::kCellBits;
+  const int cx1 = std::min(65535, qx1 + r) >> VoxelIndex::kCellBits;
+  const int cy0 = std::max(0, qy0 - r) >> VoxelIndex::kCellBits;
+  const int cy1 = std::min(65535, qy1 + r) >> VoxelIndex::kCellBits;
   std::array<bool, 8> possible{};
   std::size_t count = 0;
-  for (int cy = disc.y0 >> VoxelIndex::kCellBits; cy <= (disc.y1 >> VoxelIndex::kCellBits); ++cy) {
-    for (int cx = disc.cx0; cx <= disc.cx1; ++cx) {
+  for (int cy = cy0; cy <= cy1; ++cy) {
+    for (int cx = cx0; cx <= cx1; ++cx) {
       const Slice& s = slice(cx, cy, lo, hi, z_hint);
       if (s.cand.empty()) continue;
-      const int x0 = s.x0 - ck[0], x1 = s.x1 - ck[0], y0 = s.y0 - ck[1], y1 = s.y1 - ck[1];
+      // The offsets from any query column to any candidate of the cell.
+      const int x0 = s.x0 - qx1, x1 = s.x1 - qx0, y0 = s.y0 - qy1, y1 = s.y1 - qy0;
       const int nx = std::clamp(0, x0, x1), ny = std::clamp(0, y0, y1);
-      if (nx * nx + ny * ny > disc.r2i) continue;  // no candidate of the cell in the disc
+      if (nx * nx + ny * ny > r2i) continue;  // no candidate of the cell in any column's disc
       count += s.cand.size();
       markSectors(x0, x1, y0, y1, possible);
       // Both tests only become true as cells are added: the rest cannot change the answer.
@@ -493,7 +499,28 @@ VoxelAnswer ColumnInference::infer(const octomap::OcTreeKey& ck, double z_hint, 
   // the column. The footprint is read on its own (most predictions end there); the larger radii
   // filter one read of the largest disc.
   double r = std::min(r_foot, r_max);
-  if (use_cache_ && !mightSurround(ck, r_max, kz_lo, kz_hi, z_hint)) return a;
+  if (use_cache_) {
+    // Points off the map lie together: first the test for every column of the query's cell at
+    // once (the offsets from the whole cell), kept for the next query in the same cell.
+    const int cx = ck[0] >> VoxelIndex::kCellBits, cy = ck[1] >> VoxelIndex::kCellBits;
+    const uint64_t cell = VoxelIndex::cellOf(ck[0], ck[1]);
+    uint64_t z_bits;
+    std::memcpy(&z_bits, &z_hint, sizeof z_bits);
+    const uint64_t window =
+        (static_cast<uint64_t>(static_cast<uint32_t>(kz_lo)) << 32) | static_cast<uint32_t>(kz_hi);
+    if (!block_known_ || cell != block_cell_ || z_bits != block_z_ || window != block_kz_) {
+      block_might_ = mightSurround(cx << VoxelIndex::kCellBits, (cx << VoxelIndex::kCellBits) + 7,
+                                   cy << VoxelIndex::kCellBits, (cy << VoxelIndex::kCellBits) + 7,
+                                   r_max, kz_lo, kz_hi, z_hint);
+      block_cell_ = cell;
+      block_z_ = z_bits;
+      block_kz_ = window;
+      block_known_ = true;
+    }
+    if (!block_might_ || !mightSurround(ck[0], ck[0], ck[1], ck[1], r_max, kz_lo, kz_hi, z_hint)) {
+      return a;
+    }
+  }
   gather(ck, r, kz_lo, kz_hi, z_hint);
   bool ok = support(ck, r, z_hint);
   if (!ok && r < r_max - 1e-9) {

@@ -212,5 +212,34 @@ TEST(ColumnInference, EqualsTheGrowingDiscRuleAt10cm) { compareOnRandomColumns(0
 TEST(ColumnInference, EqualsTheGrowingDiscRuleAt5cm) { compareOnRandomColumns(0.05, 2, 1500); }
 TEST(ColumnInference, EqualsTheGrowingDiscRuleAt2cm) { compareOnRandomColumns(0.02, 3, 300); }
 
+// Queries swept row by row over a square twice the map's (so that several in a row share a cell,
+// as a sorted batch's do), with the map in the middle: whole cells off the map are answered by
+// the test for the cell, the cells at its edge by the test per column, both as the rule does.
+TEST(ColumnInference, EqualsTheGrowingDiscRuleOffTheMapAndAtItsEdge) {
+  for (const double res : {0.1, 0.05}) {
+    RobotParams params = test::testParams();
+    params.resolution_m = res;
+    const TraversabilityEstimator est(params, res);
+    std::mt19937 rng(4);
+    const VoxelIndex index = syntheticIndex(rng, res);
+    ColumnInference cached(est, index, res, true);
+    const int half = static_cast<int>(12.0 / res), step = static_cast<int>(0.3 / res);
+    int found = 0, queries = 0;
+    for (int dy = -half; dy <= half; dy += 7 * step) {
+      for (int dx = -half; dx <= half; dx += step) {
+        const octomap::OcTreeKey ck(static_cast<uint16_t>(kMid + dx),
+                                    static_cast<uint16_t>(kMid + dy), 0);
+        const VoxelAnswer want = referenceInfer(est, index, res, ck, 0.0, res);
+        found += want.found;
+        ++queries;
+        expectSame(want, cached.infer(ck, 0.0, res), "cached");
+        if (testing::Test::HasFailure()) return;
+      }
+    }
+    EXPECT_GT(found, queries / 20) << res;
+    EXPECT_LT(found, queries / 2) << res;
+  }
+}
+
 }  // namespace
 }  // namespace octotrav

@@ -30,7 +30,8 @@ namespace octotrav {
 /// query reads are sorted once per query height into the voxels that can support a prediction at
 /// that height and the others, with the bounds of the former; the queries that follow share them
 /// and need no look-up in the index, and a column the supporting voxels of the cells around it
-/// cannot surround is answered from the bounds alone. Not thread-safe: one per thread.
+/// cannot surround is answered from the bounds alone (first for the whole index cell the column
+/// lies in, which queries off the map share). Not thread-safe: one per thread.
 class ColumnInference {
  public:
   /// @param res the estimator's resolution; `cache` keeps the cells read for later queries
@@ -72,9 +73,10 @@ class ColumnInference {
   const Slice& slice(int cx, int cy, int kz_lo, int kz_hi, double z_hint);
   /// Gathers the candidates and obstacles of the disc r [m], in the index's order.
   void gather(const octomap::OcTreeKey& ck, double r, int kz_lo, int kz_hi, double z_hint);
-  /// From the cached cells' bounds alone: false when the candidates within the largest disc
-  /// cannot surround the column (too few, or two sectors empty whatever their exact places).
-  bool mightSurround(const octomap::OcTreeKey& ck, double r_max, int kz_lo, int kz_hi,
+  /// From the cached cells' bounds alone: false when, for no column of [qx0, qx1] x [qy0, qy1],
+  /// the candidates within the largest disc can surround it (too few, or two sectors empty
+  /// whatever their exact places).
+  bool mightSurround(int qx0, int qx1, int qy0, int qy1, double r_max, int kz_lo, int kz_hi,
                      double z_hint);
   /// The support within the disc r [m] among the gathered candidates: those in the band of the
   /// one nearest to z_hint; true when it surrounds the column.
@@ -93,6 +95,9 @@ class ColumnInference {
   std::vector<uint32_t> slot_of_;    // index into slices_
   std::vector<Slice> slices_;
   uint64_t cache_z_ = 0;  // bits of the query height the cache holds
+  // mightSurround() for every column of the last query's cell, at its height and kz window.
+  bool block_known_ = false, block_might_ = false;
+  uint64_t block_cell_ = 0, block_z_ = 0, block_kz_ = 0;
   /// Leaves the elements that resize() adds uninitialised: the gather writes each before use.
   template <typename T>
   struct NoInitAllocator : std::allocator<T> {
