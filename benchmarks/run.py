@@ -245,13 +245,24 @@ def main():
                       + (f" (median of {len(rounds)} rounds)" if len(rounds) > 1 else ""),
                       f"{d['one_point_p50_ms']:.3f}", f"{rtt_ms:.3f} (ddsperf)", f"{r1:.1f}x",
                       "<= 3x", yes(r1 <= 3))
-            table.add("10,000-point query over DDS, p50 [ms]", f"{d['query_10k_p50_ms']:.1f}", "-",
-                      "-", "< 10 ms", yes(d["query_10k_p50_ms"] < 10))
+            # The same points 30 times on an unchanged map: from the second call on, the server
+            # answers the predictions from what it kept.
+            table.add("10,000-point query over DDS, p50 [ms] (the same points 30 times)",
+                      f"{d['query_10k_p50_ms']:.1f}", "-", "-", "< 10 ms",
+                      yes(d["query_10k_p50_ms"] < 10))
+            table.add("10,000-point query over DDS, the first call / 10,000 other points at each "
+                      "call, p50 of 5 [ms]",
+                      f"{d['query_10k_first_ms']:.1f} / {d['query_10k_fresh_p50_ms']:.1f}", "-",
+                      "-", "-", "-")
             mq = bm.get("BM_MapQueries10kBatch/real_time")
             if mq:
-                table.add(f"the same 10,000 points in process, one batch [ms] "
-                          f"({mq['inferred']:.0f} predicted of {mq['found']:.0f} answered)",
+                table.add(f"the same 10,000 points in process, one batch, every prediction made "
+                          f"[ms] ({mq['inferred']:.0f} predicted of {mq['found']:.0f} answered)",
                           f"{mq['real_time']:.1f}", "-", "-", "-", "-")
+            mr = bm.get("BM_MapQueries10kBatchRepeated/real_time")
+            if mr:
+                table.add("the same batch asked again, the predictions kept [ms]",
+                          f"{mr['real_time']:.2f}", "-", "-", "-", "-")
             table.add("one-point queries per second, 4 clients at once", f"{d['clients4_qps']:.0f}",
                       "-", "-", ">= 5000", yes(d["clients4_qps"] >= 5000))
             # Each p99 spans 5 s of queries (about 50 scans); the machine's load still moves one

@@ -14,6 +14,7 @@ octotrav_library(octotrav_core SHARED SOURCES
   src/PlaneFit.cpp
   src/TraversabilityEstimator.cpp
   src/ColumnInference.cpp
+  src/PredictionMemo.cpp
   src/TraversabilityMap.cpp
 )
 target_include_directories(octotrav_core PUBLIC

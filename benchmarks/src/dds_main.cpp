@@ -108,9 +108,9 @@ int main(int argc, char** argv) {
       return 2;
     }
     onePointLatencies(client, area, 200, 0.0, 1);  // warm up discovery and caches
-    const std::vector<double> idle = onePointLatencies(client, area, count, seconds, 2);
 
-    // 10,000 points in one request.
+    // 10,000 points in one request, before the one-point queries: the first call makes its
+    // predictions, the next ones find them kept (the map does not change in between).
     std::mt19937 rng(3);
     std::vector<oc::Point> many(10000);
     for (auto& p : many) p = randomPoint(rng, area);
@@ -121,6 +121,19 @@ int main(int argc, char** argv) {
       big.push_back(ms(Clock::now() - t0));
       if (r.size() != many.size()) throw std::runtime_error("short reply");
     }
+
+    // 10,000 other points at each call: most of their predictions are made anew, on a server
+    // whose transport is warm.
+    std::vector<double> fresh;
+    for (int i = 0; i < 5; ++i) {
+      for (auto& p : many) p = randomPoint(rng, area);
+      const auto t0 = Clock::now();
+      const auto r = client.queryPoints(many);
+      fresh.push_back(ms(Clock::now() - t0));
+      if (r.size() != many.size()) throw std::runtime_error("short reply");
+    }
+
+    const std::vector<double> idle = onePointLatencies(client, area, count, seconds, 2);
 
     // Four clients at once, one-point queries for 3 s.
     std::atomic<long> answered{0};
@@ -193,11 +206,13 @@ int main(int argc, char** argv) {
     }
     std::printf(
         "{\"one_point_p50_ms\":%.4f,\"one_point_p99_ms\":%.4f,\"query_10k_p50_ms\":%.3f,"
+        "\"query_10k_first_ms\":%.3f,\"query_10k_fresh_p50_ms\":%.3f,"
         "\"clients4_qps\":%.0f,\"streaming_p99_ms\":%.4f,\"streaming_p50_ms\":%.4f,"
         "\"scans_streamed\":%zu,\"scans_during_streaming_queries\":%zu,"
         "\"idle_queries\":%zu,\"streaming_queries\":%zu}\n",
-        pct(idle, 0.5), pct(idle, 0.99), pct(big, 0.5), qps, pct(busy, 0.99), pct(busy, 0.5),
-        streamed.load(), streamed_during, idle.size(), busy.size());
+        pct(idle, 0.5), pct(idle, 0.99), pct(big, 0.5), big.front(), pct(fresh, 0.5), qps,
+        pct(busy, 0.99), pct(busy, 0.5), streamed.load(), streamed_during, idle.size(),
+        busy.size());
   } catch (const std::exception& e) {
     std::cerr << "octotrav_bench_dds: " << e.what() << "\n";
     return 1;

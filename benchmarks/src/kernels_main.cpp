@@ -6,7 +6,9 @@
 //   --site-m M  --resolution M
 //   --map FILE [--x0 X --y0 Y --size M]  also BM_MapQueries10kBatch: 10,000 points drawn from
 //       the square on the ground (z = 0) of a saved map, in one batch, the points and the map
-//       the DDS benchmark (octotrav_bench_dds) queries through the server
+//       the DDS benchmark (octotrav_bench_dds) queries through the server: every prediction
+//       made anew (no memo); BM_MapQueries10kBatchRepeated: the same batch asked again on the
+//       unchanged map (the predictions from the memo, as the server answers a repeated query)
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -182,7 +184,7 @@ double g_x0 = -10, g_y0 = -10, g_size = 20;
 // The batch the DDS benchmark sends, answered in process: what the server computes of its 10,000
 // point round trip. Most points of the square lie between rings or off the map, so most of the
 // cost is predictions.
-void BM_MapQueries10kBatch(benchmark::State& state) {
+void BM_MapQueries10kBatch(benchmark::State& state, bool memo) {
   static std::unique_ptr<octotrav::TraversabilityMap> map = [] {
     auto loaded = octotrav::TraversabilityMap::load(g_map_path, params());
     return loaded ? std::move(*loaded) : nullptr;
@@ -200,6 +202,8 @@ void BM_MapQueries10kBatch(benchmark::State& state) {
     p[1] = g_y0 + u(rng);
     p[2] = 0.0;
   }
+  map->setPredictionMemo(memo);
+  if (memo) map->queryPoints(pts);  // the first time fills the memo
   std::size_t found = 0, inferred = 0;
   for (auto _ : state) {
     found = inferred = 0;
@@ -241,7 +245,10 @@ int main(int argc, char** argv) {
     }
   }
   if (!g_map_path.empty()) {
-    benchmark::RegisterBenchmark("BM_MapQueries10kBatch", BM_MapQueries10kBatch)
+    benchmark::RegisterBenchmark("BM_MapQueries10kBatch", BM_MapQueries10kBatch, false)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+    benchmark::RegisterBenchmark("BM_MapQueries10kBatchRepeated", BM_MapQueries10kBatch, true)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
   }

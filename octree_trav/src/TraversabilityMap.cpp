@@ -14,6 +14,7 @@
 #include "octree_trav/MortonKey.h"
 #include "octree_trav/MortonSort.h"
 #include "octree_trav/ParallelFor.h"
+#include "octree_trav/PredictionMemo.h"
 #include "octree_trav/TreePathCursor.h"
 
 namespace octotrav {
@@ -72,7 +73,8 @@ TraversabilityMap::TraversabilityMap(const RobotParams& params)
     : params_(params),
       tree_(makeTree(params)),
       estimator_(params, params.resolution_m),
-      scratch_(std::make_unique<FastInsertScratch>(tree_->getResolution())) {
+      scratch_(std::make_unique<FastInsertScratch>(tree_->getResolution())),
+      memo_(std::make_unique<PredictionMemo>(estimator_.readRadiusVoxels())) {
   footprint_reach_ = footprintReach();
 }
 
@@ -80,7 +82,8 @@ TraversabilityMap::TraversabilityMap(const RobotParams& params, std::unique_ptr<
     : params_(withResolution(params, tree->getResolution())),
       tree_(std::move(tree)),
       estimator_(params_, params_.resolution_m),
-      scratch_(std::make_unique<FastInsertScratch>(tree_->getResolution())) {
+      scratch_(std::make_unique<FastInsertScratch>(tree_->getResolution())),
+      memo_(std::make_unique<PredictionMemo>(estimator_.readRadiusVoxels())) {
   configureTree(*tree_, params_);
   footprint_reach_ = footprintReach();
   rebuildIndex();
@@ -112,6 +115,7 @@ Status TraversabilityMap::save(const std::string& path) const {
 void TraversabilityMap::clear() {
   tree_->clear();
   index_.clear();
+  memo_->clear();
   last_changed_.clear();
   pending_.clear();
   pending_scans_ = 0;
@@ -173,6 +177,7 @@ IndexedVoxel* TraversabilityMap::updateSurfaceBit(const octomap::OcTreeKey& key)
 
 void TraversabilityMap::rebuildIndex() {
   index_.clear();
+  memo_->clear();
   std::vector<octomap::OcTreeKey> keys;
   for (auto it = tree_->begin_leafs(), end = tree_->end_leafs(); it != end; ++it) {
     if (!tree_->isNodeOccupied(*it)) continue;
@@ -410,11 +415,16 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
     b.results = results;
     record_->batches_.push_back(std::move(b));
   }
+  const std::size_t first_changed = last_changed_.size();
   for (std::size_t i = 0; i < todo.size(); ++i) {
     if (answer_changed[i] & kChanged) last_changed_.push_back(todo[i]->key());
     last_footprint_ += (answer_changed[i] & kFootprint) != 0;
     last_grown_ += (answer_changed[i] & kGrown) != 0;
   }
+  // A score that changed changes the predictions that read it (a score is written only with a
+  // change of the answer).
+  memo_->forgetAround(last_changed_.data() + first_changed,
+                      last_changed_.data() + last_changed_.size());
   return todo.size();
 }
 
@@ -504,6 +514,9 @@ void TraversabilityMap::indexChanges(const std::vector<octomap::OcTreeKey>& keys
     updateSurfaceBit(k);
     if (k[2] > 0) updateSurfaceBit(octomap::OcTreeKey(k[0], k[1], static_cast<uint16_t>(k[2] - 1)));
   }
+  // Heights, counts, flags and surface bits of these columns (a surface bit changes only in a
+  // changed voxel's column) are what predictions read besides scores.
+  memo_->forgetAround(changed);
   pending_.insert(pending_.end(), changed.begin(), changed.end());
 }
 
@@ -897,14 +910,18 @@ Result<TouchStats> TraversabilityMap::applyTouches(const std::vector<TouchObserv
   return st;
 }
 
+std::array<double, 3> TraversabilityMap::voxelCentre(const octomap::OcTreeKey& key) const {
+  return {tree_->keyToCoord(key[0]), tree_->keyToCoord(key[1]), tree_->keyToCoord(key[2])};
+}
+
 VoxelAnswer TraversabilityMap::answerFrom(const IndexedVoxel& v) const {
   VoxelAnswer a;
   a.found = true;
   a.key = v.key();
-  const octomap::point3d c = tree_->keyToCoord(a.key);
-  a.x = c.x();
-  a.y = c.y();
-  a.z = c.z();
+  const std::array<double, 3> c = voxelCentre(a.key);
+  a.x = c[0];
+  a.y = c[1];
+  a.z = c[2];
   a.t = v.t_q == TravOcTreeNode::kNoScore ? std::numeric_limits<float>::quiet_NaN()
                                           : static_cast<float>(v.t_q) / 65534.f;
   a.sigma2 = v.sigma2;
@@ -944,16 +961,54 @@ VoxelAnswer TraversabilityMap::query(double x, double y, double z) const {
       !tree_->coordToKeyChecked(x, y, z, key)) {
     return a;
   }
-  const double res = tree_->getResolution();
   if (const IndexedVoxel* best = surfaceNear(key, z)) return answerFrom(*best);
   // No voxel in this column near z: between two LiDAR rings, predict from the ones around.
-  VoxelAnswer inferred = estimator_.infer(index_, key, z, res);
-  if (!inferred.found) return a;
-  const octomap::point3d c = tree_->keyToCoord(inferred.key);
-  inferred.x = c.x();
-  inferred.y = c.y();
-  inferred.z = c.z();
-  return inferred;
+  const VoxelAnswer inferred = predict(key, z);
+  return inferred.found ? inferred : a;
+}
+
+void TraversabilityMap::setPredictionMemo(bool on) {
+  memo_on_ = on;
+  if (!on) memo_->clear();
+}
+
+VoxelAnswer TraversabilityMap::fromPrediction(const octomap::OcTreeKey& column,
+                                              const PredictionMemo::Prediction& p) const {
+  VoxelAnswer a;
+  if (!p.found) return a;
+  a.found = true;
+  a.key = octomap::OcTreeKey(column[0], column[1], p.kz);
+  const std::array<double, 3> c = voxelCentre(a.key);
+  a.x = c[0];
+  a.y = c[1];
+  a.z = c[2];
+  a.t = p.t;
+  a.sigma2 = p.sigma2;
+  a.state = estimator_.state(a.t, a.sigma2);
+  a.flags = kFlagInferred;
+  return a;
+}
+
+namespace {
+PredictionMemo::Prediction predictionOf(const VoxelAnswer& a) {
+  PredictionMemo::Prediction p;
+  p.found = a.found;
+  if (a.found) {
+    p.kz = a.key[2];
+    p.t = a.t;
+    p.sigma2 = a.sigma2;
+  }
+  return p;
+}
+}  // namespace
+
+VoxelAnswer TraversabilityMap::predict(const octomap::OcTreeKey& key, double z) const {
+  const PredictionMemo::Query q{key[0], key[1], z};
+  PredictionMemo::Prediction p;
+  if (memo_on_ && memo_->find(q, p)) return fromPrediction(key, p);
+  p = predictionOf(estimator_.infer(index_, key, z, tree_->getResolution()));
+  if (memo_on_) memo_->insert(q, p);
+  return fromPrediction(key, p);
 }
 
 std::vector<VoxelAnswer> TraversabilityMap::queryPoints(
@@ -992,6 +1047,26 @@ std::vector<VoxelAnswer> TraversabilityMap::queryPoints(
     }
   }
   if (pending.empty()) return out;
+  // What the memo holds is answered from it; the rest is predicted below and kept.
+  if (memo_on_) {
+    std::vector<PredictionMemo::Query> queries;
+    queries.reserve(pending.size());
+    for (const Item* it : pending) queries.push_back({it->key[0], it->key[1], points[it->i][2]});
+    std::vector<PredictionMemo::Prediction> kept;
+    std::vector<uint8_t> hit;
+    memo_->findAll(queries, kept, hit);
+    std::size_t n = 0;
+    for (std::size_t j = 0; j < pending.size(); ++j) {
+      if (!hit[j]) {
+        pending[n++] = pending[j];
+        continue;
+      }
+      const Item& it = *pending[j];
+      if (kept[j].found) out[it.i] = fromPrediction(it.key, kept[j]);
+    }
+    pending.resize(n);
+    if (pending.empty()) return out;
+  }
   // Predictions at one height next to each other, then by cell: neighbours share the cells read.
   std::sort(pending.begin(), pending.end(), [&](const Item* a, const Item* b) {
     const double za = points[a->i][2], zb = points[b->i][2];
@@ -1007,20 +1082,22 @@ std::vector<VoxelAnswer> TraversabilityMap::queryPoints(
   // while the other did most of the work). Each answer goes to its own slot, so the result does
   // not depend on the schedule.
   constexpr std::size_t kPredictionGrain = 32;
+  std::vector<PredictionMemo::Prediction> made(pending.size());
   parallelForBalancedWith(
       pending.size(), shares,
       [&] { return ColumnInference(estimator_, index_, params_.resolution_m, cache); },
       [&](ColumnInference& inference, std::size_t j) {
         const Item& it = *pending[j];
-        VoxelAnswer inferred = inference.infer(it.key, points[it.i][2], res);
-        if (!inferred.found) return;
-        const octomap::point3d c = tree_->keyToCoord(inferred.key);
-        inferred.x = c.x();
-        inferred.y = c.y();
-        inferred.z = c.z();
-        out[it.i] = inferred;
+        made[j] = predictionOf(inference.infer(it.key, points[it.i][2], res));
+        if (made[j].found) out[it.i] = fromPrediction(it.key, made[j]);
       },
       kPredictionGrain, 1);
+  if (memo_on_) {
+    std::vector<PredictionMemo::Query> queries;
+    queries.reserve(pending.size());
+    for (const Item* it : pending) queries.push_back({it->key[0], it->key[1], points[it->i][2]});
+    memo_->insertAll(queries, made);
+  }
   return out;
 }
 

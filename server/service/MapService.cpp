@@ -31,10 +31,10 @@ std::string fmt(double v) {
 VoxelAnswer answerForKey(const TraversabilityMap& map, const octomap::OcTreeKey& key) {
   VoxelAnswer a;
   a.key = key;
-  const octomap::point3d c = map.tree().keyToCoord(key);
-  a.x = c.x();
-  a.y = c.y();
-  a.z = c.z();
+  const std::array<double, 3> c = map.voxelCentre(key);
+  a.x = c[0];
+  a.y = c[1];
+  a.z = c[2];
   const IndexedVoxel* v = map.index().find(key);
   if (v != nullptr && v->surface()) {
     a.found = true;

@@ -15,6 +15,7 @@
 #include "octree_trav/FastInsertScratch.h"
 #include "octree_trav/Grid2D.h"
 #include "octree_trav/InsertionMode.h"
+#include "octree_trav/PredictionMemo.h"
 #include "octree_trav/RobotParams.h"
 #include "octree_trav/Status.h"
 #include "octree_trav/TravOcTree.h"
@@ -146,6 +147,13 @@ class TraversabilityMap {
   /// each point reads its own column, and the predictions (points with no voxel near their
   /// height) share their reads of the index (ColumnInference) on up to threads() threads.
   std::vector<VoxelAnswer> queryPoints(const std::vector<std::array<double, 3>>& points) const;
+  /// Predictions already made are kept (PredictionMemo) until a change within their read
+  /// radius: the same points asked again on an unchanged neighbourhood are answered from it, with
+  /// the same answers. On by default; off, every prediction is made anew (a benchmark of their
+  /// cost). Turning it off forgets what it kept.
+  void setPredictionMemo(bool on);
+  bool predictionMemo() const { return memo_on_; }
+  PredictionMemo::Stats predictionMemoStats() const { return memo_->stats(); }
   /// Same, refusing non-finite input and points outside the octree's range.
   Result<VoxelAnswer> queryChecked(double x, double y, double z) const;
   /// Every surface voxel of the column at (x, y), bottom up.
@@ -166,6 +174,10 @@ class TraversabilityMap {
   const RobotParams& params() const { return params_; }
   const TraversabilityEstimator& estimator() const { return estimator_; }
   double resolution() const { return tree_->getResolution(); }
+  /// A voxel's centre [m], in double precision: what answers carry. (Through OctoMap's float
+  /// point3d, GCC 12's vectoriser left x and y unrounded in some inlined copies and not in
+  /// others, so that one answer's centre depended on the code path that made it.)
+  std::array<double, 3> voxelCentre(const octomap::OcTreeKey& key) const;
   /// Incremented by every change of the map.
   uint64_t revision() const { return revision_; }
   /// Voxels whose state, t, sigma2 or flags changed in the last change (the MapUpdate set).
@@ -211,6 +223,10 @@ class TraversabilityMap {
   /// Writes an estimate to the node and the index entry v; returns whether the answer changed.
   bool writeEstimate(IndexedVoxel* v, const VoxelEstimate& e, TreePathCursor& nodes);
   VoxelAnswer answerFrom(const IndexedVoxel& v) const;
+  /// A prediction for a column with no voxel near z, through the memo.
+  VoxelAnswer predict(const octomap::OcTreeKey& key, double z) const;
+  VoxelAnswer fromPrediction(const octomap::OcTreeKey& column,
+                             const PredictionMemo::Prediction& p) const;
   /// The surface voxel of key's column nearest to height z within the clearance (bottom up, the
   /// first of equally near ones), or null: the voxel a point query answers with.
   const IndexedVoxel* surfaceNear(const octomap::OcTreeKey& key, double z) const;
@@ -234,6 +250,9 @@ class TraversabilityMap {
   unsigned threads_ = 2;
   unsigned query_threads_ = 2;
   std::unique_ptr<FastInsertScratch> scratch_;  // kept from scan to scan by the fast insertion
+  // Filled by const queries; every change of the index tells it what it changed.
+  std::unique_ptr<PredictionMemo> memo_;
+  bool memo_on_ = true;
 };
 
 }  // namespace octotrav
