@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <unordered_map>
@@ -1071,31 +1072,49 @@ std::vector<VoxelAnswer> TraversabilityMap::queryPoints(
   std::sort(pending.begin(), pending.end(), [&](const Item* a, const Item* b) {
     const double za = points[a->i][2], zb = points[b->i][2];
     if (za != zb) return za < zb;
-    return a->cell != b->cell ? a->cell < b->cell : a->i < b->i;
+    if (a->cell != b->cell) return a->cell < b->cell;
+    if (a->key[1] != b->key[1]) return a->key[1] < b->key[1];
+    return a->key[0] != b->key[0] ? a->key[0] < b->key[0] : a->i < b->i;
   });
-  const unsigned shares = pending.size() >= 256 ? query_threads_ : 1u;
+  // Points of one column at one height (a planner's lattice finer than the voxels, a path
+  // sampled densely) share one prediction: the same column and the same bits of z.
+  const auto sameQuery = [&](const Item* a, const Item* b) {
+    return a->key[0] == b->key[0] && a->key[1] == b->key[1] &&
+           std::memcmp(&points[a->i][2], &points[b->i][2], sizeof(double)) == 0;
+  };
+  std::vector<const Item*> unique;
+  std::vector<uint32_t> owner(pending.size());
+  unique.reserve(pending.size());
+  for (std::size_t j = 0; j < pending.size(); ++j) {
+    if (unique.empty() || !sameQuery(unique.back(), pending[j])) unique.push_back(pending[j]);
+    owner[j] = static_cast<uint32_t>(unique.size() - 1);
+  }
+  const unsigned shares = unique.size() >= 256 ? query_threads_ : 1u;
   // The cache's tables cost more than a few predictions save: small batches go without.
-  const bool cache = pending.size() >= 32;
+  const bool cache = unique.size() >= 32;
   // A prediction costs from a few bounds tests (nothing around it: most points off the map) to a
   // gather of the whole 3.2 m disc, and such points lie together: each thread takes runs of
   // kPredictionGrain from a shared counter as it finishes (fixed halves left one thread idle
   // while the other did most of the work). Each answer goes to its own slot, so the result does
   // not depend on the schedule.
   constexpr std::size_t kPredictionGrain = 32;
-  std::vector<PredictionMemo::Prediction> made(pending.size());
+  std::vector<PredictionMemo::Prediction> made(unique.size());
   parallelForBalancedWith(
-      pending.size(), shares,
+      unique.size(), shares,
       [&] { return ColumnInference(estimator_, index_, params_.resolution_m, cache); },
-      [&](ColumnInference& inference, std::size_t j) {
-        const Item& it = *pending[j];
-        made[j] = predictionOf(inference.infer(it.key, points[it.i][2], res));
-        if (made[j].found) out[it.i] = fromPrediction(it.key, made[j]);
+      [&](ColumnInference& inference, std::size_t u) {
+        const Item& it = *unique[u];
+        made[u] = predictionOf(inference.infer(it.key, points[it.i][2], res));
       },
       kPredictionGrain, 1);
+  for (std::size_t j = 0; j < pending.size(); ++j) {
+    const PredictionMemo::Prediction& p = made[owner[j]];
+    if (p.found) out[pending[j]->i] = fromPrediction(pending[j]->key, p);
+  }
   if (memo_on_) {
     std::vector<PredictionMemo::Query> queries;
-    queries.reserve(pending.size());
-    for (const Item* it : pending) queries.push_back({it->key[0], it->key[1], points[it->i][2]});
+    queries.reserve(unique.size());
+    for (const Item* it : unique) queries.push_back({it->key[0], it->key[1], points[it->i][2]});
     memo_->insertAll(queries, made);
   }
   return out;

@@ -48,6 +48,13 @@ void expectBatchEqualsSingle(double res, unsigned seed) {
     const double z = i % 4 == 0 ? 1.2 : (i % 7 == 0 ? xy(rng) * 0.2 : 0.0);
     pts.push_back({xy(rng), xy(rng), z});
   }
+  // Pairs of points in one column at one height (one prediction for both where predicted).
+  for (int i = 0; i < 300; ++i) {
+    const double cx = (std::floor(pts[i][0] / res) + 0.5) * res;
+    const double cy = (std::floor(pts[i][1] / res) + 0.5) * res;
+    pts.push_back({cx - 0.2 * res, cy + 0.2 * res, pts[i][2]});
+    pts.push_back({cx + 0.2 * res, cy - 0.2 * res, pts[i][2]});
+  }
   // Repeated points, and points the map cannot hold.
   pts.push_back(pts[5]);
   pts.push_back(pts[5]);
@@ -57,11 +64,20 @@ void expectBatchEqualsSingle(double res, unsigned seed) {
   for (unsigned threads : {1u, 2u, 0u}) {
     map.setQueryThreads(std::max(1u, threads));
     if (threads == 0) pts.resize(40);
+    // Made anew, then asked again (from the kept predictions); each against single queries
+    // made anew.
+    map.setPredictionMemo(true);
+    const std::vector<VoxelAnswer> made = map.queryPoints(pts);
     const std::vector<VoxelAnswer> batch = map.queryPoints(pts);
+    map.setPredictionMemo(false);
+    ASSERT_EQ(made.size(), pts.size());
     ASSERT_EQ(batch.size(), pts.size());
     int found = 0, inferred = 0;
     for (std::size_t i = 0; i < pts.size(); ++i) {
       const VoxelAnswer one = map.query(pts[i][0], pts[i][1], pts[i][2]);
+      ASSERT_EQ(one.found, made[i].found) << "point " << i;
+      EXPECT_TRUE(sameBits(one.t, made[i].t)) << "point " << i;
+      EXPECT_EQ(one.key, made[i].key) << "point " << i;
       const VoxelAnswer& b = batch[i];
       ASSERT_EQ(one.found, b.found) << "point " << i;
       EXPECT_EQ(one.key, b.key) << "point " << i;
