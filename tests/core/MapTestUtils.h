@@ -57,6 +57,23 @@ inline std::vector<octomap::point3d> boxSurface(double x0, double x1, double y0,
   return out;
 }
 
+/// LiDAR-like rings of endpoints on a floor at z 0.012 around the origin (radii 0.8 to 4.3 m,
+/// 0.7 m apart) and a deck at z 1.212 over x in [1, 3], y in [-1, 1]: measured columns, columns
+/// between rings (predicted) and, beyond the outer ring, columns nothing answers.
+inline std::vector<octomap::point3d> ringsAndDeck(double res) {
+  std::vector<octomap::point3d> pts;
+  for (double rr = 0.8; rr < 5.0; rr += 0.7) {
+    for (double a = 0; a < 2 * M_PI; a += 0.004) {
+      pts.emplace_back(static_cast<float>(rr * std::cos(a)), static_cast<float>(rr * std::sin(a)),
+                       0.012f);
+    }
+  }
+  for (const auto& p :
+       sampleSurface(1.0, 3.0, -1.0, 1.0, res / 2, [](double, double) { return 1.212; }))
+    pts.push_back(p);
+  return pts;
+}
+
 inline const double kDeg = M_PI / 180.0;
 
 }  // namespace octotrav::test

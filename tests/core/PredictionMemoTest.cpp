@@ -17,21 +17,17 @@ bool sameBits(T a, T b) {
   return std::memcmp(&a, &b, sizeof a) == 0;
 }
 
-// Rings of endpoints on a floor and a deck over part of it: columns between the rings are
-// predicted, and beyond the outer ring nothing answers.
-void addRings(TraversabilityMap& map, double res) {
-  std::vector<octomap::point3d> pts;
-  for (double rr = 0.8; rr < 5.0; rr += 0.7) {
-    for (double a = 0; a < 2 * M_PI; a += 0.004) {
-      pts.emplace_back(static_cast<float>(rr * std::cos(a)), static_cast<float>(rr * std::sin(a)),
-                       0.012f);
-    }
+/// Two maps of the same rings and deck (test::ringsAndDeck, at 0.1 m), one with the memo and
+/// one without: every change is made to both, and their answers must stay the same bits.
+struct Twins {
+  static constexpr double kRes = 0.1;
+  TraversabilityMap with{test::testParams(kRes)}, without{test::testParams(kRes)};
+  Twins() {
+    without.setPredictionMemo(false);
+    test::addEndpoints(with, test::ringsAndDeck(kRes));
+    test::addEndpoints(without, test::ringsAndDeck(kRes));
   }
-  for (const auto& p :
-       test::sampleSurface(1.0, 3.0, -1.0, 1.0, res / 2, [](double, double) { return 1.212; }))
-    pts.push_back(p);
-  test::addEndpoints(map, pts);
-}
+};
 
 std::vector<std::array<double, 3>> queryPoints(unsigned seed) {
   std::mt19937 rng(seed);
@@ -62,11 +58,8 @@ int expectSameAnswers(const TraversabilityMap& with, const TraversabilityMap& wi
 }
 
 TEST(PredictionMemo, RepeatedQueriesAreAnsweredFromItWithTheSameAnswers) {
-  const double res = 0.1;
-  TraversabilityMap with(test::testParams(res)), without(test::testParams(res));
-  without.setPredictionMemo(false);
-  addRings(with, res);
-  addRings(without, res);
+  Twins twins;
+  TraversabilityMap &with = twins.with, &without = twins.without;
   const auto pts = queryPoints(1);
   const int predicted = expectSameAnswers(with, without, pts, "first");
   ASSERT_GT(predicted, 100);
@@ -93,11 +86,9 @@ TEST(PredictionMemo, RepeatedQueriesAreAnsweredFromItWithTheSameAnswers) {
 // Every kind of change, each followed by the same queries on both twins: a prediction the memo
 // kept past a change that reaches it would differ from the twin's.
 TEST(PredictionMemo, EveryChangeForgetsWhatItCanReachAndNothingElse) {
-  const double res = 0.1;
-  TraversabilityMap with(test::testParams(res)), without(test::testParams(res));
-  without.setPredictionMemo(false);
-  addRings(with, res);
-  addRings(without, res);
+  Twins twins;
+  TraversabilityMap &with = twins.with, &without = twins.without;
+  const double res = Twins::kRes;
   const auto pts = queryPoints(2);
   expectSameAnswers(with, without, pts, "filled");
   const std::vector<VoxelAnswer> before = with.queryPoints(pts);

@@ -23,16 +23,7 @@ bool sameBits(T a, T b) {
 // columns, columns between rings (predicted), and places where nothing answers.
 TraversabilityMap ringMap(double res) {
   TraversabilityMap map(test::testParams(res));
-  std::vector<octomap::point3d> pts;
-  for (double rr = 0.8; rr < 5.0; rr += 0.7) {
-    for (double a = 0; a < 2 * M_PI; a += 0.004) {
-      pts.emplace_back(static_cast<float>(rr * std::cos(a)), static_cast<float>(rr * std::sin(a)),
-                       0.012f);
-    }
-  }
-  for (const auto& p :
-       test::sampleSurface(1.0, 3.0, -1.0, 1.0, res / 2, [](double, double) { return 1.212; }))
-    pts.push_back(p);
+  std::vector<octomap::point3d> pts = test::ringsAndDeck(res);
   for (const auto& p : test::boxSurface(-2.0, -1.5, -0.5, 0.0, 0.012, 0.4, res / 2))
     pts.push_back(p);
   test::addEndpoints(map, pts);
