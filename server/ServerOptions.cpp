@@ -12,6 +12,7 @@ const char* ServerOptions::usage() {
   return "usage: octotrav-server [--robot CONFIG] [--map MAP.ot] [--save-to MAP.ot]\n"
          "                       [--autosave SECONDS] [--domain N] [--refresh-every N]\n"
          "                       [--refresh-idle-ms MS] [--threads N|auto]\n"
+         "                       [--prediction-memo on|off]\n"
          "                       [--cloud-topic NAME] [--map-frame NAME]\n"
          "                       [--floors NAME:HEIGHT[,...]] [...]\n"
          "  --robot CONFIG      robot YAML (default: the shipped tracked_rescue.yaml)\n"
@@ -28,6 +29,9 @@ const char* ServerOptions::usage() {
          "                      (1..64, default auto: one while one keeps up with the scans\n"
          "                      with room to spare, leaving a core to the queries; two when\n"
          "                      one would be busy more than half the time between scans)\n"
+         "  --prediction-memo on|off  keep predictions (columns between LiDAR rings) for the\n"
+         "                      queries that follow, until a change near them (default on;\n"
+         "                      up to about 10 MB for each of the two copies of the map)\n"
          "ROS 2 robots (standard messages, see docs/ros2.md):\n"
          "  --cloud-topic NAME  sensor_msgs/PointCloud2 input, ROS name without rt/ (e.g.\n"
          "                      velodyne_points); sensor pose from rt/tf and rt/tf_static\n"
@@ -82,10 +86,11 @@ Result<ServerOptions> ServerOptions::parse(const std::vector<std::string>& args)
       continue;
     }
     static const std::set<std::string> kWithValue = {
-        "--robot",       "--map",           "--save-to",         "--autosave",
-        "--domain",      "--cloud-topic",   "--map-frame",       "--pose-topic",
-        "--pose-frame",  "--tf-wait",       "--floors",          "--grid-rate",
-        "--marker-rate", "--refresh-every", "--refresh-idle-ms", "--threads"};
+        "--robot",          "--map",           "--save-to",         "--autosave",
+        "--domain",         "--cloud-topic",   "--map-frame",       "--pose-topic",
+        "--pose-frame",     "--tf-wait",       "--floors",          "--grid-rate",
+        "--marker-rate",    "--refresh-every", "--refresh-idle-ms", "--threads",
+        "--prediction-memo"};
     if (kWithValue.count(a) == 0) {
       return Status::invalid("octotrav-server: unknown option '" + a + "'");
     }
@@ -125,6 +130,11 @@ Result<ServerOptions> ServerOptions::parse(const std::vector<std::string>& args)
                  !s.isOk()) {
         return s;
       }
+    } else if (a == "--prediction-memo") {
+      if (v != "on" && v != "off") {
+        return Status::invalid("octotrav-server: --prediction-memo '" + v + "' is not on or off");
+      }
+      o.prediction_memo = v == "on";
     } else if (a == "--refresh-idle-ms") {
       if (Status s =
               parseWhole(a, v, 0, 600000, "a whole number of milliseconds in [0, 600000] (0: off)",

@@ -19,6 +19,7 @@ struct ServerOptions {
   unsigned refresh_every = 1;      ///< --refresh-every N: traversability update every N scans
   unsigned refresh_idle_ms = 200;  ///< --refresh-idle-ms M: pending scans folded in, 0: off
   unsigned threads = 0;            ///< --threads N|auto: a scan's insertion and update; 0 auto
+  bool prediction_memo = true;     ///< --prediction-memo on|off: predictions kept
   std::optional<uint32_t> domain;  ///< --domain N (wins over the Cyclone configuration)
   std::string map_frame = "map";   ///< --map-frame: frame of the map in outgoing samples and TF
   ros2::Ros2Options ros2;          ///< --cloud-topic, --floors, ... (ROS 2 robots)

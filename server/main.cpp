@@ -68,6 +68,7 @@ int main(int argc, char** argv) {
     config.refresh_every = opts->refresh_every;
     config.refresh_idle_ms = opts->refresh_idle_ms;
     config.threads = opts->threads;
+    config.prediction_memo = opts->prediction_memo;
     server::MapService service(params.value(), config);
     if (!opts->map.empty()) {
       auto loaded = service.load(opts->map);

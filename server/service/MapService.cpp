@@ -73,6 +73,7 @@ void configure(TraversabilityMap& map, const MapServiceConfig& config) {
   // Chosen per scan when 0 (other changes, an idle refresh or a tactile frame, take the last
   // scan's); until the first scan, as many as the choice allows.
   map.setThreads(config.threads == 0 ? MapServiceConfig::kAutoMaxThreads : config.threads);
+  map.setPredictionMemo(config.prediction_memo);
 }
 
 std::unique_ptr<TraversabilityMap> makeMap(const RobotParams& params,
@@ -598,6 +599,7 @@ ServiceStats MapService::stats() const {
     out.revision = revision;
     out.resolution = m.resolution();
     out.counts = m.counts();
+    out.predictions = m.predictionMemoStats();
     return out;
   });
   s.scans = counters_.count(InputCounters::kScan);

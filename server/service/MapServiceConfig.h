@@ -23,6 +23,9 @@ struct MapServiceConfig {
   /// number). 0: chosen per scan (ScanThreadPolicy), one or kAutoMaxThreads.
   unsigned threads = 0;
   static constexpr unsigned kAutoMaxThreads = 2;
+  /// Predictions kept for the queries that follow until a change near them (PredictionMemo);
+  /// off, every prediction is made anew (each copy of the map keeps up to about 10 MB).
+  bool prediction_memo = true;
 
   std::string print() const {
     std::ostringstream s;
@@ -31,7 +34,8 @@ struct MapServiceConfig {
       << "\nstamp_backwards_tolerance_s: " << stamp_backwards_tolerance_s
       << "\nquaternion_tolerance: " << quaternion_tolerance << "\nrefresh_every: " << refresh_every
       << "\nrefresh_idle_ms: " << refresh_idle_ms
-      << "\nthreads: " << (threads == 0 ? std::string("auto") : std::to_string(threads)) << "\n";
+      << "\nthreads: " << (threads == 0 ? std::string("auto") : std::to_string(threads))
+      << "\nprediction_memo: " << (prediction_memo ? "on" : "off") << "\n";
     return s.str();
   }
 };

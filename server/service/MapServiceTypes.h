@@ -90,6 +90,7 @@ struct ServiceStats {
   double scan_rate_hz = 0, pose_rate_hz = 0, flipper_rate_hz = 0, tactile_rate_hz = 0;
   std::map<std::string, uint64_t> refused;  ///< reason -> count
   std::string last_error;
+  PredictionMemo::Stats predictions;  ///< the kept predictions of the copy that answers now
 };
 
 }  // namespace octotrav::server

@@ -58,6 +58,11 @@ octotrav_add_test(dds_map_service_estimate_share_test PREFIX dds
   SOURCES MapServiceEstimateShareTest.cpp
   LIBS octotrav::octotrav_map_service)
 
+# The service's kept predictions, in both copies of its map, against a service without.
+octotrav_add_test(dds_map_service_prediction_memo_test PREFIX dds
+  SOURCES MapServicePredictionMemoTest.cpp
+  LIBS octotrav::octotrav_map_service)
+
 octotrav_add_test(dds_server_options_test PREFIX dds
   SOURCES ServerOptionsTest.cpp ${PROJECT_SOURCE_DIR}/server/ServerOptions.cpp
   LIBS octotrav::octotrav_map_service)

@@ -59,6 +59,25 @@ TEST(ServerOptions, ThreadsAutoByDefaultOrOneToSixtyFour) {
   }
 }
 
+TEST(ServerOptions, PredictionMemoOnByDefaultOnOrOff) {
+  auto d = ServerOptions::parse({});
+  ASSERT_TRUE(d) << d.status().message();
+  EXPECT_TRUE(d->prediction_memo);
+  auto off = ServerOptions::parse({"--prediction-memo", "off"});
+  ASSERT_TRUE(off) << off.status().message();
+  EXPECT_FALSE(off->prediction_memo);
+  auto on = ServerOptions::parse({"--prediction-memo", "off", "--prediction-memo", "on"});
+  ASSERT_TRUE(on) << on.status().message();
+  EXPECT_TRUE(on->prediction_memo);
+  for (const char* bad : {"", "yes", "0", "OFF"}) {
+    auto o = ServerOptions::parse({"--prediction-memo", bad});
+    ASSERT_FALSE(o) << bad;
+    EXPECT_NE(o.status().message().find("--prediction-memo"), std::string::npos)
+        << o.status().message();
+  }
+  EXPECT_FALSE(ServerOptions::parse({"--prediction-memo"}));  // no value
+}
+
 TEST(ServerOptions, RefusesBadOptionsNamingThem) {
   auto expectRefused = [](std::vector<std::string> args, const std::string& needle) {
     auto o = ServerOptions::parse(args);
