@@ -484,6 +484,14 @@ bool ColumnInference::grow(const octomap::OcTreeKey& ck, double& r, double r_max
   return false;
 }
 
+std::pair<int, int> ColumnInference::readLevels(double z_hint, double resolution,
+                                                double clearance_m) {
+  const auto key_of = [&](double z) {
+    return static_cast<int>(std::floor(z / resolution)) + 32768;
+  };
+  return {key_of(z_hint - clearance_m) - 1, key_of(z_hint + 2 * clearance_m) + 1};
+}
+
 VoxelAnswer ColumnInference::infer(const octomap::OcTreeKey& ck, double z_hint, double resolution) {
   VoxelAnswer a;
   const RobotParams& p = est_.params();
@@ -493,7 +501,8 @@ VoxelAnswer ColumnInference::infer(const octomap::OcTreeKey& ck, double z_hint, 
   const auto key_of = [&](double z) {
     return static_cast<int>(std::floor(z / resolution)) + 32768;
   };
-  const int kz_lo = key_of(z_hint - clearance) - 1, kz_hi = key_of(z_hint + 2 * clearance) + 1;
+  const std::pair<int, int> levels = readLevels(z_hint, resolution, clearance);
+  const int kz_lo = levels.first, kz_hi = levels.second;
 
   // The support grows from the footprint, doubling up to the largest radius, until it surrounds
   // the column. The footprint is read on its own (most predictions end there); the larger radii

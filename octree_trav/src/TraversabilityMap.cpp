@@ -75,7 +75,8 @@ TraversabilityMap::TraversabilityMap(const RobotParams& params)
       tree_(makeTree(params)),
       estimator_(params, params.resolution_m),
       scratch_(std::make_unique<FastInsertScratch>(tree_->getResolution())),
-      memo_(std::make_unique<PredictionMemo>(estimator_.readRadiusVoxels())) {
+      memo_(std::make_unique<PredictionMemo>(estimator_.readRadiusVoxels(), tree_->getResolution(),
+                                             params_.clearance_height_m)) {
   footprint_reach_ = footprintReach();
 }
 
@@ -84,7 +85,8 @@ TraversabilityMap::TraversabilityMap(const RobotParams& params, std::unique_ptr<
       tree_(std::move(tree)),
       estimator_(params_, params_.resolution_m),
       scratch_(std::make_unique<FastInsertScratch>(tree_->getResolution())),
-      memo_(std::make_unique<PredictionMemo>(estimator_.readRadiusVoxels())) {
+      memo_(std::make_unique<PredictionMemo>(estimator_.readRadiusVoxels(), tree_->getResolution(),
+                                             params_.clearance_height_m)) {
   configureTree(*tree_, params_);
   footprint_reach_ = footprintReach();
   rebuildIndex();

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "MapTestUtils.h"
+#include "octree_trav/ColumnInference.h"
 #include "octree_trav/TraversabilityMap.h"
 
 namespace octotrav {
@@ -160,7 +161,8 @@ TEST(PredictionMemo, EveryChangeForgetsWhatItCanReachAndNothingElse) {
 }
 
 TEST(PredictionMemo, ForgetsOnlyTheBlocksWithinReachOfAChange) {
-  PredictionMemo memo(32.0);  // 3.2 m at 0.1 m: two blocks of 16 columns on each side
+  // 3.2 m at 0.1 m: two blocks of 16 columns on each side; a clearance of 0.5 m.
+  PredictionMemo memo(32.0, 0.1, 0.5);
   const PredictionMemo::Prediction p{true, 32768, 0.25f, 0.01f};
   const uint16_t c = 32768;
   // One prediction per block along a row, from the changed column's block out to 4 blocks.
@@ -182,6 +184,87 @@ TEST(PredictionMemo, ForgetsOnlyTheBlocksWithinReachOfAChange) {
   EXPECT_FALSE(memo.find({static_cast<uint16_t>(c + 64), c, 1e-9}, out));
   memo.clear();
   EXPECT_EQ(memo.stats().entries, 0u);
+}
+
+TEST(PredictionMemo, ForgetsByDiscAndByTheLevelsAPredictionReads) {
+  PredictionMemo memo(32.0, 0.1, 0.5);
+  const PredictionMemo::Prediction p{true, 32768, 0.25f, 0.01f};
+  const uint16_t c = 32768;
+  // A prediction at z = 0 reads the levels from key(-0.5) - 1 to key(1.0) + 1.
+  const std::pair<int, int> levels = ColumnInference::readLevels(0.0, 0.1, 0.5);
+  ASSERT_EQ(levels.first, 32768 - 6);
+  ASSERT_EQ(levels.second, 32768 + 11);
+  const auto fill = [&] {
+    memo.clear();
+    memo.insert({c, c, 0.0}, p);
+    // Two blocks away on both axes: its nearest column is 32 * sqrt(2) columns from (c, c).
+    memo.insert({static_cast<uint16_t>(c + 32), static_cast<uint16_t>(c + 32), 0.0}, p);
+    // Two blocks away on one axis: 32 columns, at the edge of the disc.
+    memo.insert({static_cast<uint16_t>(c + 32), c, 0.0}, p);
+  };
+  const auto kept = [&](uint16_t x, uint16_t y) {
+    PredictionMemo::Prediction out;
+    return memo.find({x, y, 0.0}, out);
+  };
+  const auto change = [&](int kz) {
+    memo.forgetAround(
+        std::vector<octomap::OcTreeKey>{octomap::OcTreeKey(c, c, static_cast<uint16_t>(kz))});
+  };
+  // Within the levels: the disc reaches the block on the axis, not the one on the diagonal.
+  fill();
+  change(32768);
+  EXPECT_FALSE(kept(c, c));
+  EXPECT_FALSE(kept(c + 32, c));
+  EXPECT_TRUE(kept(c + 32, c + 32));
+  // One level above the highest read: the surface bit of the voxel below it changes, so it is
+  // read too; two above, nothing is.
+  fill();
+  change(levels.second + 1);
+  EXPECT_FALSE(kept(c, c));
+  fill();
+  change(levels.second + 2);
+  EXPECT_TRUE(kept(c, c));
+  EXPECT_TRUE(kept(c + 32, c));
+  // Below the lowest level read, nothing; at it, the prediction goes.
+  fill();
+  change(levels.first - 1);
+  EXPECT_TRUE(kept(c, c));
+  fill();
+  change(levels.first);
+  EXPECT_FALSE(kept(c, c));
+  // A block keeps every level its predictions read: one more at 1.5 m widens it.
+  fill();
+  memo.insert({c, c, 1.5}, p);
+  change(levels.second + 2);
+  EXPECT_FALSE(kept(c, c));
+}
+
+TEST(PredictionMemo, AChangeAboveTheGroundKeepsTheGroundsPredictions) {
+  Twins twins;
+  TraversabilityMap &with = twins.with, &without = twins.without;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> xy(-7.0, 7.0);
+  std::vector<std::array<double, 3>> ground;
+  for (int i = 0; i < 3000; ++i) ground.push_back({xy(rng), xy(rng), 0.0});
+  const int predicted = expectSameAnswers(with, without, ground, "filled");
+  ASSERT_GT(predicted, 100);
+  // A beam at 2.6 m over the deck and the rings around it: above every level a ground
+  // prediction reads (up to 1.1 m at 0.1 m with a 0.5 m clearance).
+  std::vector<octomap::point3d> beam;
+  for (double x = -2.0; x <= 3.0; x += 0.05) beam.emplace_back(float(x), 0.3f, 2.6f);
+  const PredictionMemo::Stats before = with.predictionMemoStats();
+  test::addEndpoints(with, beam);
+  test::addEndpoints(without, beam);
+  const PredictionMemo::Stats after = with.predictionMemoStats();
+  EXPECT_EQ(after.forgotten, before.forgotten) << "the beam made the memo forget the ground";
+  expectSameAnswers(with, without, ground, "after the beam");
+  EXPECT_GE(with.predictionMemoStats().hits - after.hits, static_cast<std::size_t>(predicted));
+  // The same beam at 0.6 m is read by the ground's predictions around it.
+  for (auto& p : beam) p.z() = 0.6f;
+  test::addEndpoints(with, beam);
+  test::addEndpoints(without, beam);
+  EXPECT_GT(with.predictionMemoStats().forgotten, after.forgotten);
+  expectSameAnswers(with, without, ground, "after a low beam");
 }
 
 }  // namespace

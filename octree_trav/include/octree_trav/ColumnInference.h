@@ -41,6 +41,10 @@ class ColumnInference {
   /// Same contract and result as TraversabilityEstimator::infer.
   VoxelAnswer infer(const octomap::OcTreeKey& column_key, double z_hint, double resolution);
 
+  /// The levels [first, second] a prediction at z_hint reads: every read of the index it makes
+  /// is of voxels within them, so a change at any other level leaves it as it is.
+  static std::pair<int, int> readLevels(double z_hint, double resolution, double clearance_m);
+
  private:
   /// A voxel that can support a prediction at the query height, with its sector once gathered.
   struct Candidate {

@@ -17,12 +17,16 @@ namespace octotrav {
 /// The predictions (TraversabilityEstimator::infer) already made on a map, by column and query
 /// height, so that the same points asked again (a planner that plans every cycle over the same
 /// lattice) are answered without the disc reads. A prediction reads only index voxels within
-/// `reach` columns of its own; the map tells the memo every column whose index entry changed
-/// (forgetAround), and the memo forgets every prediction within reach of it, so an answer it
-/// gives is the one a new prediction would give. Predictions far from what a scan changes stay.
+/// `reach` columns of its own and within the levels of its height
+/// (ColumnInference::readLevels); the map tells the memo every voxel whose index entry changed
+/// (forgetAround), and the memo forgets every prediction that may read it, so an answer it
+/// gives is the one a new prediction would give. Predictions far from what a scan changes, or
+/// at other heights (the ground's, under changes on a deck or a wall's top), stay.
 ///
 /// Kept in blocks of 16 x 16 columns: forgetting is per block (a few look-ups per changed
-/// block), not per prediction. Bounded: past kMaxEntries it starts again empty.
+/// block), not per prediction. A block keeps the levels its predictions read, and a change
+/// forgets it only at one of them and within reach of one of its columns (a disc, not the
+/// square of blocks around it). Bounded: past kMaxEntries it starts again empty.
 /// Thread-safe (const queries of one map may run at once).
 class PredictionMemo {
  public:
@@ -45,8 +49,9 @@ class PredictionMemo {
     std::size_t forgotten = 0;  ///< entries dropped because a change could reach them
   };
 
-  /// @param reach_vox how far a prediction reads [voxel edges]
-  explicit PredictionMemo(double reach_vox);
+  /// @param reach_vox how far a prediction reads [voxel edges]; @param resolution the map's
+  /// [m]; @param clearance_m the robot's clearance height (the levels a prediction reads)
+  PredictionMemo(double reach_vox, double resolution, double clearance_m);
 
   /// For each query, whether the memo holds its prediction (hit[i]) and, if so, out[i].
   void findAll(const std::vector<Query>& queries, std::vector<Prediction>& out,
@@ -56,7 +61,8 @@ class PredictionMemo {
   void insertAll(const std::vector<Query>& queries, const std::vector<Prediction>& predictions);
   void insert(const Query& q, const Prediction& p);
 
-  /// Forgets every prediction that may read one of these columns (changed voxels' keys).
+  /// Forgets every prediction that may read one of these voxels (changed voxels' keys; a
+  /// change also changes the surface bit of the voxel below it, so that level counts too).
   void forgetAround(const octomap::OcTreeKey* first, const octomap::OcTreeKey* last);
   void forgetAround(const std::vector<octomap::OcTreeKey>& changed) {
     forgetAround(changed.data(), changed.data() + changed.size());
@@ -77,7 +83,16 @@ class PredictionMemo {
                                       0x9E3779B97F4A7C15ull);
     }
   };
-  using Block = std::unordered_map<InBlock, Prediction, InBlockHash>;
+  struct Block {
+    std::unordered_map<InBlock, Prediction, InBlockHash> entries;
+    int kz_lo = 1 << 20, kz_hi = -(1 << 20);  // the levels its predictions read, all of them
+  };
+  /// The changes within one block, as forgetting tests them against another block.
+  struct Source {
+    int x0, x1, y0, y1;       // the changed columns' bounds
+    std::vector<int> levels;  // the changed voxels' kz, sorted, unique
+  };
+  bool reaches(const Source& s, uint32_t block, const Block& b) const;
   static uint32_t blockOf(int kx, int ky) {
     return (static_cast<uint32_t>(kx >> kBlockBits) << 16) |
            static_cast<uint32_t>(ky >> kBlockBits);
@@ -87,6 +102,8 @@ class PredictionMemo {
   void insertLocked(const Query& q, const Prediction& p);
 
   int reach_blocks_;  // blocks on each side of a changed one that a prediction may read it from
+  int reach_d2_;      // the largest squared column distance a prediction reads at [edges^2]
+  double resolution_, clearance_m_;
   mutable std::mutex mutex_;
   std::unordered_map<uint32_t, Block> blocks_;
   std::size_t entries_ = 0;
