@@ -254,6 +254,10 @@ def main():
                       "call, p50 of 5 [ms]",
                       f"{d['query_10k_first_ms']:.1f} / {d['query_10k_fresh_p50_ms']:.1f}", "-",
                       "-", "-", "-")
+            # A planner's lattice asked each cycle while the map changes: what a scan changes
+            # near the points is predicted anew.
+            table.add("the same 10,000 points every 50 ms while scans stream in at 10 Hz, p50 of "
+                      "20 [ms]", f"{d['query_10k_streaming_p50_ms']:.1f}", "-", "-", "-", "-")
             mq = bm.get("BM_MapQueries10kBatch/real_time")
             if mq:
                 table.add(f"the same 10,000 points in process, one batch, every prediction made "

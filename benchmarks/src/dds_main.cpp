@@ -1,7 +1,8 @@
 // octotrav_bench_dds: query latencies and throughput of a running octotrav-server over DDS, as
 // a planner sees them through the C++ client. Prints one JSON object.
 //   --domain N      the server's domain
-//   --scans FILE    scans to stream at 10 Hz during the last measurement (a scan file)
+//   --scans FILE    scans to stream at 10 Hz during the last measurements (a scan file): the
+//                   one-point p99, then the first 10,000 points every 50 ms (20 times)
 //   --x0 X --y0 Y --size M   the square the query points are drawn from (the mapped area)
 //   --count N       one-point queries per measurement, at least (default 2000)
 //   --seconds S     one-point queries per measurement for S seconds, at least (default 5): the
@@ -124,6 +125,7 @@ int main(int argc, char** argv) {
 
     // 10,000 other points at each call: most of their predictions are made anew, on a server
     // whose transport is warm.
+    const std::vector<oc::Point> lattice = many;  // asked again while scans stream, below
     std::vector<double> fresh;
     for (int i = 0; i < 5; ++i) {
       for (auto& p : many) p = randomPoint(rng, area);
@@ -165,7 +167,7 @@ int main(int argc, char** argv) {
     const double qps = static_cast<double>(answered.load()) / 3.0;
 
     // One-point queries while scans stream in at 10 Hz.
-    std::vector<double> busy;
+    std::vector<double> busy, busy_big;
     std::atomic<std::size_t> streamed{0};
     std::size_t streamed_during = 0;  // scans published while the queries were timed
     if (!scans_file.empty()) {
@@ -201,6 +203,15 @@ int main(int argc, char** argv) {
       const std::size_t before = streamed;
       busy = onePointLatencies(client, area, count, seconds, 4);
       streamed_during = streamed - before;
+      // The first 10,000 points again, every 50 ms, as a planner asks its lattice each cycle:
+      // each scan changes the map and which of the server's two copies answers.
+      for (int i = 0; i < 20; ++i) {
+        const auto t0 = Clock::now();
+        const auto r = client.queryPoints(lattice);
+        busy_big.push_back(ms(Clock::now() - t0));
+        if (r.size() != lattice.size()) throw std::runtime_error("short reply");
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      }
       stop = true;
       pub.join();
     }
@@ -208,11 +219,12 @@ int main(int argc, char** argv) {
         "{\"one_point_p50_ms\":%.4f,\"one_point_p99_ms\":%.4f,\"query_10k_p50_ms\":%.3f,"
         "\"query_10k_first_ms\":%.3f,\"query_10k_fresh_p50_ms\":%.3f,"
         "\"clients4_qps\":%.0f,\"streaming_p99_ms\":%.4f,\"streaming_p50_ms\":%.4f,"
+        "\"query_10k_streaming_p50_ms\":%.3f,"
         "\"scans_streamed\":%zu,\"scans_during_streaming_queries\":%zu,"
         "\"idle_queries\":%zu,\"streaming_queries\":%zu}\n",
         pct(idle, 0.5), pct(idle, 0.99), pct(big, 0.5), big.front(), pct(fresh, 0.5), qps,
-        pct(busy, 0.99), pct(busy, 0.5), streamed.load(), streamed_during, idle.size(),
-        busy.size());
+        pct(busy, 0.99), pct(busy, 0.5), pct(busy_big, 0.5), streamed.load(), streamed_during,
+        idle.size(), busy.size());
   } catch (const std::exception& e) {
     std::cerr << "octotrav_bench_dds: " << e.what() << "\n";
     return 1;

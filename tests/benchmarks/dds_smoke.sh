@@ -11,4 +11,10 @@ mkdir -p "$work"
   --domain 196 >"$work/dds_smoke_server.log" 2>&1 &
 server=$!
 trap 'kill -INT $server 2>/dev/null || true; wait $server 2>/dev/null || true' EXIT
-"$bin/octotrav_bench_dds" --domain 196 --scans "$scans" --x0 -3 --y0 -3 --size 6 --count 20 --seconds 0
+out=$("$bin/octotrav_bench_dds" --domain 196 --scans "$scans" --x0 -3 --y0 -3 --size 6 --count 20 \
+  --seconds 0)
+echo "$out"
+# The measurements made while scans stream, too: a number each, not nan.
+for key in streaming_p99_ms query_10k_streaming_p50_ms; do
+  echo "$out" | grep -Eq "\"$key\":[0-9]" || { echo "dds_smoke: no $key" >&2; exit 1; }
+done
