@@ -221,12 +221,18 @@ TEST(DdsServer, BadInputsAreRefusedCountedAndLeaveTheMapAlone) {
   c.publishPose(bad_pose, 11.0);
   c.publishTactile("00:00:00:00:00:00", 15, 15, std::vector<float>(225, 1.0f), 11.0);
   c.publishFlippers({0.1, kNaN, 0.0, 0.0}, 11.0);
-  // A good pose after them: once it is counted, every sample before it has been handled.
   c.publishPose(sensorAboveOrigin(), 12.0);
+  // Waits until every sample has been handled: each topic is read in its own order, so a pose
+  // published last can be counted before a scan published first.
   const auto deadline =
       std::chrono::steady_clock::now() + std::chrono::duration<double>(kCallTimeoutS);
+  const auto handled = [](client::Stats& st) {
+    return st.poses >= 1 && st.refused["bad_quaternion"] >= 2 &&
+           st.refused["stamp_out_of_order"] >= 1 && st.refused["unknown_module"] >= 1 &&
+           st.refused["bad_flipper_angle"] >= 1;
+  };
   auto stats = c.stats();
-  while (stats.poses < 1 && std::chrono::steady_clock::now() < deadline) stats = c.stats();
+  while (!handled(stats) && std::chrono::steady_clock::now() < deadline) stats = c.stats();
   EXPECT_EQ(stats.poses, 1u);
   EXPECT_EQ(stats.revision, before.revision);
   EXPECT_EQ(stats.surface_voxels, before.surface_voxels);
@@ -441,13 +447,17 @@ TEST(DdsServer, TactileFramesMarkTheVoxelsUnderThePadTouched) {
   EXPECT_TRUE(v.found);
   EXPECT_TRUE(v.flags & client::kFlagTouched);
   // A frame of the wrong size for its module is refused and changes nothing.
+  // Waits for the refusal itself: a sample on another topic published after it is no barrier
+  // (topics are read in their own order, and the pose's count can be read before the frame's).
   c.publishTactile("02:0c:7a:00:00:01", 4, 4, std::vector<float>(16, 70.0f), 20.5);
-  c.publishPose(base, 21.0);
   const auto deadline =
       std::chrono::steady_clock::now() + std::chrono::duration<double>(kCallTimeoutS);
   auto after = c.stats();
-  while (after.poses < 2 && std::chrono::steady_clock::now() < deadline) after = c.stats();
+  while (after.refused["bad_frame_size"] == 0 && std::chrono::steady_clock::now() < deadline) {
+    after = c.stats();
+  }
   EXPECT_EQ(after.refused["bad_frame_size"], 1u);
+  EXPECT_EQ(after.tactile_frames, 1u);
   EXPECT_EQ(after.revision, st.revision);
 }
 
