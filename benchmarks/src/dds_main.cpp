@@ -215,16 +215,25 @@ int main(int argc, char** argv) {
       stop = true;
       pub.join();
     }
+    // JSON has no NaN: a figure not measured (no --scans) is null.
+    const auto num = [](double v, int digits) {
+      if (!std::isfinite(v)) return std::string("null");
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+      return std::string(buf);
+    };
     std::printf(
-        "{\"one_point_p50_ms\":%.4f,\"one_point_p99_ms\":%.4f,\"query_10k_p50_ms\":%.3f,"
-        "\"query_10k_first_ms\":%.3f,\"query_10k_fresh_p50_ms\":%.3f,"
-        "\"clients4_qps\":%.0f,\"streaming_p99_ms\":%.4f,\"streaming_p50_ms\":%.4f,"
-        "\"query_10k_streaming_p50_ms\":%.3f,"
+        "{\"one_point_p50_ms\":%s,\"one_point_p99_ms\":%s,\"query_10k_p50_ms\":%s,"
+        "\"query_10k_first_ms\":%s,\"query_10k_fresh_p50_ms\":%s,"
+        "\"clients4_qps\":%s,\"streaming_p99_ms\":%s,\"streaming_p50_ms\":%s,"
+        "\"query_10k_streaming_p50_ms\":%s,"
         "\"scans_streamed\":%zu,\"scans_during_streaming_queries\":%zu,"
         "\"idle_queries\":%zu,\"streaming_queries\":%zu}\n",
-        pct(idle, 0.5), pct(idle, 0.99), pct(big, 0.5), big.front(), pct(fresh, 0.5), qps,
-        pct(busy, 0.99), pct(busy, 0.5), pct(busy_big, 0.5), streamed.load(), streamed_during,
-        idle.size(), busy.size());
+        num(pct(idle, 0.5), 4).c_str(), num(pct(idle, 0.99), 4).c_str(),
+        num(pct(big, 0.5), 3).c_str(), num(big.front(), 3).c_str(), num(pct(fresh, 0.5), 3).c_str(),
+        num(qps, 0).c_str(), num(pct(busy, 0.99), 4).c_str(), num(pct(busy, 0.5), 4).c_str(),
+        num(pct(busy_big, 0.5), 3).c_str(), streamed.load(), streamed_during, idle.size(),
+        busy.size());
   } catch (const std::exception& e) {
     std::cerr << "octotrav_bench_dds: " << e.what() << "\n";
     return 1;

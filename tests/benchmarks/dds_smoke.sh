@@ -18,3 +18,11 @@ echo "$out"
 for key in streaming_p99_ms query_10k_streaming_p50_ms; do
   echo "$out" | grep -Eq "\"$key\":[0-9]" || { echo "dds_smoke: no $key" >&2; exit 1; }
 done
+# Without scans those are null, and the line is still JSON (benchmarks/run parses it).
+idle=$("$bin/octotrav_bench_dds" --domain 196 --x0 -3 --y0 -3 --size 6 --count 20 --seconds 0)
+echo "$idle"
+for line in "$out" "$idle"; do
+  echo "$line" | tail -n 1 | /usr/bin/python3 -c 'import json, sys; json.loads(sys.stdin.read())' ||
+    { echo "dds_smoke: not JSON: $line" >&2; exit 1; }
+done
+echo "$idle" | grep -q '"streaming_p99_ms":null' || { echo "dds_smoke: streaming p99 without scans" >&2; exit 1; }
