@@ -249,7 +249,7 @@ TEST(PredictionMemo, AChangeAboveTheGroundKeepsTheGroundsPredictions) {
   const int predicted = expectSameAnswers(with, without, ground, "filled");
   ASSERT_GT(predicted, 100);
   // A beam at 2.6 m over the deck and the rings around it: above every level a ground
-  // prediction reads (up to 1.1 m at 0.1 m with a 0.5 m clearance).
+  // prediction reads (below 1.2 m at 0.1 m with a 0.5 m clearance, 1.3 m with the surface bit).
   std::vector<octomap::point3d> beam;
   for (double x = -2.0; x <= 3.0; x += 0.05) beam.emplace_back(float(x), 0.3f, 2.6f);
   const PredictionMemo::Stats before = with.predictionMemoStats();
