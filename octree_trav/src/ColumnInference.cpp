@@ -15,6 +15,10 @@
 namespace octotrav {
 
 namespace {
+/// The level (key) of height z [m] at the given resolution.
+int levelOf(double z, double resolution) {
+  return static_cast<int>(std::floor(z / resolution)) + 32768;
+}
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kWellConditioned = 0.04;  // as the estimator's: an area, not a LiDAR ring
 constexpr std::size_t kMaxCachedCells = 1u << 16;
@@ -486,10 +490,8 @@ bool ColumnInference::grow(const octomap::OcTreeKey& ck, double& r, double r_max
 
 std::pair<int, int> ColumnInference::readLevels(double z_hint, double resolution,
                                                 double clearance_m) {
-  const auto key_of = [&](double z) {
-    return static_cast<int>(std::floor(z / resolution)) + 32768;
-  };
-  return {key_of(z_hint - clearance_m) - 1, key_of(z_hint + 2 * clearance_m) + 1};
+  return {levelOf(z_hint - clearance_m, resolution) - 1,
+          levelOf(z_hint + 2 * clearance_m, resolution) + 1};
 }
 
 VoxelAnswer ColumnInference::infer(const octomap::OcTreeKey& ck, double z_hint, double resolution) {
@@ -498,9 +500,6 @@ VoxelAnswer ColumnInference::infer(const octomap::OcTreeKey& ck, double z_hint, 
   const double clearance = p.clearance_height_m;
   const double r_foot = p.footprint_radius_m;
   const double r_max = est_.readRadiusVoxels() * res_;
-  const auto key_of = [&](double z) {
-    return static_cast<int>(std::floor(z / resolution)) + 32768;
-  };
   const std::pair<int, int> levels = readLevels(z_hint, resolution, clearance);
   const int kz_lo = levels.first, kz_hi = levels.second;
 
@@ -595,7 +594,7 @@ VoxelAnswer ColumnInference::infer(const octomap::OcTreeKey& ck, double z_hint, 
   if (fit.slope() >= p.slope_critical_rad) t = 1.0;
   const double var = std::min(p.prior_variance,
                               1.0 / (1.0 / p.prior_variance + W / p.measurement_variance) + spread);
-  const int kz = key_of(z_pred);
+  const int kz = levelOf(z_pred, resolution);
   if (kz < 0 || kz > 65535) return a;
   a.found = true;
   a.key = octomap::OcTreeKey(ck[0], ck[1], static_cast<uint16_t>(kz));
