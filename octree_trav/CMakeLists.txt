@@ -9,6 +9,8 @@ octotrav_library(octotrav_core SHARED SOURCES
   src/TravOcTreeBuffer.cpp
   src/FreeSpaceCaster.cpp
   src/ChangedColumns.cpp
+  src/ChangedVoxels.cpp
+  src/FootprintStateCache.cpp
   src/RobotParams.cpp
   src/VoxelIndex.cpp
   src/PlaneFit.cpp

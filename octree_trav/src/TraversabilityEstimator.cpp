@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "octree_trav/ChangedVoxels.h"
 #include "octree_trav/ColumnInference.h"
 #include "octree_trav/PlaneFit.h"
 #include "octree_trav/Sector.h"
@@ -70,7 +71,13 @@ TraversabilityEstimator::TraversabilityEstimator(const RobotParams& params, doub
   // The footprint's columns, as the first gather needs them: the same values it would compute.
   const double r_first = std::min(p_.footprint_radius_m, r_max);
   foot_disc_vox_ = r_first / res_;
+  r_first_ = r_first;
+  weight_unit_ = 1.0 / (65536.0 * std::max(1, p_.saturation_points));
   const int foot_r = VoxelIndex::isqrt(VoxelIndex::discD2(radius_vox_));
+  // Footprints are kept where the face columns fit the state and the gather's masks hold the
+  // band's levels.
+  fold_ok_ = (2 * foot_r + 1) * (2 * foot_r + 1) <= 64 * FootprintState::kFaceWords &&
+             2 * band_k_ + 1 <= 64;
   const std::vector<double>& kernel0 = kernel_tables_.front();
   foot_table_.clear();
   for (int dy = -foot_r; dy <= foot_r; ++dy) {
@@ -86,6 +93,10 @@ TraversabilityEstimator::TraversabilityEstimator(const RobotParams& params, doub
                  ? kernel0[static_cast<std::size_t>(d2)]
                  : sparseKernel(c.d, r_first + 0.5 * res_);
       c.sector = d2 == 0 ? -1 : sectorOf(dx, dy);
+      // The kernel in 2^-16, for exact sums; a positive weight stays positive.
+      c.k0_q = c.k0 > 0.0 ? std::max<int64_t>(1, std::llround(c.k0 * 65536.0)) : 0;
+      c.ix = dx;
+      c.iy = dy;
       foot_table_.push_back(c);
     }
   }
@@ -98,23 +109,122 @@ TravState TraversabilityEstimator::state(float t, float sigma2) const {
   return t < p_.t_threshold ? TravState::kTraversable : TravState::kNonTraversable;
 }
 
+namespace {
+void addPlane(FootprintState& s, int64_t w, int64_t x, int64_t y, int64_t z, int sign) {
+  s.s0 += w;
+  s.sx += w * x;
+  s.sy += w * y;
+  s.sz += w * z;
+  s.sxx += w * x * x;
+  s.sxy += w * x * y;
+  s.sxz += w * x * z;
+  s.syy += w * y * y;
+  s.syz += w * y * z;
+  s.szz += w * z * z;
+  s.count += sign;
+}
+}  // namespace
+
+inline TraversabilityEstimator::FootPart TraversabilityEstimator::footPart(const FootColumn& fc,
+                                                                           const IndexedVoxel& u,
+                                                                           const FootRules& r) {
+  FootPart p;
+  const double dz = static_cast<double>(u.z) - r.zs;
+  p.top = u.kz <= r.kz_band_hi && u.kz >= r.vkz && fc.sector >= 0 && u.surface() && dz > 0.0 &&
+          dz <= r.band;
+  p.seen = fc.sector >= 0 && dz >= -r.band && dz <= r.clearance;
+  p.obstacle = dz > r.h_crit && dz <= r.clearance;
+  if (u.surface() && std::abs(dz) <= r.band) {
+    const int n_eff = (u.flags & kFlagFilled) ? r.n_sat : std::min<int>(u.n, r.n_sat);
+    if (n_eff > 0) {
+      // Bayesian generalized kernel inference: each supporting voxel is a pseudo-observation of
+      // weight k(d) * min(n, n_sat) / n_sat; the same weights fit the plane.
+      p.plane = true;
+      p.w = fc.k0_q * n_eff;
+      // Heights are multiples of res / 16 above their voxel's floor: the difference is one too.
+      const double q = dz * r.inv_q;
+      p.qz = static_cast<int64_t>(q < 0.0 ? q - 0.5 : q + 0.5);
+      p.h = std::abs(static_cast<double>(static_cast<float>(dz))) - fc.d * r.tan_s;
+    }
+  }
+  return p;
+}
+
+inline void TraversabilityEstimator::addPart(FootprintState& s, const FootColumn& fc,
+                                             const FootPart& p, int sign) {
+  if (p.seen) s.seen[fc.sector] += sign;
+  s.obstacles += p.obstacle ? sign : 0;
+  if (p.plane && p.w > 0) addPlane(s, sign * p.w, fc.ix, fc.iy, p.qz, sign);
+}
+
+TraversabilityEstimator::FootRules TraversabilityEstimator::rulesFor(const IndexedVoxel& v) const {
+  FootRules r;
+  r.zs = v.z;
+  r.band = p_.neighbour_band_m;
+  r.clearance = p_.clearance_height_m;
+  r.h_crit = p_.step_critical_m;
+  r.tan_s = tan_slope_critical_;
+  r.inv_q = 16.0 / res_;
+  r.vkz = v.kz;
+  r.kz_band_hi = static_cast<int>(v.kz) + band_k_;
+  r.n_sat = std::max(1, p_.saturation_points);
+  return r;
+}
+
+bool TraversabilityEstimator::staysAtFootprint(const FootprintState& s, PlaneFit& fit,
+                                               bool& ok) const {
+  // The decision estimate() takes after its first gather: a sparse support (fewer voxels than
+  // a quarter of the disc's columns: rings, not a surface) with two or more unobserved sectors
+  // grows whatever its plane; otherwise it grows only when it cannot fit a plane.
+  const double r_max = rmax_vox_ * res_;
+  const bool last = r_first_ >= r_max - 1e-9;
+  const int missing = missingSectors(s);
+  const double disc_columns = kPi * foot_disc_vox_ * foot_disc_vox_;
+  ok = false;
+  if (!last && missing > 1 && s.count < 0.25 * disc_columns) return false;
+  const PlaneFitAccumulator acc = accumulatorOf(s);
+  ok = s.count >= p_.min_support_voxels && acc.solve(fit) && fit.wellConditioned(kWellConditioned);
+  return ok || last;
+}
+
+int TraversabilityEstimator::missingSectors(const FootprintState& s) {
+  int missing = 0;
+  for (int k = 0; k < 8; ++k) missing += s.seen[k] <= 0;
+  return missing;
+}
+
+PlaneFitAccumulator TraversabilityEstimator::accumulatorOf(const FootprintState& s) const {
+  const double x = res_, z = res_ / 16.0;
+  const double w = weight_unit_;
+  Eigen::Vector3d s1(static_cast<double>(s.sx) * x, static_cast<double>(s.sy) * x,
+                     static_cast<double>(s.sz) * z);
+  Eigen::Matrix3d s2 = Eigen::Matrix3d::Zero();
+  s2(0, 0) = static_cast<double>(s.sxx) * x * x;
+  s2(0, 1) = static_cast<double>(s.sxy) * x * x;
+  s2(0, 2) = static_cast<double>(s.sxz) * x * z;
+  s2(1, 1) = static_cast<double>(s.syy) * x * x;
+  s2(1, 2) = static_cast<double>(s.syz) * x * z;
+  s2(2, 2) = static_cast<double>(s.szz) * z * z;
+  return PlaneFitAccumulator::fromRelativeSums(static_cast<double>(s.s0) * w, s1 * w, s2 * w,
+                                               s.count);
+}
+
 VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
                                                 const IndexedVoxel& v) const {
-  VoxelEstimate e;
+  return estimate(index, v, nullptr);
+}
+
+VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index, const IndexedVoxel& v,
+                                                FootprintState* keep) const {
+  if (keep) keep->valid = false;
   // The index keeps the surface bit current (isSurface on every change and the voxel below).
-  e.surface = v.surface();
-  if (!e.surface) return e;
+  if (!v.surface()) return VoxelEstimate{};
 
   const double zs = v.z;
   const double band = p_.neighbour_band_m;
-  const double h_crit = p_.step_critical_m;
   const double clearance = p_.clearance_height_m;
   const int n_sat = std::max(1, p_.saturation_points);
 
-  // Gathers, within support radius r: the surface voxels of the neighbourhood (in canonical
-  // index order), which of the 8 sectors around the voxel hold any observation in the
-  // footprint's height range (ground, or an obstacle that blocks it: a drop leaves its sectors
-  // empty), and whether an obstacle stands inside the footprint between step and clearance.
   // Scratch reused across calls; referenced once here (each access to a thread_local of a
   // shared library is a call).
   Scratch& scratch = scratchOfThisThread();
@@ -131,64 +241,57 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
   std::fill(foot.masks.begin(), foot.masks.end(), uint64_t{0});
   foot.tops.clear();
   const bool foot_masks = 2 * band_k_ + 1 <= 64;
+  const FootRules rules = rulesFor(v);
+
+  // The first gather reads the footprint (its columns' constants from foot_table_): the masks
+  // and tops of the rising-face rule, and the sums and counts of FootprintState (the sectors
+  // that hold an observation in the footprint's height range, an obstacle between step and
+  // clearance, the plane's moments and the geometric step). Most estimates end there, so it
+  // keeps no neighbour list: a support that grows reads the footprint's neighbours again (in
+  // the same order) before its rings.
+  FootprintState st;
+  index.forEachColumnInDisc(
+      v.kx, v.ky, foot_disc_vox_, kz_lo, static_cast<int>(v.kz) + up_k_,
+      [&](int dxi, int dyi, const IndexedVoxel* first, const IndexedVoxel* last) {
+        const std::size_t at = static_cast<std::size_t>(dyi + foot_r) * foot_w + (dxi + foot_r);
+        const FootColumn& fc = foot_table_[at];
+        uint64_t mask = 0;
+        for (const IndexedVoxel* p = first; p != last; ++p) {
+          const IndexedVoxel& u = *p;
+          if (foot_masks && u.kz <= kz_band_hi) mask |= uint64_t{1} << (u.kz - kz_lo);
+          const FootPart part = footPart(fc, u, rules);
+          if (part.top) foot.tops.push_back(&u);
+          addPart(st, fc, part, 1);
+          if (part.plane) st.h_geom = std::max(st.h_geom, part.h);
+        }
+        if (foot_masks) foot.masks[at] |= mask;
+      });
+  // The rising-face rule: the footprint's faces, from the tops the gather found (or, with more
+  // levels than the masks hold, from the index).
+  const FaceRise fr = foot_masks ? faceRiseOfTops(v, foot, &st) : faceRiseOfFootprint(index, v);
+  st.face_rise = fr.rise;
+  st.face_at = fr.at;
+  {
+    PlaneFit fit;
+    bool ok = false;
+    if (staysAtFootprint(st, fit, ok)) {
+      if (keep && fold_ok_) {
+        *keep = st;
+        keep->valid = true;
+      }
+      return finish(v, fit, ok, st);
+    }
+  }
+
+  // The support grows (x2) up to the largest radius while it cannot fit a plane (too few
+  // voxels, or all on a line: one LiDAR ring). A dense but one-sided footprint (the edge of a
+  // drop) is not grown, so its empty sectors keep it unknown.
   std::array<bool, 8> covered{};
-  bool blocked = false;
+  for (int k = 0; k < 8; ++k) covered[static_cast<std::size_t>(k)] = st.seen[k] > 0;
   nbrs.clear();
   const float* dist_table = dist_table_.data();
   const int n_dist = static_cast<int>(dist_table_.size());
   const float inv_sat = 1.0f / static_cast<float>(n_sat);
-  // The footprint-level plane sums and the geometric step are taken in the first gather itself
-  // (most estimates end there); a grown support refits from the neighbour list.
-  PlaneFitAccumulator acc0;
-  double W0 = 0.0;
-  double h_geom = 0.0;  // max |dz| - d tan(s*) over the footprint's neighbours
-  const double tan_s = tan_slope_critical_;
-  // A pseudo-observation stands for the area of one voxel, so that the variance of a fully seen
-  // floor does not depend on the resolution: measurement_variance is per 0.1 m x 0.1 m.
-  const double area_scale = res_ * res_ / 0.01;
-  // The first gather reads the footprint (its columns' constants from foot_table_): the masks
-  // and tops of the rising-face rule, the sectors, an obstacle in the footprint, the plane sums
-  // and the geometric step. Most estimates end there, so it keeps no neighbour list: a support
-  // that grows reads the footprint's neighbours again (in the same order) before its rings.
-  const auto gatherFootprint = [&]() {
-    const int vkz = v.kz;
-    index.forEachColumnInDisc(
-        v.kx, v.ky, foot_disc_vox_, kz_lo, vkz + up_k_,
-        [&](int dxi, int dyi, const IndexedVoxel* first, const IndexedVoxel* last) {
-          const std::size_t at = static_cast<std::size_t>(dyi + foot_r) * foot_w + (dxi + foot_r);
-          const FootColumn& fc = foot_table_[at];
-          uint64_t mask = 0;
-          bool seen = false, obstacle = false;
-          for (const IndexedVoxel* p = first; p != last; ++p) {
-            const IndexedVoxel& u = *p;
-            const double dz = static_cast<double>(u.z) - zs;
-            if (u.kz <= kz_band_hi) {
-              if (foot_masks) mask |= uint64_t{1} << (u.kz - kz_lo);
-              if (u.kz >= vkz && fc.sector >= 0 && u.surface() && dz > 0.0 && dz <= band) {
-                foot.tops.push_back(&u);
-              }
-            }
-            seen |= dz >= -band && dz <= clearance;
-            obstacle |= dz > h_crit && dz <= clearance;
-            if (u.surface() && std::abs(dz) <= band) {
-              const int n_eff = (u.flags & kFlagFilled) ? n_sat : std::min<int>(u.n, n_sat);
-              if (n_eff <= 0) continue;
-              // Bayesian generalized kernel inference: each supporting voxel is a
-              // pseudo-observation of weight k(d) * min(n, n_sat) / n_sat; the same weights
-              // fit the plane.
-              const float w_count = static_cast<float>(n_eff) * inv_sat;
-              const float fdz = static_cast<float>(dz);
-              const double w = fc.k0 * w_count;
-              acc0.addRelative(fc.dx, fc.dy, fdz, w);
-              W0 += w * area_scale;
-              h_geom = std::max(h_geom, std::abs(static_cast<double>(fdz)) - fc.d * tan_s);
-            }
-          }
-          if (foot_masks) foot.masks[at] |= mask;
-          if (seen && fc.sector >= 0) covered[static_cast<std::size_t>(fc.sector)] = true;
-          blocked |= obstacle;
-        });
-  };
   // A grown support's gathers: the sectors and the neighbours of the columns farther than
   // sqrt(d2_prev) (each larger disc reads only the ring it adds; d2_prev < 0: the whole disc).
   const auto gatherRing = [&](double r_m, int d2_prev) {
@@ -223,18 +326,6 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
         },
         d2_prev);
   };
-
-  // Support: the footprint first, grown (x2) up to the largest radius only while it cannot fit
-  // a plane (too few voxels, or all on a line: one LiDAR ring). A dense but one-sided footprint
-  // (the edge of a drop) is not grown, so its empty sectors keep it unknown.
-  const double r_max = rmax_vox_ * res_;
-  double r = std::min(p_.footprint_radius_m, r_max);
-  const double r_first = r;
-  PlaneFit fit;
-  bool ok = false;
-  int support = 0;
-  bool blocked_foot = false;
-  double W = 0.0;
   // The kernel at the support radii the growth visits, tabulated by squared column distance
   // (the same values sparseKernel gives, without a sin and a cos per neighbour).
   const auto kernelAt = [this](std::size_t lvl, double radius, const Neighbour& nb) {
@@ -243,34 +334,32 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
     }
     return sparseKernel(nb.d, radius + 0.5 * res_);
   };
-  std::size_t level = 0;
-  int d2_prev = -1;
-  for (bool first = true;; first = false, ++level) {
-    if (first) {
-      gatherFootprint();
-    } else {
-      if (level == 1) gatherRing(r_first, -1);  // the footprint's neighbours, first
-      gatherRing(r, d2_prev);
-    }
+  // A pseudo-observation stands for the area of one voxel, so that the variance of a fully seen
+  // floor does not depend on the resolution: measurement_variance is per 0.1 m x 0.1 m.
+  const double area_scale = res_ * res_ / 0.01;
+  const double r_max = rmax_vox_ * res_;
+  const double r_first = r_first_;
+  double r = std::min(2.0 * r_first, r_max);
+  int d2_prev = static_cast<int>(std::floor(foot_disc_vox_ * foot_disc_vox_ + 1e-9));
+  PlaneFit fit;
+  bool ok = false;
+  int support = 0;
+  double W = 0.0;
+  for (std::size_t level = 1;; ++level) {
+    if (level == 1) gatherRing(r_first, -1);  // the footprint's neighbours, first
+    gatherRing(r, d2_prev);
     d2_prev = static_cast<int>(std::floor((r / res_) * (r / res_) + 1e-9));
-    if (first) blocked_foot = blocked;
-    // A sparse support (fewer voxels than a quarter of the disc's columns: rings, not a
-    // surface) with two or more unobserved sectors grows whatever its plane, so its size (the
-    // voxels of positive weight, as the accumulator counts them) decides that before any fit;
-    // a dense one-sided support does not grow.
     const int missing = 8 - static_cast<int>(std::count(covered.begin(), covered.end(), true));
     const double disc_columns = kPi * (r / res_) * (r / res_);
     const bool last = r >= r_max - 1e-9;
     if (!last && missing > 1) {
-      int count = first ? acc0.count() : 0;
-      if (!first) {
-        // Every neighbour has a count; where the kernel is positive over the whole disc, every
-        // one of them has a weight.
-        if (level < kernel_positive_.size() && kernel_positive_[level]) {
-          count = static_cast<int>(nbrs.size());
-        } else {
-          for (const Neighbour& nb : nbrs) count += kernelAt(level, r, nb) * nb.w_count > 0.0;
-        }
+      int count = 0;
+      // Every neighbour has a count; where the kernel is positive over the whole disc, every
+      // one of them has a weight.
+      if (level < kernel_positive_.size() && kernel_positive_[level]) {
+        count = static_cast<int>(nbrs.size());
+      } else {
+        for (const Neighbour& nb : nbrs) count += kernelAt(level, r, nb) * nb.w_count > 0.0;
       }
       if (count < 0.25 * disc_columns) {
         r = std::min(2.0 * r, r_max);
@@ -278,16 +367,11 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
       }
     }
     PlaneFitAccumulator acc;
-    if (first) {
-      acc = acc0;
-      W = W0;
-    } else {
-      W = 0.0;
-      for (const Neighbour& nb : nbrs) {
-        const double w = kernelAt(level, r, nb) * nb.w_count;
-        acc.addRelative(nb.dx, nb.dy, nb.dz, w);
-        W += w * area_scale;
-      }
+    W = 0.0;
+    for (const Neighbour& nb : nbrs) {
+      const double w = kernelAt(level, r, nb) * nb.w_count;
+      acc.addRelative(nb.dx, nb.dy, nb.dz, w);
+      W += w * area_scale;
     }
     support = acc.count();
     ok =
@@ -295,13 +379,36 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
     if (ok || last) break;
     r = std::min(2.0 * r, r_max);
   }
-  blocked = blocked_foot;
+  Support s;
+  s.radius_m = r;
+  s.voxels = support;
+  s.weight = W;
+  s.missing = 8 - static_cast<int>(std::count(covered.begin(), covered.end(), true));
+  return finishWith(v, fit, ok, s, st.obstacles > 0, st.h_geom, st.face_rise);
+}
+
+VoxelEstimate TraversabilityEstimator::finish(const IndexedVoxel& v, const PlaneFit& fit, bool ok,
+                                              const FootprintState& st) const {
+  Support s;
+  s.radius_m = r_first_;
+  s.voxels = st.count;
+  s.weight = static_cast<double>(st.s0) * weight_unit_ * (res_ * res_ / 0.01);
+  s.missing = missingSectors(st);
+  return finishWith(v, fit, ok, s, st.obstacles > 0, st.h_geom, st.face_rise);
+}
+
+VoxelEstimate TraversabilityEstimator::finishWith(const IndexedVoxel& v, const PlaneFit& fit,
+                                                  bool ok, const Support& s, bool blocked,
+                                                  double h_geom, double face_rise) const {
+  VoxelEstimate e;
+  e.surface = true;
   e.blocked = blocked;
-  e.missing_sectors = 8 - static_cast<int>(std::count(covered.begin(), covered.end(), true));
-  e.support_radius_m = static_cast<float>(r);
-  e.support_voxels = support;
+  e.missing_sectors = s.missing;
+  e.support_radius_m = static_cast<float>(s.radius_m);
+  e.support_voxels = s.voxels;
   e.degenerate = !ok;
-  e.support_weight = static_cast<float>(W);
+  e.support_weight = static_cast<float>(s.weight);
+  const double h_crit = p_.step_critical_m;
 
   double t_lidar = std::numeric_limits<double>::quiet_NaN();
   double var_lidar = p_.prior_variance;
@@ -309,20 +416,21 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
     // The footprint lies within the first disc: its neighbours were all seen by the first
     // gather, whatever the support grew to.
     double h = h_geom;
-    h = std::max(h, risingFaceStep(index, v, fit.slope(), foot_masks ? &foot : nullptr));
-    const double s = fit.slope();
+    h = std::max(h, faceStep(face_rise, fit.slope()));
+    const double slope = fit.slope();
     const double rough = fit.roughness();
     e.step_m = static_cast<float>(h);
-    e.slope_rad = static_cast<float>(s);
+    e.slope_rad = static_cast<float>(slope);
     e.roughness_m = static_cast<float>(rough);
-    if (blocked || h >= h_crit || s >= p_.slope_critical_rad || rough >= p_.roughness_critical_m) {
+    if (blocked || h >= h_crit || slope >= p_.slope_critical_rad ||
+        rough >= p_.roughness_critical_m) {
       t_lidar = 1.0;
     } else {
-      t_lidar = p_.weight_step * h / h_crit + p_.weight_slope * s / p_.slope_critical_rad +
+      t_lidar = p_.weight_step * h / h_crit + p_.weight_slope * slope / p_.slope_critical_rad +
                 p_.weight_roughness * rough / p_.roughness_critical_m;
       t_lidar = std::clamp(t_lidar, 0.0, 1.0);
     }
-    const double var_bgk = 1.0 / (1.0 / p_.prior_variance + W / p_.measurement_variance);
+    const double var_bgk = 1.0 / (1.0 / p_.prior_variance + s.weight / p_.measurement_variance);
     const double var_cov = p_.coverage_variance * std::max(0, e.missing_sectors - 1) / 8.0;
     var_lidar = std::min(p_.prior_variance, var_bgk + var_cov);
   } else if (blocked) {
@@ -343,71 +451,196 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index,
   return e;
 }
 
-double TraversabilityEstimator::risingFaceStep(const VoxelIndex& index, const IndexedVoxel& v,
-                                               double slope, const FootprintColumns* foot) const {
+void TraversabilityEstimator::setFaceColumn(FootprintState& s, std::size_t at, bool on) {
+  const uint64_t bit = uint64_t{1} << (at & 63);
+  uint64_t& w = s.face_columns[at >> 6];
+  w = on ? (w | bit) : (w & ~bit);
+}
+
+VoxelEstimate TraversabilityEstimator::estimateFolding(const VoxelIndex& index,
+                                                       const IndexedVoxel& v, FootprintState& st,
+                                                       const ChangedVoxels& changes) const {
+  if (!st.valid || !v.surface()) return estimate(index, v, &st);
+  const FootRules rules = rulesFor(v);
+  const int foot_r = VoxelIndex::isqrt(VoxelIndex::discD2(radius_vox_));
+  const int foot_w = 2 * foot_r + 1;
+  const int foot_d2 = VoxelIndex::discD2(foot_disc_vox_);
+  const int kz_lo = static_cast<int>(v.kz) - band_k_;
+  const int kz_hi = static_cast<int>(v.kz) + up_k_;
+  FootprintState s = st;
+  bool again = false;        // a change the sums cannot take: gather anew
+  bool faces_again = false;  // the column of the largest face changed: read the face columns
+  uint64_t read[FootprintState::kFaceWords] = {};  // columns whose faces were read
+  changes.forEachNear(v.kx, v.ky, foot_r, [&](const VoxelChange& c) {
+    const IndexedVoxel& k = c.either();
+    const int dx = static_cast<int>(k.kx) - v.kx, dy = static_cast<int>(k.ky) - v.ky;
+    if (again || dx * dx + dy * dy > foot_d2 || k.kz < kz_lo || k.kz > kz_hi) return;
+    if (dx == 0 && dy == 0 && k.kz == v.kz) {
+      again = true;  // the voxel itself: every height difference moves
+      return;
+    }
+    const std::size_t at = static_cast<std::size_t>(dy + foot_r) * foot_w + (dx + foot_r);
+    const FootColumn& fc = foot_table_[at];
+    const uint64_t bit = uint64_t{1} << (at & 63);
+    if (fc.sector >= 0 && !(read[at >> 6] & bit)) {
+      // The column's faces, as they are now (once per column); the largest of the footprint's
+      // is kept with its column: if that column's fell, the others are read again below.
+      read[at >> 6] |= bit;
+      const double rise = columnRise(index, v, static_cast<int>(at));
+      setFaceColumn(s, at, rise != kNoFace);
+      if (static_cast<int>(at) == s.face_at) {
+        if (rise != kNoFace && rise >= s.face_rise) {
+          s.face_rise = rise;
+        } else {
+          faces_again = true;
+        }
+      } else if (rise != kNoFace && (s.face_at < 0 || rise > s.face_rise)) {
+        s.face_rise = rise;
+        s.face_at = static_cast<int>(at);
+      }
+    }
+    if (c.had_before) {
+      const FootPart p = footPart(fc, c.before, rules);
+      // The step is a maximum: a voxel that attained it cannot be taken out of it.
+      if (p.plane && st.h_geom > 0.0 && p.h >= st.h_geom) {
+        again = true;
+        return;
+      }
+      addPart(s, fc, p, -1);
+    }
+    if (c.has_after) {
+      const FootPart p = footPart(fc, c.after, rules);
+      addPart(s, fc, p, 1);
+      if (p.plane) s.h_geom = std::max(s.h_geom, p.h);
+    }
+  });
+  if (again) return estimate(index, v, &st);
+  if (faces_again) {
+    const FaceRise fr = faceRiseOfColumns(index, v, s.face_columns);
+    s.face_rise = fr.rise;
+    s.face_at = fr.at;
+  }
+  PlaneFit fit;
+  bool ok = false;
+  if (!staysAtFootprint(s, fit, ok)) return estimate(index, v, &st);
+  st = s;
+  st.valid = true;
+  return finish(v, fit, ok, st);
+}
+
+double TraversabilityEstimator::faceRise(const IndexedVoxel& v, const IndexedVoxel& u,
+                                         const IndexedVoxel& low) const {
   // A vertical face in a footprint column shows a step that happens within that column: the
   // risers of a stair flight seen from below, whose nosings alone lie on one smooth plane.
   // Only a face whose foot stands at the voxel's own level counts (it rises from the ground the
   // robot stands on); a stack that reaches below it is the body of a slab or a solid seen from
   // two sides (a deck's top and underside, a ramp's side wall), not a step for this voxel.
-  const double zs = v.z;
-  const double tol = 0.5 * res_;
+  if (&low == &u) return kNoFace;           // one voxel: a surface, not a face
+  const double z_origin = -32768.0 * res_;  // height of key 0's floor
+  // The endpoints of a face voxel spread from one of its boundaries to the face's end, so
+  // the end lies as far beyond the mean as that boundary lies before it.
+  const double top_floor = z_origin + static_cast<double>(u.kz) * res_;
+  const double low_floor = z_origin + static_cast<double>(low.kz) * res_;
+  const double top = std::clamp(2.0 * u.z - top_floor, static_cast<double>(u.z), top_floor + res_);
+  const double foot_z =
+      std::clamp(2.0 * low.z - (low_floor + res_), low_floor, static_cast<double>(low.z));
+  if (foot_z < static_cast<double>(v.z) - 0.5 * res_) return kNoFace;  // a slab's body
+  return top - foot_z;
+}
+
+double TraversabilityEstimator::faceStep(double rise, double slope) const {
   // The rise the ground's own slope gives across one column is not a step (a ramp's voxels
-  // stack where its surface crosses a voxel boundary).
+  // stack where its surface crosses a voxel boundary). Rounding is monotonic: the largest
+  // rise less the allowance is the largest of the rises less it.
+  if (rise == kNoFace) return 0.0;
   const double allowance = res_ * std::tan(std::min(slope, p_.slope_critical_rad));
-  const double r_foot2 = radius_vox_ * radius_vox_ + 1e-9;
-  const int kz_lo = static_cast<int>(v.kz) - band_k_;  // inside the read range
-  const double z_origin = -32768.0 * res_;             // height of key 0's floor
+  return std::max(0.0, rise - allowance);
+}
+
+TraversabilityEstimator::FaceRise TraversabilityEstimator::faceRiseOfTops(
+    const IndexedVoxel& v, const FootprintColumns& foot, FootprintState* st) const {
+  const int kz_lo = static_cast<int>(v.kz) - band_k_;
   const int foot_r = VoxelIndex::isqrt(VoxelIndex::discD2(radius_vox_));
   const int foot_w = 2 * foot_r + 1;
-  double h = 0.0;
-  const auto face = [&](const IndexedVoxel& u) {
-    // The lowest voxel of the stack under u, within the read range.
-    const IndexedVoxel* low = &u;
-    if (foot) {
-      const uint64_t mask =
-          foot->masks[static_cast<std::size_t>(static_cast<int>(u.ky) - v.ky + foot_r) * foot_w +
-                      (static_cast<int>(u.kx) - v.kx + foot_r)];
-      int kz = static_cast<int>(u.kz) - 1;
-      while (kz >= kz_lo && (mask >> (kz - kz_lo) & 1u)) --kz;
-      // A column's voxels lie next to each other in the index, bottom up, one per level: the
-      // stack's lowest voxel is as many entries below u as it is levels below it.
-      low = &u - (static_cast<int>(u.kz) - (kz + 1));
-    } else {
-      for (int kz = static_cast<int>(u.kz) - 1; kz >= kz_lo; --kz) {
-        const IndexedVoxel* b =
-            index.find(octomap::OcTreeKey(u.kx, u.ky, static_cast<uint16_t>(kz)));
-        if (!b) break;
-        low = b;
+  FaceRise best;
+  for (const IndexedVoxel* t : foot.tops) {
+    const IndexedVoxel& u = *t;
+    const int at = (static_cast<int>(u.ky) - v.ky + foot_r) * foot_w +
+                   (static_cast<int>(u.kx) - v.kx + foot_r);
+    // The lowest voxel of the stack under u, within the read range: a column's voxels lie next
+    // to each other in the index, bottom up, one per level, so it is as many entries below u
+    // as it is levels below it.
+    const uint64_t mask = foot.masks[static_cast<std::size_t>(at)];
+    int kz = static_cast<int>(u.kz) - 1;
+    while (kz >= kz_lo && (mask >> (kz - kz_lo) & 1u)) --kz;
+    const double rise = faceRise(v, u, *(&u - (static_cast<int>(u.kz) - (kz + 1))));
+    if (rise == kNoFace) continue;
+    if (st) setFaceColumn(*st, static_cast<std::size_t>(at), true);
+    if (best.at < 0 || rise > best.rise) {
+      best.rise = rise;
+      best.at = at;
+    }
+  }
+  return best;
+}
+
+double TraversabilityEstimator::columnRise(const VoxelIndex& index, const IndexedVoxel& v,
+                                           int at) const {
+  const int foot_r = VoxelIndex::isqrt(VoxelIndex::discD2(radius_vox_));
+  const int foot_w = 2 * foot_r + 1;
+  const IndexedVoxel *first, *last;
+  index.columnVoxels(v.kx + at % foot_w - foot_r, v.ky + at / foot_w - foot_r,
+                     static_cast<int>(v.kz) - band_k_, static_cast<int>(v.kz) + band_k_, first,
+                     last);
+  double best = kNoFace;
+  for (const IndexedVoxel* p = first; p != last; ++p) {
+    const IndexedVoxel& u = *p;
+    if (u.kz < v.kz || !u.surface()) continue;
+    const double dz = static_cast<double>(u.z) - static_cast<double>(v.z);
+    if (dz <= 0.0 || dz > p_.neighbour_band_m) continue;
+    // The stack under u: the entries below it whose levels follow one another.
+    const IndexedVoxel* low = p;
+    while (low != first && (low - 1)->kz + 1 == low->kz) --low;
+    const double rise = faceRise(v, u, *low);
+    if (rise != kNoFace && (best == kNoFace || rise > best)) best = rise;
+  }
+  return best;
+}
+
+TraversabilityEstimator::FaceRise TraversabilityEstimator::faceRiseOfFootprint(
+    const VoxelIndex& index, const IndexedVoxel& v) const {
+  const int foot_r = VoxelIndex::isqrt(VoxelIndex::discD2(radius_vox_));
+  const int foot_w = 2 * foot_r + 1;
+  const int d2_max = VoxelIndex::discD2(radius_vox_);
+  FaceRise best;
+  for (int dy = -foot_r; dy <= foot_r; ++dy) {
+    for (int dx = -foot_r; dx <= foot_r; ++dx) {
+      if ((dx == 0 && dy == 0) || dx * dx + dy * dy > d2_max) continue;
+      const int at = (dy + foot_r) * foot_w + (dx + foot_r);
+      const double rise = columnRise(index, v, at);
+      if (rise != kNoFace && (best.at < 0 || rise > best.rise)) {
+        best.rise = rise;
+        best.at = at;
       }
     }
-    if (low == &u) return;  // one voxel: a surface, not a face
-    // The endpoints of a face voxel spread from one of its boundaries to the face's end, so
-    // the end lies as far beyond the mean as that boundary lies before it.
-    const double top_floor = z_origin + static_cast<double>(u.kz) * res_;
-    const double low_floor = z_origin + static_cast<double>(low->kz) * res_;
-    const double top =
-        std::clamp(2.0 * u.z - top_floor, static_cast<double>(u.z), top_floor + res_);
-    const double foot_z =
-        std::clamp(2.0 * low->z - (low_floor + res_), low_floor, static_cast<double>(low->z));
-    if (foot_z < zs - tol) return;  // reaches below the voxel: a slab's body, not a riser
-    h = std::max(h, top - foot_z - allowance);
-  };
-  if (foot) {
-    for (const IndexedVoxel* u : foot->tops) face(*u);
-    return h;
   }
-  index.forEachInDisc(v.kx, v.ky, radius_vox_, static_cast<int>(v.kz),
-                      static_cast<int>(v.kz) + band_k_, [&](const IndexedVoxel& u) {
-                        if (!u.surface() || (u.kx == v.kx && u.ky == v.ky)) return;
-                        const double dz = static_cast<double>(u.z) - zs;
-                        if (dz <= 0.0 || dz > p_.neighbour_band_m) return;
-                        const double dxv = static_cast<double>(u.kx) - v.kx;
-                        const double dyv = static_cast<double>(u.ky) - v.ky;
-                        if (dxv * dxv + dyv * dyv > r_foot2) return;
-                        face(u);
-                      });
-  return h;
+  return best;
+}
+
+TraversabilityEstimator::FaceRise TraversabilityEstimator::faceRiseOfColumns(
+    const VoxelIndex& index, const IndexedVoxel& v, const uint64_t* face_columns) const {
+  FaceRise best;
+  for (int w = 0; w < FootprintState::kFaceWords; ++w) {
+    for (uint64_t bits = face_columns[w]; bits; bits &= bits - 1) {
+      const int at = 64 * w + __builtin_ctzll(bits);
+      const double rise = columnRise(index, v, at);
+      if (rise != kNoFace && (best.at < 0 || rise > best.rise)) {
+        best.rise = rise;
+        best.at = at;
+      }
+    }
+  }
+  return best;
 }
 
 VoxelAnswer TraversabilityEstimator::infer(const VoxelIndex& index, const octomap::OcTreeKey& ck,

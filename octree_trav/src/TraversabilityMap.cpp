@@ -1,6 +1,7 @@
 #include "octree_trav/TraversabilityMap.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -119,6 +120,7 @@ void TraversabilityMap::clear() {
   tree_->clear();
   index_.clear();
   memo_->clear();
+  forgetFootprints();
   last_changed_.clear();
   pending_.clear();
   pending_scans_ = 0;
@@ -181,6 +183,7 @@ IndexedVoxel* TraversabilityMap::updateSurfaceBit(const octomap::OcTreeKey& key)
 void TraversabilityMap::rebuildIndex() {
   index_.clear();
   memo_->clear();
+  forgetFootprints();
   std::vector<octomap::OcTreeKey> keys;
   for (auto it = tree_->begin_leafs(), end = tree_->end_leafs(); it != end; ++it) {
     if (!tree_->isNodeOccupied(*it)) continue;
@@ -361,6 +364,8 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
     todo.reserve(total);
     for (const auto& p : parts) todo.insert(todo.end(), p.begin(), p.end());
   }
+  // The changes since the last update, as they were and are, for the footprints kept.
+  const ChangedVoxels changes = takeChanges();
   std::vector<VoxelEstimate> results;
   bool replayed = false;
   if (replay_ && replay_->cursor_ < replay_->batches_.size()) {
@@ -393,20 +398,49 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
         outcome(results[i], writeEstimate(const_cast<IndexedVoxel*>(todo[i]), results[i], nodes));
   };
   if (!replayed && replay_) ++replay_->mismatches_;
+  // Each surface voxel's kept footprint (slots looked up by the threads at once, then the
+  // voxels without one given a slot on this thread: nothing is inserted while they run).
+  std::vector<uint32_t> slots;
+  if (fold_on_ && !replayed) {
+    if (!footprints_.fits(todo.size())) footprints_.clear();
+    slots.assign(todo.size(), FootprintStateCache::kNone);
+    parallelFor(todo.size(), threads_, [&](std::size_t i) {
+      const IndexedVoxel& v = *todo[i];
+      if (v.surface()) slots[i] = footprints_.find(FootprintStateCache::packKey(v.kx, v.ky, v.kz));
+    });
+    for (std::size_t i = 0; i < todo.size(); ++i) {
+      const IndexedVoxel& v = *todo[i];
+      if (v.surface() && slots[i] == FootprintStateCache::kNone) {
+        slots[i] = footprints_.insert(FootprintStateCache::packKey(v.kx, v.ky, v.kz));
+      }
+    }
+  } else if (replayed) {
+    forgetFootprints();  // the estimates were not made here: what was kept is stale
+  }
+  std::atomic<std::size_t> folded{0};
+  const auto estimateOf = [&](std::size_t i) {
+    if (slots.empty() || slots[i] == FootprintStateCache::kNone) {
+      return estimator_.estimate(index_, *todo[i]);
+    }
+    FootprintState& st = footprints_.at(slots[i]);
+    if (!st.valid) return estimator_.estimate(index_, *todo[i], &st);
+    folded.fetch_add(1, std::memory_order_relaxed);
+    return estimator_.estimateFolding(index_, *todo[i], st, changes);
+  };
   if (replayed) {
     parallelForBalancedWith(todo.size(), threads_, cursor, write);
   } else if (record_) {
     results.resize(todo.size());
     parallelForBalancedWith(todo.size(), threads_, cursor,
                             [&](TreePathCursor& nodes, std::size_t i) {
-                              results[i] = estimator_.estimate(index_, *todo[i]);
+                              results[i] = estimateOf(i);
                               write(nodes, i);
                             });
   } else {
     // Nothing keeps the estimates: each is written and dropped (no list of them to fill).
     parallelForBalancedWith(
         todo.size(), threads_, cursor, [&](TreePathCursor& nodes, std::size_t i) {
-          const VoxelEstimate e = estimator_.estimate(index_, *todo[i]);
+          const VoxelEstimate e = estimateOf(i);
           answer_changed[i] =
               outcome(e, writeEstimate(const_cast<IndexedVoxel*>(todo[i]), e, nodes));
         });
@@ -418,6 +452,8 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
     b.results = results;
     record_->batches_.push_back(std::move(b));
   }
+  last_folded_ = folded.load();
+  last_gathered_ = todo.size() - last_folded_;
   const std::size_t first_changed = last_changed_.size();
   for (std::size_t i = 0; i < todo.size(); ++i) {
     if (answer_changed[i] & kChanged) last_changed_.push_back(todo[i]->key());
@@ -454,7 +490,10 @@ std::size_t TraversabilityMap::refreshTraversability() {
 std::size_t TraversabilityMap::updatePending() {
   pending_scans_ = 0;
   last_footprint_ = last_grown_ = 0;
-  if (pending_.empty()) return 0;
+  if (pending_.empty()) {
+    before_.clear();
+    return 0;
+  }
   // Scans in a row change the same places (the rings move a little each scan): one key once.
   std::sort(pending_.begin(), pending_.end(),
             [](const auto& a, const auto& b) { return packKey(a) < packKey(b); });
@@ -496,8 +535,11 @@ void TraversabilityMap::indexChanges(const std::vector<octomap::OcTreeKey>& keys
         ++last_unchanged_;
         continue;
       }
+      if (fold_on_) noteBefore(k, old);
       index_.upsert(fresh);
-    } else if (index_.erase(k)) {
+    } else if (const IndexedVoxel* gone = index_.find(k)) {
+      if (fold_on_) noteBefore(k, gone);
+      index_.erase(k);
       // A voxel that stopped being occupied: it no longer answers anything.
       if (TravOcTreeNode* leaf = leaves ? nodes.search(k) : searched) {
         const bool was_scored = leaf->scoreQuantized() != TravOcTreeNode::kNoScore;
@@ -515,12 +557,77 @@ void TraversabilityMap::indexChanges(const std::vector<octomap::OcTreeKey>& keys
   }
   for (const auto& k : changed) {
     updateSurfaceBit(k);
-    if (k[2] > 0) updateSurfaceBit(octomap::OcTreeKey(k[0], k[1], static_cast<uint16_t>(k[2] - 1)));
+    if (k[2] == 0) continue;
+    const octomap::OcTreeKey below(k[0], k[1], static_cast<uint16_t>(k[2] - 1));
+    if (fold_on_) {
+      // A surface bit that flips changes what the voxel below weighs in its neighbours' sums.
+      const IndexedVoxel* b = index_.find(below);
+      if (b && b->surface() != TraversabilityEstimator::isSurface(index_, below))
+        noteBefore(below, b);
+    }
+    updateSurfaceBit(below);
   }
   // Heights, counts, flags and surface bits of these columns (a surface bit changes only in a
   // changed voxel's column) are what predictions read besides scores.
   memo_->forgetAround(changed);
   pending_.insert(pending_.end(), changed.begin(), changed.end());
+}
+
+void TraversabilityMap::noteBefore(const octomap::OcTreeKey& key, const IndexedVoxel* v) {
+  VoxelChange c;
+  if (v) {
+    c.before = *v;
+    c.had_before = true;
+  } else {
+    c.before.kx = key[0];
+    c.before.ky = key[1];
+    c.before.kz = key[2];
+  }
+  before_.emplace_back(packKey(key), c);
+}
+
+ChangedVoxels TraversabilityMap::takeChanges() {
+  ChangedVoxels out;
+  if (!fold_on_) {
+    before_.clear();
+    return out;
+  }
+  // The first record of each key is how the last update left it.
+  std::stable_sort(before_.begin(), before_.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<VoxelChange> changes;
+  changes.reserve(before_.size());
+  for (std::size_t i = 0; i < before_.size(); ++i) {
+    if (i > 0 && before_[i].first == before_[i - 1].first) continue;
+    VoxelChange c = before_[i].second;
+    if (const IndexedVoxel* now = index_.find(c.before.key())) {
+      c.after = *now;
+      c.has_after = true;
+    }
+    if (c.had_before || c.has_after) changes.push_back(c);
+  }
+  before_.clear();
+  out.assign(std::move(changes));
+  return out;
+}
+
+void TraversabilityMap::forgetFootprints() {
+  footprints_.clear();
+  before_.clear();
+}
+
+void TraversabilityMap::setFoldChanges(bool on) {
+  fold_on_ = on;
+  if (!on) forgetFootprints();
+}
+
+TraversabilityMap::FoldStats TraversabilityMap::foldStats() const {
+  FoldStats s;
+  s.kept = footprints_.size();
+  s.bytes = footprints_.memoryBytes();
+  s.folded = last_folded_;
+  s.gathered = last_gathered_;
+  return s;
 }
 
 std::size_t TraversabilityMap::recomputeAll() {

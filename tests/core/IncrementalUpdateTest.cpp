@@ -11,52 +11,10 @@ namespace octotrav {
 namespace {
 
 using test::addEndpoints;
+using test::Box;
+using test::castScan;
 using test::sampleSurface;
 using test::testParams;
-
-struct Box {
-  double x0, x1, y0, y1, z0, z1;
-};
-
-// Casts a simple spherical scan from `o` against the ground plane z = 0 and boxes.
-octomap::Pointcloud castScan(const octomap::point3d& o, const std::vector<Box>& boxes,
-                             std::mt19937& rng, double max_range) {
-  octomap::Pointcloud pc;
-  std::normal_distribution<double> noise(0.0, 0.01);
-  for (int ring = 0; ring < 12; ++ring) {
-    const double el = (-25.0 + 2.5 * ring) * M_PI / 180.0;
-    for (int az = 0; az < 360; az += 2) {
-      const double a = az * M_PI / 180.0;
-      const double dx = std::cos(el) * std::cos(a), dy = std::cos(el) * std::sin(a),
-                   dz = std::sin(el);
-      double best = max_range;
-      if (dz < -1e-6) best = std::min(best, -o.z() / dz);
-      for (const Box& b : boxes) {
-        double t0 = 0, t1 = best;
-        const double org[3] = {o.x(), o.y(), o.z()}, dir[3] = {dx, dy, dz};
-        const double lo[3] = {b.x0, b.y0, b.z0}, hi[3] = {b.x1, b.y1, b.z1};
-        bool hit = true;
-        for (int i = 0; i < 3 && hit; ++i) {
-          if (std::abs(dir[i]) < 1e-12) {
-            hit = org[i] >= lo[i] && org[i] <= hi[i];
-            continue;
-          }
-          double ta = (lo[i] - org[i]) / dir[i], tb = (hi[i] - org[i]) / dir[i];
-          if (ta > tb) std::swap(ta, tb);
-          t0 = std::max(t0, ta);
-          t1 = std::min(t1, tb);
-          hit = t0 <= t1;
-        }
-        if (hit && t0 > 0) best = std::min(best, t0);
-      }
-      if (best >= max_range) continue;
-      const double r = best + noise(rng);
-      pc.push_back(static_cast<float>(o.x() + r * dx), static_cast<float>(o.y() + r * dy),
-                   static_cast<float>(o.z() + r * dz));
-    }
-  }
-  return pc;
-}
 
 // Every voxel's traversability equal to what a full recomputation of the same tree gives.
 void expectEqualToFullRecompute(const TraversabilityMap& inc) {

@@ -49,6 +49,17 @@ class PlaneFitAccumulator {
     w_ += w;
     ++count_;
   }
+  /// An accumulator holding given sums of points relative to a point near them (as
+  /// addRelative() leaves them): s2 in its upper triangle.
+  static PlaneFitAccumulator fromRelativeSums(double w, const Eigen::Vector3d& s1,
+                                              const Eigen::Matrix3d& s2, int count) {
+    PlaneFitAccumulator a;
+    a.w_ = w;
+    a.s1_ = s1;
+    a.s2_ = s2;
+    a.count_ = count;
+    return a;
+  }
   int count() const { return count_; }
   double weight() const { return w_; }
   /// Solves; returns false with fewer than 3 points or no weight.

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "octree_trav/FootprintState.h"
+#include "octree_trav/PlaneFit.h"
 #include "octree_trav/RobotParams.h"
 #include "octree_trav/TravOcTreeNode.h"
 #include "octree_trav/TraversabilityState.h"
@@ -12,6 +14,8 @@
 #include "octree_trav/VoxelIndex.h"
 
 namespace octotrav {
+
+class ChangedVoxels;
 
 /// What the estimator found for one voxel, with the terms of equation (1) for diagnostics.
 struct VoxelEstimate {
@@ -43,6 +47,17 @@ class TraversabilityEstimator {
   TraversabilityEstimator(const RobotParams& params, double resolution);
 
   VoxelEstimate estimate(const VoxelIndex& index, const IndexedVoxel& v) const;
+  /// The same, and what the footprint held (keep->valid: the support stayed at the footprint,
+  /// so that estimateFolding() can start from it).
+  VoxelEstimate estimate(const VoxelIndex& index, const IndexedVoxel& v,
+                         FootprintState* keep) const;
+  /// The estimate of v from its footprint as `state` held it before `changes` (every voxel
+  /// changed since, as it was and as it is), with those changes folded in: the same result as
+  /// estimate(), without reading the footprint again. Where a change cannot be folded in (v
+  /// itself, the voxel that gave the step, a support that now grows) v is estimated anew.
+  /// `state` is brought up to date (valid only while the support stays at the footprint).
+  VoxelEstimate estimateFolding(const VoxelIndex& index, const IndexedVoxel& v,
+                                FootprintState& state, const ChangedVoxels& changes) const;
 
   /// Prediction for a column that holds no surface voxel near z_hint (the ground between two
   /// LiDAR rings): Bayesian generalized kernel inference from the surface voxels around it,
@@ -77,9 +92,25 @@ class TraversabilityEstimator {
   };
   struct Scratch;  // per-thread buffers of estimate()
   static Scratch& scratchOfThisThread();
-  /// With `foot` (null: read from the index) the same result without a second gather.
-  double risingFaceStep(const VoxelIndex& index, const IndexedVoxel& v, double slope,
-                        const FootprintColumns* foot) const;
+  /// The rising-face rule: a face in a footprint column (a top with a stack under it) shows a
+  /// step. kNoFace: none.
+  static constexpr double kNoFace = -std::numeric_limits<double>::infinity();
+  struct FaceRise {
+    double rise = kNoFace;  // the largest rise, top less foot
+    int at = -1;            // its column (offset, row major over the footprint's square)
+  };
+  /// The rise of the face under top u whose stack starts at low (kNoFace: none for v).
+  double faceRise(const IndexedVoxel& v, const IndexedVoxel& u, const IndexedVoxel& low) const;
+  /// The step a rise shows on ground of the given slope.
+  double faceStep(double rise, double slope) const;
+  /// From the tops and masks of the first gather (marking the face columns in st).
+  FaceRise faceRiseOfTops(const IndexedVoxel& v, const FootprintColumns& foot,
+                          FootprintState* st) const;
+  /// From the index: one footprint column, the columns marked, every footprint column.
+  double columnRise(const VoxelIndex& index, const IndexedVoxel& v, int at) const;
+  FaceRise faceRiseOfColumns(const VoxelIndex& index, const IndexedVoxel& v,
+                             const uint64_t* face_columns) const;
+  FaceRise faceRiseOfFootprint(const VoxelIndex& index, const IndexedVoxel& v) const;
 
   RobotParams p_;
   double res_;
@@ -93,14 +124,52 @@ class TraversabilityEstimator {
   /// half side isqrt(discD2(radius_vox_))).
   struct FootColumn {
     double k0;     // kernel at the first support radius
+    int64_t k0_q;  // the same in 2^-16 (the plane's exact sums)
     float dx, dy;  // offset [m]
     float d;       // horizontal distance [m]
+    int ix, iy;    // offset [voxel edges]
     int sector;    // of 8, -1 for the voxel's own column
   };
+  /// The first gather's constants for one voxel v.
+  struct FootRules {
+    double zs, band, clearance, h_crit, tan_s, inv_q;
+    int vkz, kz_band_hi, n_sat;
+  };
+  /// How one voxel of a footprint column weighs in v's footprint.
+  struct FootPart {
+    bool top = false, seen = false, obstacle = false, plane = false;
+    int64_t w = 0;   // plane weight: k0 in 2^-16 times the endpoint count
+    int64_t qz = 0;  // height above v [res / 16]
+    double h = 0.0;  // |dz| - d tan(s*), for the geometric step
+  };
+  /// The support an estimate ended with.
+  struct Support {
+    double radius_m = 0.0;
+    int voxels = 0;
+    double weight = 0.0;
+    int missing = 8;
+  };
+  FootRules rulesFor(const IndexedVoxel& v) const;
+  static FootPart footPart(const FootColumn& fc, const IndexedVoxel& u, const FootRules& r);
+  static void addPart(FootprintState& s, const FootColumn& fc, const FootPart& p, int sign);
+  static int missingSectors(const FootprintState& s);
+  PlaneFitAccumulator accumulatorOf(const FootprintState& s) const;
+  /// Whether the support stays at the footprint (the first decision of estimate()), with its
+  /// plane when it does.
+  bool staysAtFootprint(const FootprintState& s, PlaneFit& fit, bool& ok) const;
+  /// The estimate of a support that stayed at the footprint.
+  VoxelEstimate finish(const IndexedVoxel& v, const PlaneFit& fit, bool ok,
+                       const FootprintState& st) const;
+  VoxelEstimate finishWith(const IndexedVoxel& v, const PlaneFit& fit, bool ok, const Support& s,
+                           bool blocked, double h_geom, double face_rise) const;
+  static void setFaceColumn(FootprintState& s, std::size_t at, bool on);
   std::vector<FootColumn> foot_table_;
   double foot_disc_vox_ = 0;  // radius of the first gather [voxel edges]
-  int band_k_;                // keys below a voxel that can hold neighbours
-  int up_k_;                  // keys above a voxel that are read (band, clearance, surface bits)
+  double r_first_ = 0;        // the same [m]
+  double weight_unit_ = 0;    // a plane weight of 1 in the exact sums: 2^-16 / n_sat
+  bool fold_ok_ = false;  // footprints can be kept (the square fits face_columns, the band a mask)
+  int band_k_;            // keys below a voxel that can hold neighbours
+  int up_k_;              // keys above a voxel that are read (band, clearance, surface bits)
 };
 
 }  // namespace octotrav

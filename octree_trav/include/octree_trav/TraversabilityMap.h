@@ -10,9 +10,11 @@
 #include <string>
 #include <vector>
 
+#include "octree_trav/ChangedVoxels.h"
 #include "octree_trav/DirtyCells.h"
 #include "octree_trav/EstimateLog.h"
 #include "octree_trav/FastInsertScratch.h"
+#include "octree_trav/FootprintStateCache.h"
 #include "octree_trav/Grid2D.h"
 #include "octree_trav/InsertionMode.h"
 #include "octree_trav/PredictionMemo.h"
@@ -153,6 +155,17 @@ class TraversabilityMap {
   /// cost). Turning it off forgets what it kept.
   void setPredictionMemo(bool on);
   bool predictionMemo() const { return memo_on_; }
+  /// The update keeps each footprint estimate's sums (FootprintState) and folds the changed
+  /// voxels into them instead of reading the footprint again: the same estimates, bit for bit.
+  /// On by default; off, every voxel is estimated anew (the reference, and a benchmark of the
+  /// difference). Turning it off forgets what it kept.
+  void setFoldChanges(bool on);
+  bool foldChanges() const { return fold_on_; }
+  /// Footprints kept, and estimates of the last update that folded changes in / read anew.
+  struct FoldStats {
+    std::size_t kept = 0, bytes = 0, folded = 0, gathered = 0;
+  };
+  FoldStats foldStats() const;
   PredictionMemo::Stats predictionMemoStats() const { return memo_->stats(); }
   /// Same, refusing non-finite input and points outside the octree's range.
   Result<VoxelAnswer> queryChecked(double x, double y, double z) const;
@@ -253,6 +266,17 @@ class TraversabilityMap {
   // Filled by const queries; every change of the index tells it what it changed.
   std::unique_ptr<PredictionMemo> memo_;
   bool memo_on_ = true;
+  // The footprints kept (setFoldChanges), and the index voxels changed since the last update
+  // as they were then (the first record of a key is its state then; the key packed).
+  FootprintStateCache footprints_;
+  std::vector<std::pair<uint64_t, VoxelChange>> before_;
+  bool fold_on_ = true;
+  std::size_t last_folded_ = 0, last_gathered_ = 0;
+  /// Notes how the index voxel at key is before a change (absent: null).
+  void noteBefore(const octomap::OcTreeKey& key, const IndexedVoxel* v);
+  /// The changes since the last update, as they were and as they are; empties before_.
+  ChangedVoxels takeChanges();
+  void forgetFootprints();
 };
 
 }  // namespace octotrav

@@ -104,6 +104,16 @@ class VoxelIndex {
   template <typename F>
   void forEachInColumn(int kx, int ky, int kz_lo, int kz_hi, F&& f) const;
 
+  /// The voxels of one column with kz in [kz_lo, kz_hi]: [first, last), bottom up, consecutive
+  /// entries (first == last: none).
+  void columnVoxels(int kx, int ky, int kz_lo, int kz_hi, const IndexedVoxel*& first,
+                    const IndexedVoxel*& last) const {
+    first = last = nullptr;
+    if (kz_hi < kz_lo) return;
+    const Cell* c = cell(kx >> kCellBits, ky >> kCellBits);
+    if (c) columnRange(*c, columnOf(kx, ky), kz_lo, kz_hi, first, last);
+  }
+
   /// Calls f for every voxel, in canonical order.
   template <typename F>
   void forEach(F&& f) const;

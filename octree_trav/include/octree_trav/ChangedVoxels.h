@@ -1,0 +1,54 @@
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "octree_trav/VoxelIndex.h"
+
+namespace octotrav {
+
+/// One index voxel that changed since the last update: as the update before left it and as it
+/// is now (absent: not occupied then, or not now).
+struct VoxelChange {
+  IndexedVoxel before, after;
+  bool had_before = false, has_after = false;
+
+  const IndexedVoxel& either() const { return has_after ? after : before; }
+};
+
+/// The voxels changed since the last update, found by column: what an estimate folds into the
+/// footprint it kept. Changes lie in cells of 8 x 8 columns over their bounding box (a dense
+/// table of the cells, a few hundred kilobytes for a scan's), each cell's changes together.
+class ChangedVoxels {
+ public:
+  /// Replaces the changes (each key once).
+  void assign(std::vector<VoxelChange> changes);
+  void clear();
+  std::size_t size() const { return changes_.size(); }
+
+  /// Calls f(const VoxelChange&) for each change whose column lies within the square
+  /// |kx' - kx| <= r, |ky' - ky| <= r, and for some columns around it (those of the same cells).
+  template <typename F>
+  void forEachNear(int kx, int ky, int r, F&& f) const {
+    if (changes_.empty()) return;
+    const int b = VoxelIndex::kCellBits;
+    const int cx0 = std::max((kx - r) >> b, cx0_), cx1 = std::min((kx + r) >> b, cx0_ + w_ - 1);
+    const int cy0 = std::max((ky - r) >> b, cy0_), cy1 = std::min((ky + r) >> b, cy0_ + h_ - 1);
+    for (int cy = cy0; cy <= cy1; ++cy) {
+      const uint32_t* row = begin_.data() + static_cast<std::size_t>(cy - cy0_) * w_;
+      for (int cx = cx0; cx <= cx1; ++cx) {
+        const std::size_t c = static_cast<std::size_t>(cx - cx0_);
+        for (uint32_t i = row[c], e = row[c + 1]; i < e; ++i) f(changes_[i]);
+      }
+    }
+  }
+
+ private:
+  std::vector<VoxelChange> changes_;  ///< by cell, row major over the box
+  /// changes of cell (cx, cy) are [begin_[k], begin_[k + 1]), k = (cy - cy0_) w_ + (cx - cx0_)
+  std::vector<uint32_t> begin_;
+  int cx0_ = 0, cy0_ = 0, w_ = 0, h_ = 0;
+};
+
+}  // namespace octotrav

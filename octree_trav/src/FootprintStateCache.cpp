@@ -1,0 +1,71 @@
+#include "octree_trav/FootprintStateCache.h"
+
+#include <algorithm>
+
+namespace octotrav {
+
+namespace {
+constexpr std::size_t kFirstTable = 1 << 12;
+}
+
+FootprintStateCache::FootprintStateCache(std::size_t max_states) : max_states_(max_states) {}
+
+uint32_t FootprintStateCache::find(uint64_t key) const {
+  if (keys_.empty()) return kNone;
+  const std::size_t mask = keys_.size() - 1;
+  for (std::size_t i = home(key);; i = (i + 1) & mask) {
+    const uint64_t k = keys_[i];
+    if (k == key + 1) return slots_[i];
+    if (k == 0) return kNone;
+  }
+}
+
+uint32_t FootprintStateCache::insert(uint64_t key) {
+  // At most half full: probes stay short.
+  if (2 * (states_.size() + 1) > keys_.size()) {
+    rehash(keys_.empty() ? kFirstTable : 2 * keys_.size());
+  }
+  const std::size_t mask = keys_.size() - 1;
+  std::size_t i = home(key);
+  while (keys_[i] != 0) i = (i + 1) & mask;
+  keys_[i] = key + 1;
+  slots_[i] = static_cast<uint32_t>(states_.size());
+  states_.emplace_back();
+  return slots_[i];
+}
+
+void FootprintStateCache::rehash(std::size_t table_size) {
+  std::vector<uint64_t> keys(table_size, 0);
+  std::vector<uint32_t> slots(table_size, 0);
+  int bits = 0;
+  while ((std::size_t{1} << bits) < table_size) ++bits;
+  shift_ = 64 - bits;
+  const std::size_t mask = table_size - 1;
+  for (std::size_t j = 0; j < keys_.size(); ++j) {
+    if (keys_[j] == 0) continue;
+    std::size_t i = home(keys_[j] - 1);
+    while (keys[i] != 0) i = (i + 1) & mask;
+    keys[i] = keys_[j];
+    slots[i] = slots_[j];
+  }
+  keys_.swap(keys);
+  slots_.swap(slots);
+  states_.reserve(std::min(table_size / 2, max_states_));
+}
+
+void FootprintStateCache::clear() {
+  keys_.clear();
+  keys_.shrink_to_fit();
+  slots_.clear();
+  slots_.shrink_to_fit();
+  states_.clear();
+  states_.shrink_to_fit();
+  shift_ = 64;
+}
+
+std::size_t FootprintStateCache::memoryBytes() const {
+  return keys_.capacity() * sizeof(uint64_t) + slots_.capacity() * sizeof(uint32_t) +
+         states_.capacity() * sizeof(FootprintState);
+}
+
+}  // namespace octotrav
