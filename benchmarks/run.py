@@ -83,8 +83,10 @@ def main():
         # 1-2. Ingestion and the traversability update, at 0.05 m and 0.1 m, 30 m range.
         for res in ("0.05", "0.1"):
             def ingest(engine):
-                cmd = [b("octotrav_bench_ingest"), "--engine", engine.rstrip("+5"),
+                cmd = [b("octotrav_bench_ingest"), "--engine", engine.rstrip("+5-"),
                        "--resolution", res, "--max-range", "30", "--scans", scans]
+                if engine == "ours-":  # every dependent voxel estimated anew: the folding's baseline
+                    cmd += ["--no-fold"]
                 if engine == "ours5":  # the update once every 5 scans (2 Hz at 10 Hz scans)
                     cmd += ["--refresh-every", "5"]
                 if engine == "ours+":  # the extras in a run of their own, off the clock above
@@ -102,7 +104,7 @@ def main():
                 o_i = ingest("ours")
                 pairs.append((m_i["process_s"] / o_i["process_s"], m_i, o_i))
             _, m, o = middle(pairs)
-            r = {engine: ingest(engine) for engine in ("ours5", "exact", "ours+")}
+            r = {engine: ingest(engine) for engine in ("ours5", "exact", "ours+", "ours-")}
             e, x = r["exact"], r["ours+"]
             pair_note = f", median of {len(pairs)} pairs" if len(pairs) > 1 else ""
             ratio = o["points_per_s"] / m["points_per_s"]
@@ -146,6 +148,15 @@ def main():
                       f"footprint / grown support / not surface ({o['changed_per_scan']:.0f} changed)",
                       f"{o['recomputed_footprint_per_scan']:.0f} / "
                       f"{o['recomputed_grown_per_scan']:.0f} / {other:.0f}", "-", "-", "-", "-")
+            nf = r["ours-"]
+            table.add(f"traversability update {res} m, footprint estimates folded into kept sums, "
+                      f"per scan (footprints kept: {o['footprints_kept_bytes_max'] / 1e6:.0f} MB)",
+                      f"{o['folded_per_scan']:.0f} of {o['recomputed_footprint_per_scan']:.0f}",
+                      "-", "-", "-", "-")
+            table.add(f"traversability update {res} m, per scan p50, folding vs estimating anew "
+                      f"[ms] (whole process {o['process_s']:.1f} vs {nf['process_s']:.1f} s)",
+                      f"{o['trav_ms_p50']:.1f}", f"{nf['trav_ms_p50']:.1f}",
+                      f"{nf['trav_ms_p50'] / max(o['trav_ms_p50'], 1e-9):.2f}x", "-", "-")
             full_ms = 1e3 * x["full_recompute_s"]
             table.add(f"traversability update {res} m, per scan vs full recomputation [ms]",
                       f"{o['trav_ms_p50']:.1f}", f"{full_ms:.0f}",

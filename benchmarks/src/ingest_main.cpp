@@ -31,13 +31,14 @@ const char* kUsage =
     "usage: octotrav_bench_ingest --engine ours|exact|octomap [--resolution M] [--max-range M]\n"
     "                             (--scans FILE | --scene NAME [--speed V]) [--max-scans N]\n"
     "                             [--robot CONFIG] [--threads N] [--refresh-every N]\n"
-    "                             [--full-recompute]\n"
+    "                             [--full-recompute] [--no-fold]\n"
     "                             [--io DIR] [--save MAP.ot] [--map MAP.ot] [--first-scan N]\n"
     "                             [--per-scan CSV]\n"
     "  ours     TraversabilityMap::insertScan (fast insertion + incremental update)\n"
     "  exact    the same with exact per-ray casting\n"
     "  octomap  plain octomap::OcTree::insertPointCloud, as octomap_server does per scan\n"
     "  --refresh-every N  the traversability update once every N scans (1: each scan)\n"
+    "  --no-fold          estimate every dependent voxel anew (no footprints kept)\n"
     "  --map MAP.ot       start from a saved map (ours, exact; its resolution)\n"
     "  --first-scan N     skip the first N scans of --scans (resume where --save stopped)\n";
 
@@ -83,7 +84,7 @@ int main(int argc, char** argv) {
   std::size_t first_scan = 0;
   double resolution = 0, max_range = 0, speed = 0;
   int max_scans = 0, threads = 2, refresh_every = 1;
-  bool full_recompute = false;
+  bool full_recompute = false, fold = true;
   std::vector<std::string> args(argv + 1, argv + argc);
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -121,6 +122,8 @@ int main(int argc, char** argv) {
         max_scans = std::stoi(v);
       } else if (a == "--full-recompute") {
         full_recompute = true;
+      } else if (a == "--no-fold") {
+        fold = false;
       } else {
         return usage("bad or incomplete option '" + a + "'");
       }
@@ -195,11 +198,13 @@ int main(int argc, char** argv) {
                                             : octotrav::InsertionMode::kFast);
     map->setThreads(static_cast<unsigned>(std::max(1, threads)));
     map->setRefreshEvery(static_cast<unsigned>(std::max(0, refresh_every)));
+    map->setFoldChanges(fold);
   }
 
   std::vector<double> scan_s, trav_s, insert_s;
   std::vector<double> points_n, changed_n, recomputed_n;  // per scan, for --per-scan
-  double changed_sum = 0, recomputed_sum = 0, footprint_sum = 0, grown_sum = 0;
+  double changed_sum = 0, recomputed_sum = 0, footprint_sum = 0, grown_sum = 0, folded_sum = 0;
+  std::size_t fold_bytes_max = 0;
   std::size_t points = 0;
   std::size_t index = first_scan;
   const std::size_t end_index =
@@ -235,6 +240,8 @@ int main(int argc, char** argv) {
       recomputed_sum += double(r->voxels_recomputed);
       footprint_sum += double(r->recomputed_footprint);
       grown_sum += double(r->recomputed_grown);
+      if (r->traversability_updated) folded_sum += double(map->foldStats().folded);
+      fold_bytes_max = std::max(fold_bytes_max, map->foldStats().bytes);
       points_n.push_back(double(s->points_sensor.size()));
       changed_n.push_back(double(r->voxels_changed - r->voxels_unchanged));
       recomputed_n.push_back(double(r->voxels_recomputed));
@@ -246,6 +253,7 @@ int main(int argc, char** argv) {
     recomputed_sum += double(map->refreshTraversability());
     footprint_sum += double(map->lastRecomputedFootprint());
     grown_sum += double(map->lastRecomputedGrown());
+    folded_sum += double(map->foldStats().folded);
     const double w = since(t0);
     scan_s.back() += w;
     trav_s.back() += w;
@@ -275,7 +283,9 @@ int main(int argc, char** argv) {
            ",\"changed_per_scan\":" + num(changed_sum / double(scan_s.size())) +
            ",\"recomputed_per_scan\":" + num(recomputed_sum / double(scan_s.size())) +
            ",\"recomputed_footprint_per_scan\":" + num(footprint_sum / double(scan_s.size())) +
-           ",\"recomputed_grown_per_scan\":" + num(grown_sum / double(scan_s.size()));
+           ",\"recomputed_grown_per_scan\":" + num(grown_sum / double(scan_s.size())) +
+           ",\"folded_per_scan\":" + num(folded_sum / double(scan_s.size())) +
+           ",\"footprints_kept_bytes_max\":" + std::to_string(fold_bytes_max);
     const auto c = map->counts();
     out += ",\"memory_bytes\":" + std::to_string(c.memory_bytes) +
            ",\"leaf_nodes\":" + std::to_string(c.leaf_nodes) +

@@ -15,6 +15,12 @@ if(TARGET octotrav_bench_make_scans AND TARGET octotrav_bench_ingest)
                          FIXTURES_REQUIRED bench_scans
                          PASS_REGULAR_EXPRESSION "\"scans\":3,")
   endforeach()
+  # Ours estimating every dependent voxel anew (the baseline of the folding): nothing folded.
+  add_test(NAME benchmarks.ingest_ours_no_fold
+           COMMAND octotrav_bench_ingest --engine ours --resolution 0.1 --scans ${_scans} --no-fold)
+  set_tests_properties(benchmarks.ingest_ours_no_fold PROPERTIES LABELS benchmarks
+                       FIXTURES_REQUIRED bench_scans
+                       PASS_REGULAR_EXPRESSION "\"folded_per_scan\":0,")
   # Ours also saves its map, for the kernels' queries of a saved map below.
   set(_bench_map ${CMAKE_CURRENT_BINARY_DIR}/flat_floor_3.ot)
   add_test(NAME benchmarks.ingest_ours
