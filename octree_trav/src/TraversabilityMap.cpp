@@ -401,8 +401,12 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
   // Each surface voxel's kept footprint (slots looked up by the threads at once, then the
   // voxels without one given a slot on this thread: nothing is inserted while they run).
   std::vector<uint32_t> slots;
+  bool emptied = false;
   if (fold_on_ && !replayed) {
-    if (!footprints_.fits(todo.size())) footprints_.clear();
+    if (!footprints_.fits(todo.size())) {
+      footprints_.clear();
+      emptied = true;
+    }
     slots.assign(todo.size(), FootprintStateCache::kNone);
     parallelFor(todo.size(), threads_, [&](std::size_t i) {
       const IndexedVoxel& v = *todo[i];
@@ -415,7 +419,17 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
       }
     }
   } else if (replayed) {
-    forgetFootprints();  // the estimates were not made here: what was kept is stale
+    // The estimates were made by the copy that recorded them: keep what it kept.
+    EstimateLog::Batch& b = replay_->batches_[replay_->cursor_ - 1];
+    if (!fold_on_ || b.footprints_emptied) footprints_.clear();
+    if (fold_on_) {
+      if (!footprints_.fits(b.footprints.size())) footprints_.clear();
+      for (const auto& [key, st] : b.footprints) {
+        uint32_t slot = footprints_.find(key);
+        if (slot == FootprintStateCache::kNone) slot = footprints_.insert(key);
+        footprints_.at(slot) = st;
+      }
+    }
   }
   std::atomic<std::size_t> folded{0};
   const auto estimateOf = [&](std::size_t i) {
@@ -450,6 +464,13 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
     b.keys.reserve(todo.size());
     for (const IndexedVoxel* v : todo) b.keys.push_back(v->key());
     b.results = results;
+    b.footprints_emptied = emptied;
+    for (std::size_t i = 0; i < slots.size(); ++i) {
+      if (slots[i] == FootprintStateCache::kNone) continue;
+      const IndexedVoxel& v = *todo[i];
+      b.footprints.emplace_back(FootprintStateCache::packKey(v.kx, v.ky, v.kz),
+                                footprints_.at(slots[i]));
+    }
     record_->batches_.push_back(std::move(b));
   }
   last_folded_ = folded.load();

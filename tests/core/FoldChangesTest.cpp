@@ -8,6 +8,7 @@
 
 #include "MapTestUtils.h"
 #include "octree_trav/ChangedVoxels.h"
+#include "octree_trav/EstimateLog.h"
 #include "octree_trav/FootprintStateCache.h"
 
 namespace octotrav {
@@ -94,6 +95,48 @@ TEST(FoldChanges, TwinMapsHoldTheSameBitsScanAfterScan) { runTwins(1, 0.05); }
 TEST(FoldChanges, TheSameWithTheUpdateEveryThreeScans) { runTwins(3, 0.05); }
 
 TEST(FoldChanges, TheSameAtTenCentimetres) { runTwins(1, 0.1); }
+
+// The server's two copies take turns: the one that computes records its estimates and the
+// footprints it kept, the other replays both. Each copy, in its turn to compute, folds into
+// what the other kept, and the two stay equal to a map that folds every scan itself.
+TEST(FoldChanges, CopiesTakingTurnsKeepWhatTheOtherFolded) {
+  RobotParams p = testParams(0.05);
+  p.max_range_m = 10.0;
+  TraversabilityMap a(p), b(p), alone(p);
+  std::vector<Box> boxes = stepsBeamRampAndAMovingBox();
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  EstimateLog log;
+  std::size_t folded[2] = {0, 0};
+  for (int scan = 0; scan < 12; ++scan) {
+    if (scan == 6) {
+      boxes[0].x0 += 0.4;
+      boxes[0].x1 += 0.4;
+    }
+    const octomap::point3d o(static_cast<float>(u(rng)), static_cast<float>(u(rng)), 0.6f);
+    std::mt19937 rng_scan(static_cast<unsigned>(scan));
+    const octomap::Pointcloud pc = castScan(o, boxes, rng_scan, p.max_range_m);
+    TraversabilityMap& first = scan % 2 == 0 ? a : b;
+    TraversabilityMap& second = scan % 2 == 0 ? b : a;
+    log.clear();
+    first.recordEstimatesTo(&log);
+    ASSERT_TRUE(first.insertScanWorld(pc, o).isOk());
+    first.recordEstimatesTo(nullptr);
+    folded[scan % 2] += first.foldStats().folded;
+    second.replayEstimatesFrom(&log);
+    ASSERT_TRUE(second.insertScanWorld(pc, o).isOk());
+    second.replayEstimatesFrom(nullptr);
+    EXPECT_EQ(log.mismatches(), 0u);
+    ASSERT_TRUE(alone.insertScanWorld(pc, o).isOk());
+    EXPECT_EQ(a.foldStats().kept, alone.foldStats().kept);
+    EXPECT_EQ(b.foldStats().kept, alone.foldStats().kept);
+    expectSameScores(alone, a);
+    expectSameScores(alone, b);
+  }
+  // Both copies folded in their turns (after the first scan, which had nothing kept).
+  EXPECT_GT(folded[0], 1000u);
+  EXPECT_GT(folded[1], 1000u);
+}
 
 TEST(FoldChanges, TurningItOffForgetsWhatWasKept) {
   RobotParams p = testParams(0.1);

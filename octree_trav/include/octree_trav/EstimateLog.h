@@ -34,6 +34,11 @@ class EstimateLog {
   struct Batch {
     std::vector<octomap::OcTreeKey> keys;
     std::vector<VoxelEstimate> results;
+    /// The footprints the update left (TraversabilityMap::setFoldChanges), by packed key, and
+    /// whether it emptied its table first: the copy keeps the same ones, so that it can fold the
+    /// next change in when its turn to compute comes.
+    std::vector<std::pair<uint64_t, FootprintState>> footprints;
+    bool footprints_emptied = false;
   };
   std::vector<Batch> batches_;
   std::size_t cursor_ = 0;  // next batch a replay takes
