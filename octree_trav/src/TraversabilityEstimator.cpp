@@ -482,7 +482,9 @@ VoxelEstimate TraversabilityEstimator::estimateFolding(const VoxelIndex& index,
     const std::size_t at = static_cast<std::size_t>(dy + foot_r) * foot_w + (dx + foot_r);
     const FootColumn& fc = foot_table_[at];
     const uint64_t bit = uint64_t{1} << (at & 63);
-    if (fc.sector >= 0 && !(read[at >> 6] & bit)) {
+    // Faces are read from the band's floor to its top; a change above reaches them only
+    // through the surface bit of the voxel below it, a change of its own.
+    if (fc.sector >= 0 && k.kz <= rules.kz_band_hi && !(read[at >> 6] & bit)) {
       // The column's faces, as they are now (once per column); the largest of the footprint's
       // is kept with its column: if that column's fell, the others are read again below.
       read[at >> 6] |= bit;

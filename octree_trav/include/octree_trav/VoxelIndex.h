@@ -220,9 +220,16 @@ void VoxelIndex::forEachColumnInDisc(int kx, int ky, double r_vox, int kz_lo, in
   for (int cy = y0 >> kCellBits; cy <= (y1 >> kCellBits); ++cy) {
     const int ya = std::max(y0, cy << kCellBits), yb = std::min(y1, (cy << kCellBits) + 7);
     for (int cx = x0 >> kCellBits; cx <= (x1 >> kCellBits); ++cx) {
+      const int base_x = cx << kCellBits;
+      if (d2_min >= 0) {
+        // A cell wholly inside the smaller disc was read by it (most of a wide ring's square).
+        const int fx = std::max(std::abs(base_x - kx), std::abs(base_x + 7 - kx));
+        const int fy =
+            std::max(std::abs((cy << kCellBits) - ky), std::abs((cy << kCellBits) + 7 - ky));
+        if (fx * fx + fy * fy <= d2_min) continue;
+      }
       const Cell* c = cell(cx, cy);
       if (!c || !(c->levels & levels)) continue;
-      const int base_x = cx << kCellBits;
       const int xa = std::max(x0, base_x), xb = std::min(x1, base_x + 7);
       for (int y = ya; y <= yb; ++y) {
         const int row = (y & (kCellSide - 1)) << kCellBits;
