@@ -402,7 +402,9 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
   // voxels without one given a slot on this thread: nothing is inserted while they run).
   std::vector<uint32_t> slots;
   bool emptied = false;
-  if (fold_on_ && !replayed) {
+  // Where the estimator keeps no footprints (voxels finer than it allows), nothing is looked up.
+  const bool folding = fold_on_ && estimator_.keepsFootprints();
+  if (folding && !replayed) {
     if (!footprints_.fits(todo.size())) {
       footprints_.clear();
       emptied = true;
@@ -421,8 +423,8 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
   } else if (replayed) {
     // The estimates were made by the copy that recorded them: keep what it kept.
     EstimateLog::Batch& b = replay_->batches_[replay_->cursor_ - 1];
-    if (!fold_on_ || b.footprints_emptied) footprints_.clear();
-    if (fold_on_) {
+    if (!folding || b.footprints_emptied) footprints_.clear();
+    if (folding) {
       if (!footprints_.fits(b.footprints.size())) footprints_.clear();
       for (const auto& [key, st] : b.footprints) {
         uint32_t slot = footprints_.find(key);

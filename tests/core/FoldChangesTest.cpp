@@ -138,6 +138,24 @@ TEST(FoldChanges, CopiesTakingTurnsKeepWhatTheOtherFolded) {
   EXPECT_GT(folded[1], 1000u);
 }
 
+// Voxels finer than the footprint's face columns allow (a 0.35 m footprint at 0.03 m is 24
+// columns across): nothing is kept or looked up, and the map is what estimating anew gives.
+TEST(FoldChanges, VoxelsTooFineForTheStateKeepNothing) {
+  RobotParams p = testParams(0.03);
+  p.max_range_m = 6.0;
+  TraversabilityMap fold(p), anew(p);
+  anew.setFoldChanges(false);
+  for (int scan = 0; scan < 3; ++scan) {
+    const octomap::point3d o(0.3f * scan, 0, 0.6f);
+    std::mt19937 rng_scan(static_cast<unsigned>(scan));
+    const octomap::Pointcloud pc = castScan(o, stepsBeamRampAndAMovingBox(), rng_scan, 6.0);
+    for (TraversabilityMap* m : {&fold, &anew}) ASSERT_TRUE(m->insertScanWorld(pc, o).isOk());
+    EXPECT_EQ(fold.foldStats().kept, 0u);
+    EXPECT_EQ(fold.foldStats().folded, 0u);
+  }
+  expectSameScores(fold, anew);
+}
+
 TEST(FoldChanges, TurningItOffForgetsWhatWasKept) {
   RobotParams p = testParams(0.1);
   p.max_range_m = 10.0;

@@ -72,6 +72,10 @@ class TraversabilityEstimator {
     return !index.contains(octomap::OcTreeKey(k[0], k[1], static_cast<uint16_t>(k[2] + 1)));
   }
 
+  /// Whether estimate() keeps footprints for estimateFolding(): the footprint's square fits
+  /// FootprintState's face columns (512; a 0.35 m footprint down to 0.035 m voxels) and the
+  /// band's levels a 64-bit mask.
+  bool keepsFootprints() const { return fold_ok_; }
   double readRadiusVoxels() const { return rmax_vox_; }
   int bandKeys() const { return band_k_; }
   int upKeys() const { return up_k_; }
