@@ -364,8 +364,6 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
     todo.reserve(total);
     for (const auto& p : parts) todo.insert(todo.end(), p.begin(), p.end());
   }
-  // The changes since the last update, as they were and are, for the footprints kept.
-  const ChangedVoxels changes = takeChanges();
   std::vector<VoxelEstimate> results;
   bool replayed = false;
   if (replay_ && replay_->cursor_ < replay_->batches_.size()) {
@@ -402,8 +400,10 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
   // voxels without one given a slot on this thread: nothing is inserted while they run).
   std::vector<uint32_t> slots;
   bool emptied = false;
-  // Where the estimator keeps no footprints (voxels finer than it allows), nothing is looked up.
-  const bool folding = fold_on_ && estimator_.keepsFootprints();
+  const bool folding = foldingChanges();
+  // The changes since the last update, as they were and are, for the footprints kept (not
+  // needed where the estimates are replayed).
+  const ChangedVoxels changes = takeChanges(folding && !replayed);
   if (folding && !replayed) {
     if (!footprints_.fits(todo.size())) {
       footprints_.clear();
@@ -537,6 +537,7 @@ void TraversabilityMap::indexChanges(const std::vector<octomap::OcTreeKey>& keys
   }
   std::unordered_set<uint64_t> seen;
   last_unchanged_ = 0;
+  const bool folding = foldingChanges();
   std::vector<octomap::OcTreeKey> changed;
   changed.reserve(keys.size());
   // Nothing below creates or deletes a node.
@@ -558,10 +559,10 @@ void TraversabilityMap::indexChanges(const std::vector<octomap::OcTreeKey>& keys
         ++last_unchanged_;
         continue;
       }
-      if (fold_on_) noteBefore(k, old);
+      if (folding) noteBefore(k, old);
       index_.upsert(fresh);
     } else if (const IndexedVoxel* gone = index_.find(k)) {
-      if (fold_on_) noteBefore(k, gone);
+      if (folding) noteBefore(k, gone);
       index_.erase(k);
       // A voxel that stopped being occupied: it no longer answers anything.
       if (TravOcTreeNode* leaf = leaves ? nodes.search(k) : searched) {
@@ -582,7 +583,7 @@ void TraversabilityMap::indexChanges(const std::vector<octomap::OcTreeKey>& keys
     updateSurfaceBit(k);
     if (k[2] == 0) continue;
     const octomap::OcTreeKey below(k[0], k[1], static_cast<uint16_t>(k[2] - 1));
-    if (fold_on_) {
+    if (folding) {
       // A surface bit that flips changes what the voxel below weighs in its neighbours' sums.
       const IndexedVoxel* b = index_.find(below);
       if (b && b->surface() != TraversabilityEstimator::isSurface(index_, below))
@@ -609,9 +610,9 @@ void TraversabilityMap::noteBefore(const octomap::OcTreeKey& key, const IndexedV
   before_.emplace_back(packKey(key), c);
 }
 
-ChangedVoxels TraversabilityMap::takeChanges() {
+ChangedVoxels TraversabilityMap::takeChanges(bool needed) {
   ChangedVoxels out;
-  if (!fold_on_) {
+  if (!needed) {
     before_.clear();
     return out;
   }

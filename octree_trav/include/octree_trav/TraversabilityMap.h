@@ -274,8 +274,12 @@ class TraversabilityMap {
   std::size_t last_folded_ = 0, last_gathered_ = 0;
   /// Notes how the index voxel at key is before a change (absent: null).
   void noteBefore(const octomap::OcTreeKey& key, const IndexedVoxel* v);
-  /// The changes since the last update, as they were and as they are; empties before_.
-  ChangedVoxels takeChanges();
+  /// The changes since the last update, as they were and as they are (none unless needed);
+  /// empties before_.
+  ChangedVoxels takeChanges(bool needed);
+  /// Whether updates fold changes in: on, and the estimator keeps footprints at this resolution
+  /// (voxels finer than it allows note nothing and look nothing up).
+  bool foldingChanges() const { return fold_on_ && estimator_.keepsFootprints(); }
   void forgetFootprints();
 };
 
