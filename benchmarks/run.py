@@ -149,9 +149,12 @@ def main():
                       f"{o['recomputed_footprint_per_scan']:.0f} / "
                       f"{o['recomputed_grown_per_scan']:.0f} / {other:.0f}", "-", "-", "-", "-")
             nf = r["ours-"]
-            table.add(f"traversability update {res} m, footprint estimates folded into kept sums, "
-                      f"per scan (footprints kept: {o['footprints_kept_bytes_max'] / 1e6:.0f} MB)",
-                      f"{o['folded_per_scan']:.0f} of {o['recomputed_footprint_per_scan']:.0f}",
+            folded_foot = o["folded_per_scan"] - o["folded_grown_per_scan"]
+            table.add(f"traversability update {res} m, estimates folded into kept sums per scan: "
+                      f"at the footprint / grown support (kept: "
+                      f"{o['footprints_kept_bytes_max'] / 1e6:.0f} MB)",
+                      f"{folded_foot:.0f} of {o['recomputed_footprint_per_scan']:.0f} / "
+                      f"{o['folded_grown_per_scan']:.0f} of {o['recomputed_grown_per_scan']:.0f}",
                       "-", "-", "-", "-")
             table.add(f"traversability update {res} m, per scan p50, folding vs estimating anew "
                       f"[ms] (whole process {o['process_s']:.1f} vs {nf['process_s']:.1f} s)",

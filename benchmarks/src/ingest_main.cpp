@@ -203,7 +203,8 @@ int main(int argc, char** argv) {
 
   std::vector<double> scan_s, trav_s, insert_s;
   std::vector<double> points_n, changed_n, recomputed_n;  // per scan, for --per-scan
-  double changed_sum = 0, recomputed_sum = 0, footprint_sum = 0, grown_sum = 0, folded_sum = 0;
+  double changed_sum = 0, recomputed_sum = 0, footprint_sum = 0, grown_sum = 0, folded_sum = 0,
+         folded_grown_sum = 0;
   std::size_t fold_bytes_max = 0;
   std::size_t points = 0;
   std::size_t index = first_scan;
@@ -240,7 +241,10 @@ int main(int argc, char** argv) {
       recomputed_sum += double(r->voxels_recomputed);
       footprint_sum += double(r->recomputed_footprint);
       grown_sum += double(r->recomputed_grown);
-      if (r->traversability_updated) folded_sum += double(map->foldStats().folded);
+      if (r->traversability_updated) {
+        folded_sum += double(map->foldStats().folded);
+        folded_grown_sum += double(map->foldStats().folded_grown);
+      }
       fold_bytes_max = std::max(fold_bytes_max, map->foldStats().bytes);
       points_n.push_back(double(s->points_sensor.size()));
       changed_n.push_back(double(r->voxels_changed - r->voxels_unchanged));
@@ -254,6 +258,7 @@ int main(int argc, char** argv) {
     footprint_sum += double(map->lastRecomputedFootprint());
     grown_sum += double(map->lastRecomputedGrown());
     folded_sum += double(map->foldStats().folded);
+    folded_grown_sum += double(map->foldStats().folded_grown);
     const double w = since(t0);
     scan_s.back() += w;
     trav_s.back() += w;
@@ -285,6 +290,7 @@ int main(int argc, char** argv) {
            ",\"recomputed_footprint_per_scan\":" + num(footprint_sum / double(scan_s.size())) +
            ",\"recomputed_grown_per_scan\":" + num(grown_sum / double(scan_s.size())) +
            ",\"folded_per_scan\":" + num(folded_sum / double(scan_s.size())) +
+           ",\"folded_grown_per_scan\":" + num(folded_grown_sum / double(scan_s.size())) +
            ",\"footprints_kept_bytes_max\":" + std::to_string(fold_bytes_max);
     const auto c = map->counts();
     out += ",\"memory_bytes\":" + std::to_string(c.memory_bytes) +

@@ -60,12 +60,23 @@ void FootprintStateCache::clear() {
   slots_.shrink_to_fit();
   states_.clear();
   states_.shrink_to_fit();
+  grown_capacity_ = 0;
   shift_ = 64;
 }
 
 std::size_t FootprintStateCache::memoryBytes() const {
   return keys_.capacity() * sizeof(uint64_t) + slots_.capacity() * sizeof(uint32_t) +
-         states_.capacity() * sizeof(FootprintState);
+         states_.capacity() * sizeof(FootprintState) +
+         static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, grown_capacity_)) *
+             sizeof(FootprintState::Level);
+}
+
+void FootprintStateCache::set(uint32_t slot, const FootprintState& s) {
+  FootprintState& to = states_[slot];
+  const std::size_t before = to.grown.capacity();
+  to = s;
+  grown_capacity_ +=
+      static_cast<std::ptrdiff_t>(to.grown.capacity()) - static_cast<std::ptrdiff_t>(before);
 }
 
 }  // namespace octotrav

@@ -20,16 +20,17 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kWellConditioned = 0.04;  // middle/largest eigenvalue: area, not a LiDAR ring
 
 struct Neighbour {
-  float dx, dy, dz;  // [m] relative to the voxel
-  float d;           // horizontal distance [m]
-  float w_count;     // min(n, n_sat) / n_sat
-  int d2;            // squared horizontal distance [voxel edges^2]
+  int16_t ix, iy;  // offset [voxel edges]
+  int32_t d2;      // squared horizontal distance [voxel edges^2]
+  int32_t n_eff;   // endpoint count, saturated
+  int64_t qz;      // height above the voxel [res / 16]
 };
 }  // namespace
 
 struct TraversabilityEstimator::Scratch {
   std::vector<Neighbour> nbrs;
   FootprintColumns foot;
+  std::vector<FootprintState::Level> levels;
 };
 
 // Not inlined: inlined, the compiler may recompute the thread_local's address (a call into the
@@ -50,23 +51,21 @@ TraversabilityEstimator::TraversabilityEstimator(const RobotParams& params, doub
   rmax_vox_ = std::max(p_.support_radius_max_m, p_.footprint_radius_m) / res_;
   band_k_ = static_cast<int>(std::ceil(p_.neighbour_band_m / res_)) + 1;
   up_k_ = std::max(static_cast<int>(std::ceil(p_.clearance_height_m / res_)) + 1, band_k_ + 1);
-  // The radii estimate() grows through: the footprint, doubled up to the largest support.
+  // The radii estimate() grows through: the footprint, doubled up to the largest support. The
+  // kernel in 2^-16, for exact sums; a positive weight stays positive.
   const double r_max = rmax_vox_ * res_;
   for (double r = std::min(p_.footprint_radius_m, r_max);; r = std::min(2.0 * r, r_max)) {
-    const double r_vox = r / res_;
-    std::vector<double> table(static_cast<std::size_t>(r_vox * r_vox + 1e-9) + 1);
+    const int d2_max = VoxelIndex::discD2(r / res_);
+    std::vector<int64_t> table(static_cast<std::size_t>(d2_max) + 1);
     for (std::size_t d2 = 0; d2 < table.size(); ++d2) {
       const float d = static_cast<float>(std::sqrt(static_cast<double>(d2)) * res_);
-      table[d2] = sparseKernel(d, r + 0.5 * res_);
+      const double k = sparseKernel(d, r + 0.5 * res_);
+      table[d2] = k > 0.0 ? std::max<int64_t>(1, std::llround(k * 65536.0)) : 0;
     }
-    kernel_positive_.push_back(
-        std::all_of(table.begin(), table.end(), [](double k) { return k > 0.0; }));
-    kernel_tables_.push_back(std::move(table));
+    radii_.push_back(r);
+    disc_d2_.push_back(d2_max);
+    kernel_q_.push_back(std::move(table));
     if (r >= r_max - 1e-9) break;
-  }
-  dist_table_.resize(static_cast<std::size_t>(VoxelIndex::discD2(rmax_vox_)) + 1);
-  for (std::size_t d2 = 0; d2 < dist_table_.size(); ++d2) {
-    dist_table_[d2] = static_cast<float>(std::sqrt(static_cast<double>(d2)) * res_);
   }
   // The footprint's columns, as the first gather needs them: the same values it would compute.
   const double r_first = std::min(p_.footprint_radius_m, r_max);
@@ -78,7 +77,6 @@ TraversabilityEstimator::TraversabilityEstimator(const RobotParams& params, doub
   // band's levels.
   fold_ok_ = (2 * foot_r + 1) * (2 * foot_r + 1) <= 64 * FootprintState::kFaceWords &&
              2 * band_k_ + 1 <= 64;
-  const std::vector<double>& kernel0 = kernel_tables_.front();
   foot_table_.clear();
   for (int dy = -foot_r; dy <= foot_r; ++dy) {
     for (int dx = -foot_r; dx <= foot_r; ++dx) {
@@ -86,14 +84,9 @@ TraversabilityEstimator::TraversabilityEstimator(const RobotParams& params, doub
       FootColumn c;
       c.dx = static_cast<float>(dx * res_);
       c.dy = static_cast<float>(dy * res_);
-      c.d = static_cast<std::size_t>(d2) < dist_table_.size()
-                ? dist_table_[static_cast<std::size_t>(d2)]
-                : static_cast<float>(std::sqrt(static_cast<double>(d2)) * res_);
-      c.k0 = static_cast<std::size_t>(d2) < kernel0.size()
-                 ? kernel0[static_cast<std::size_t>(d2)]
-                 : sparseKernel(c.d, r_first + 0.5 * res_);
+      c.d = static_cast<float>(std::sqrt(static_cast<double>(d2)) * res_);
+      c.k0 = sparseKernel(c.d, r_first + 0.5 * res_);
       c.sector = d2 == 0 ? -1 : sectorOf(dx, dy);
-      // The kernel in 2^-16, for exact sums; a positive weight stays positive.
       c.k0_q = c.k0 > 0.0 ? std::max<int64_t>(1, std::llround(c.k0 * 65536.0)) : 0;
       c.ix = dx;
       c.iy = dy;
@@ -108,22 +101,6 @@ TravState TraversabilityEstimator::state(float t, float sigma2) const {
   }
   return t < p_.t_threshold ? TravState::kTraversable : TravState::kNonTraversable;
 }
-
-namespace {
-void addPlane(FootprintState& s, int64_t w, int64_t x, int64_t y, int64_t z, int sign) {
-  s.s0 += w;
-  s.sx += w * x;
-  s.sy += w * y;
-  s.sz += w * z;
-  s.sxx += w * x * x;
-  s.sxy += w * x * y;
-  s.sxz += w * x * z;
-  s.syy += w * y * y;
-  s.syz += w * y * z;
-  s.szz += w * z * z;
-  s.count += sign;
-}
-}  // namespace
 
 inline TraversabilityEstimator::FootPart TraversabilityEstimator::footPart(const FootColumn& fc,
                                                                            const IndexedVoxel& u,
@@ -154,7 +131,21 @@ inline void TraversabilityEstimator::addPart(FootprintState& s, const FootColumn
                                              const FootPart& p, int sign) {
   if (p.seen) s.seen[fc.sector] += sign;
   s.obstacles += p.obstacle ? sign : 0;
-  if (p.plane && p.w > 0) addPlane(s, sign * p.w, fc.ix, fc.iy, p.qz, sign);
+  if (p.plane && p.w > 0) s.plane.add(p.w, fc.ix, fc.iy, p.qz, sign);
+}
+
+inline TraversabilityEstimator::DiscPart TraversabilityEstimator::discPart(const IndexedVoxel& u,
+                                                                           const FootRules& r) {
+  // The same tests and quantisation as footPart(): a disc holds the footprint.
+  DiscPart p;
+  const double dz = static_cast<double>(u.z) - r.zs;
+  p.seen = dz >= -r.band && dz <= r.clearance;
+  if (u.surface() && std::abs(dz) <= r.band) {
+    p.n_eff = (u.flags & kFlagFilled) ? r.n_sat : std::min<int>(u.n, r.n_sat);
+    const double q = dz * r.inv_q;
+    p.qz = static_cast<int64_t>(q < 0.0 ? q - 0.5 : q + 0.5);
+  }
+  return p;
 }
 
 TraversabilityEstimator::FootRules TraversabilityEstimator::rulesFor(const IndexedVoxel& v) const {
@@ -171,19 +162,14 @@ TraversabilityEstimator::FootRules TraversabilityEstimator::rulesFor(const Index
   return r;
 }
 
-bool TraversabilityEstimator::staysAtFootprint(const FootprintState& s, PlaneFit& fit,
-                                               bool& ok) const {
-  // The decision estimate() takes after its first gather: a sparse support (fewer voxels than
-  // a quarter of the disc's columns: rings, not a surface) with two or more unobserved sectors
-  // grows whatever its plane; otherwise it grows only when it cannot fit a plane.
-  const double r_max = rmax_vox_ * res_;
-  const bool last = r_first_ >= r_max - 1e-9;
-  const int missing = missingSectors(s);
-  const double disc_columns = kPi * foot_disc_vox_ * foot_disc_vox_;
+bool TraversabilityEstimator::endsAt(std::size_t level, int missing, const PlaneMoments& m,
+                                     PlaneFit& fit, bool& ok) const {
+  const bool last = level + 1 >= radii_.size();
+  const double r_vox = radii_[level] / res_;
   ok = false;
-  if (!last && missing > 1 && s.count < 0.25 * disc_columns) return false;
-  const PlaneFitAccumulator acc = accumulatorOf(s);
-  ok = s.count >= p_.min_support_voxels && acc.solve(fit) && fit.wellConditioned(kWellConditioned);
+  if (!last && missing > 1 && m.count < 0.25 * kPi * r_vox * r_vox) return false;
+  const PlaneFitAccumulator acc = accumulatorOf(m);
+  ok = m.count >= p_.min_support_voxels && acc.solve(fit) && fit.wellConditioned(kWellConditioned);
   return ok || last;
 }
 
@@ -193,7 +179,7 @@ int TraversabilityEstimator::missingSectors(const FootprintState& s) {
   return missing;
 }
 
-PlaneFitAccumulator TraversabilityEstimator::accumulatorOf(const FootprintState& s) const {
+PlaneFitAccumulator TraversabilityEstimator::accumulatorOf(const PlaneMoments& s) const {
   const double x = res_, z = res_ / 16.0;
   const double w = weight_unit_;
   Eigen::Vector3d s1(static_cast<double>(s.sx) * x, static_cast<double>(s.sy) * x,
@@ -219,11 +205,6 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index, const I
   if (keep) keep->valid = false;
   // The index keeps the surface bit current (isSurface on every change and the voxel below).
   if (!v.surface()) return VoxelEstimate{};
-
-  const double zs = v.z;
-  const double band = p_.neighbour_band_m;
-  const double clearance = p_.clearance_height_m;
-  const int n_sat = std::max(1, p_.saturation_points);
 
   // Scratch reused across calls; referenced once here (each access to a thread_local of a
   // shared library is a call).
@@ -271,129 +252,85 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index, const I
   const FaceRise fr = foot_masks ? faceRiseOfTops(v, foot, &st) : faceRiseOfFootprint(index, v);
   st.face_rise = fr.rise;
   st.face_at = fr.at;
-  {
-    PlaneFit fit;
-    bool ok = false;
-    if (staysAtFootprint(st, fit, ok)) {
-      if (keep && fold_ok_) {
-        *keep = st;
-        keep->valid = true;
-      }
-      return finish(v, fit, ok, st);
+  PlaneFit fit;
+  bool ok = false;
+  if (endsAt(0, missingSectors(st), st.plane, fit, ok)) {
+    if (keep && fold_ok_) {
+      *keep = st;
+      keep->valid = true;
     }
+    return finishAt(v, fit, ok, 0, st.plane, missingSectors(st), st);
   }
 
   // The support grows (x2) up to the largest radius while it cannot fit a plane (too few
   // voxels, or all on a line: one LiDAR ring). A dense but one-sided footprint (the edge of a
-  // drop) is not grown, so its empty sectors keep it unknown.
-  std::array<bool, 8> covered{};
-  for (int k = 0; k < 8; ++k) covered[static_cast<std::size_t>(k)] = st.seen[k] > 0;
+  // drop) is not grown, so its empty sectors keep it unknown. Each larger disc reads only the
+  // ring it adds; the plane of each disc is summed over all its voxels with its own kernel.
+  std::vector<FootprintState::Level>& levels = scratch.levels;
+  levels.clear();
   nbrs.clear();
-  const float* dist_table = dist_table_.data();
-  const int n_dist = static_cast<int>(dist_table_.size());
-  const float inv_sat = 1.0f / static_cast<float>(n_sat);
-  // A grown support's gathers: the sectors and the neighbours of the columns farther than
-  // sqrt(d2_prev) (each larger disc reads only the ring it adds; d2_prev < 0: the whole disc).
-  const auto gatherRing = [&](double r_m, int d2_prev) {
+  // The plane voxels of the columns farther than sqrt(d2_prev) (d2_prev < 0: the whole disc),
+  // and the voxels seen per sector when `seen` is given.
+  const auto gatherRing = [&](double r_vox, int d2_prev, int32_t* seen) {
     index.forEachColumnInDisc(
-        v.kx, v.ky, r_m / res_, kz_lo, static_cast<int>(v.kz) + up_k_,
+        v.kx, v.ky, r_vox, kz_lo, static_cast<int>(v.kz) + up_k_,
         [&](int dxi, int dyi, const IndexedVoxel* first, const IndexedVoxel* last) {
           const int d2i = dxi * dxi + dyi * dyi;
-          const float fdx = static_cast<float>(dxi * res_);
-          const float fdy = static_cast<float>(dyi * res_);
-          const float d = d2i < n_dist
-                              ? dist_table[d2i]
-                              : static_cast<float>(std::sqrt(static_cast<double>(d2i)) * res_);
-          bool seen = false;
+          int32_t* sector_seen = seen && d2i > 0 ? &seen[sectorOf(dxi, dyi)] : nullptr;
           for (const IndexedVoxel* p = first; p != last; ++p) {
-            const IndexedVoxel& u = *p;
-            const double dz = static_cast<double>(u.z) - zs;
-            seen |= dz >= -band && dz <= clearance;
-            if (u.surface() && std::abs(dz) <= band) {
-              const int n_eff = (u.flags & kFlagFilled) ? n_sat : std::min<int>(u.n, n_sat);
-              if (n_eff <= 0) continue;
-              Neighbour nb;
-              nb.dx = fdx;
-              nb.dy = fdy;
-              nb.dz = static_cast<float>(dz);
-              nb.d = d;
-              nb.w_count = static_cast<float>(n_eff) * inv_sat;
-              nb.d2 = d2i;
-              nbrs.push_back(nb);
-            }
+            const DiscPart part = discPart(*p, rules);
+            if (sector_seen && part.seen) ++*sector_seen;
+            if (part.n_eff <= 0) continue;
+            Neighbour nb;
+            nb.ix = static_cast<int16_t>(dxi);
+            nb.iy = static_cast<int16_t>(dyi);
+            nb.d2 = d2i;
+            nb.n_eff = part.n_eff;
+            nb.qz = part.qz;
+            nbrs.push_back(nb);
           }
-          if (seen && d2i > 0) covered[static_cast<std::size_t>(sectorOf(dxi, dyi))] = true;
         },
         d2_prev);
   };
-  // The kernel at the support radii the growth visits, tabulated by squared column distance
-  // (the same values sparseKernel gives, without a sin and a cos per neighbour).
-  const auto kernelAt = [this](std::size_t lvl, double radius, const Neighbour& nb) {
-    if (lvl < kernel_tables_.size() && std::size_t(nb.d2) < kernel_tables_[lvl].size()) {
-      return kernel_tables_[lvl][std::size_t(nb.d2)];
-    }
-    return sparseKernel(nb.d, radius + 0.5 * res_);
-  };
-  // A pseudo-observation stands for the area of one voxel, so that the variance of a fully seen
-  // floor does not depend on the resolution: measurement_variance is per 0.1 m x 0.1 m.
-  const double area_scale = res_ * res_ / 0.01;
-  const double r_max = rmax_vox_ * res_;
-  const double r_first = r_first_;
-  double r = std::min(2.0 * r_first, r_max);
-  int d2_prev = static_cast<int>(std::floor(foot_disc_vox_ * foot_disc_vox_ + 1e-9));
-  PlaneFit fit;
-  bool ok = false;
-  int support = 0;
-  double W = 0.0;
-  for (std::size_t level = 1;; ++level) {
-    if (level == 1) gatherRing(r_first, -1);  // the footprint's neighbours, first
-    gatherRing(r, d2_prev);
-    d2_prev = static_cast<int>(std::floor((r / res_) * (r / res_) + 1e-9));
-    const int missing = 8 - static_cast<int>(std::count(covered.begin(), covered.end(), true));
-    const double disc_columns = kPi * (r / res_) * (r / res_);
-    const bool last = r >= r_max - 1e-9;
-    if (!last && missing > 1) {
-      int count = 0;
-      // Every neighbour has a count; where the kernel is positive over the whole disc, every
-      // one of them has a weight.
-      if (level < kernel_positive_.size() && kernel_positive_[level]) {
-        count = static_cast<int>(nbrs.size());
-      } else {
-        for (const Neighbour& nb : nbrs) count += kernelAt(level, r, nb) * nb.w_count > 0.0;
-      }
-      if (count < 0.25 * disc_columns) {
-        r = std::min(2.0 * r, r_max);
-        continue;
-      }
-    }
-    PlaneFitAccumulator acc;
-    W = 0.0;
+  bool covered[8];
+  for (int k = 0; k < 8; ++k) covered[k] = st.seen[k] > 0;
+  gatherRing(foot_disc_vox_, -1, nullptr);  // the footprint's neighbours, first
+  std::size_t level = 1;
+  int missing = 8;
+  for (;; ++level) {
+    levels.emplace_back();
+    FootprintState::Level& lv = levels.back();
+    gatherRing(radii_[level] / res_, disc_d2_[level - 1], lv.seen);
+    const int64_t* kq = kernel_q_[level].data();
     for (const Neighbour& nb : nbrs) {
-      const double w = kernelAt(level, r, nb) * nb.w_count;
-      acc.addRelative(nb.dx, nb.dy, nb.dz, w);
-      W += w * area_scale;
+      const int64_t w = kq[nb.d2] * nb.n_eff;
+      if (w > 0) lv.plane.add(w, nb.ix, nb.iy, nb.qz, 1);
     }
-    support = acc.count();
-    ok =
-        support >= p_.min_support_voxels && acc.solve(fit) && fit.wellConditioned(kWellConditioned);
-    if (ok || last) break;
-    r = std::min(2.0 * r, r_max);
+    missing = 0;
+    for (int k = 0; k < 8; ++k) {
+      covered[k] = covered[k] || lv.seen[k] > 0;
+      missing += !covered[k];
+    }
+    if (endsAt(level, missing, lv.plane, fit, ok)) break;
   }
-  Support s;
-  s.radius_m = r;
-  s.voxels = support;
-  s.weight = W;
-  s.missing = 8 - static_cast<int>(std::count(covered.begin(), covered.end(), true));
-  return finishWith(v, fit, ok, s, st.obstacles > 0, st.h_geom, st.face_rise);
+  if (keep && fold_ok_) {
+    *keep = st;
+    keep->grown.assign(levels.begin(), levels.end());
+    keep->valid = true;
+  }
+  return finishAt(v, fit, ok, level, levels.back().plane, missing, st);
 }
 
-VoxelEstimate TraversabilityEstimator::finish(const IndexedVoxel& v, const PlaneFit& fit, bool ok,
-                                              const FootprintState& st) const {
+VoxelEstimate TraversabilityEstimator::finishAt(const IndexedVoxel& v, const PlaneFit& fit, bool ok,
+                                                std::size_t level, const PlaneMoments& m,
+                                                int missing, const FootprintState& st) const {
+  // A pseudo-observation stands for the area of one voxel, so that the variance of a fully seen
+  // floor does not depend on the resolution: measurement_variance is per 0.1 m x 0.1 m.
   Support s;
-  s.radius_m = r_first_;
-  s.voxels = st.count;
-  s.weight = static_cast<double>(st.s0) * weight_unit_ * (res_ * res_ / 0.01);
-  s.missing = missingSectors(st);
+  s.radius_m = radii_[level];
+  s.voxels = m.count;
+  s.weight = static_cast<double>(m.s0) * weight_unit_ * (res_ * res_ / 0.01);
+  s.missing = missing;
   return finishWith(v, fit, ok, s, st.obstacles > 0, st.h_geom, st.face_rise);
 }
 
@@ -459,75 +396,126 @@ void TraversabilityEstimator::setFaceColumn(FootprintState& s, std::size_t at, b
 
 VoxelEstimate TraversabilityEstimator::estimateFolding(const VoxelIndex& index,
                                                        const IndexedVoxel& v, FootprintState& st,
-                                                       const ChangedVoxels& changes) const {
+                                                       const ChangedVoxels& changes,
+                                                       Folded* how) const {
+  if (how) *how = Folded::kAnew;
   if (!st.valid || !v.surface()) return estimate(index, v, &st);
   const FootRules rules = rulesFor(v);
   const int foot_r = VoxelIndex::isqrt(VoxelIndex::discD2(radius_vox_));
   const int foot_w = 2 * foot_r + 1;
-  const int foot_d2 = VoxelIndex::discD2(foot_disc_vox_);
+  const int foot_d2 = disc_d2_[0];
   const int kz_lo = static_cast<int>(v.kz) - band_k_;
   const int kz_hi = static_cast<int>(v.kz) + up_k_;
+  // The grown discs are folded in place (an estimate made anew fills them again).
+  std::vector<FootprintState::Level> levels = std::move(st.grown);
+  const std::size_t n_levels = levels.size();
+  const int reach_d2 = disc_d2_[n_levels];
   FootprintState s = st;
   bool again = false;        // a change the sums cannot take: gather anew
   bool faces_again = false;  // the column of the largest face changed: read the face columns
   uint64_t read[FootprintState::kFaceWords] = {};  // columns whose faces were read
-  changes.forEachNear(v.kx, v.ky, foot_r, [&](const VoxelChange& c) {
+  changes.forEachNear(v.kx, v.ky, VoxelIndex::isqrt(reach_d2), [&](const VoxelChange& c) {
     const IndexedVoxel& k = c.either();
     const int dx = static_cast<int>(k.kx) - v.kx, dy = static_cast<int>(k.ky) - v.ky;
-    if (again || dx * dx + dy * dy > foot_d2 || k.kz < kz_lo || k.kz > kz_hi) return;
+    const int d2 = dx * dx + dy * dy;
+    if (again || d2 > reach_d2 || k.kz < kz_lo || k.kz > kz_hi) return;
     if (dx == 0 && dy == 0 && k.kz == v.kz) {
       again = true;  // the voxel itself: every height difference moves
       return;
     }
-    const std::size_t at = static_cast<std::size_t>(dy + foot_r) * foot_w + (dx + foot_r);
-    const FootColumn& fc = foot_table_[at];
-    const uint64_t bit = uint64_t{1} << (at & 63);
-    // Faces are read from the band's floor to its top; a change above reaches them only
-    // through the surface bit of the voxel below it, a change of its own.
-    if (fc.sector >= 0 && k.kz <= rules.kz_band_hi && !(read[at >> 6] & bit)) {
-      // The column's faces, as they are now (once per column); the largest of the footprint's
-      // is kept with its column: if that column's fell, the others are read again below.
-      read[at >> 6] |= bit;
-      const double rise = columnRise(index, v, static_cast<int>(at));
-      setFaceColumn(s, at, rise != kNoFace);
-      if (static_cast<int>(at) == s.face_at) {
-        if (rise != kNoFace && rise >= s.face_rise) {
+    if (d2 <= foot_d2) {
+      const std::size_t at = static_cast<std::size_t>(dy + foot_r) * foot_w + (dx + foot_r);
+      const FootColumn& fc = foot_table_[at];
+      const uint64_t bit = uint64_t{1} << (at & 63);
+      // Faces are read from the band's floor to its top; a change above reaches them only
+      // through the surface bit of the voxel below it, a change of its own.
+      if (fc.sector >= 0 && k.kz <= rules.kz_band_hi && !(read[at >> 6] & bit)) {
+        // The column's faces, as they are now (once per column); the largest of the
+        // footprint's is kept with its column: if that column's fell, the others are read
+        // again below.
+        read[at >> 6] |= bit;
+        const double rise = columnRise(index, v, static_cast<int>(at));
+        setFaceColumn(s, at, rise != kNoFace);
+        if (static_cast<int>(at) == s.face_at) {
+          if (rise != kNoFace && rise >= s.face_rise) {
+            s.face_rise = rise;
+          } else {
+            faces_again = true;
+          }
+        } else if (rise != kNoFace && (s.face_at < 0 || rise > s.face_rise)) {
           s.face_rise = rise;
-        } else {
-          faces_again = true;
+          s.face_at = static_cast<int>(at);
         }
-      } else if (rise != kNoFace && (s.face_at < 0 || rise > s.face_rise)) {
-        s.face_rise = rise;
-        s.face_at = static_cast<int>(at);
+      }
+      if (c.had_before) {
+        const FootPart p = footPart(fc, c.before, rules);
+        // The step is a maximum: a voxel that attained it cannot be taken out of it.
+        if (p.plane && st.h_geom > 0.0 && p.h >= st.h_geom) {
+          again = true;
+          return;
+        }
+        addPart(s, fc, p, -1);
+      }
+      if (c.has_after) {
+        const FootPart p = footPart(fc, c.after, rules);
+        addPart(s, fc, p, 1);
+        if (p.plane) s.h_geom = std::max(s.h_geom, p.h);
       }
     }
-    if (c.had_before) {
-      const FootPart p = footPart(fc, c.before, rules);
-      // The step is a maximum: a voxel that attained it cannot be taken out of it.
-      if (p.plane && st.h_geom > 0.0 && p.h >= st.h_geom) {
-        again = true;
-        return;
+    if (n_levels == 0) return;
+    // Each disc that holds the change; its sectors count in the ring it falls in.
+    std::size_t ring = 1;
+    while (d2 > disc_d2_[ring]) ++ring;
+    const int sector = d2 > 0 ? sectorOf(dx, dy) : -1;
+    const auto fold = [&](const IndexedVoxel& u, int sign) {
+      const DiscPart p = discPart(u, rules);
+      if (p.seen && d2 > foot_d2) levels[ring - 1].seen[sector] += sign;
+      if (p.n_eff <= 0) return;
+      for (std::size_t l = ring; l <= n_levels; ++l) {
+        const int64_t w = kernel_q_[l][static_cast<std::size_t>(d2)] * p.n_eff;
+        if (w > 0) levels[l - 1].plane.add(w, dx, dy, p.qz, sign);
       }
-      addPart(s, fc, p, -1);
-    }
-    if (c.has_after) {
-      const FootPart p = footPart(fc, c.after, rules);
-      addPart(s, fc, p, 1);
-      if (p.plane) s.h_geom = std::max(s.h_geom, p.h);
-    }
+    };
+    if (c.had_before) fold(c.before, -1);
+    if (c.has_after) fold(c.after, 1);
   });
-  if (again) return estimate(index, v, &st);
+  if (again) {
+    st.grown = std::move(levels);
+    return estimate(index, v, &st);
+  }
   if (faces_again) {
     const FaceRise fr = faceRiseOfColumns(index, v, s.face_columns);
     s.face_rise = fr.rise;
     s.face_at = fr.at;
   }
+  // The decisions estimate() would take, on the sums as they are now: the support may end at a
+  // smaller disc than before, or need a larger one than was kept (gathered anew).
   PlaneFit fit;
   bool ok = false;
-  if (!staysAtFootprint(s, fit, ok)) return estimate(index, v, &st);
+  int missing = missingSectors(s);
+  std::size_t level = 0;
+  bool ends = endsAt(0, missing, s.plane, fit, ok);
+  bool covered[8];
+  for (int k = 0; k < 8; ++k) covered[k] = s.seen[k] > 0;
+  while (!ends && level < n_levels) {
+    const FootprintState::Level& lv = levels[level++];
+    missing = 0;
+    for (int k = 0; k < 8; ++k) {
+      covered[k] = covered[k] || lv.seen[k] > 0;
+      missing += !covered[k];
+    }
+    ends = endsAt(level, missing, lv.plane, fit, ok);
+  }
+  if (!ends) {
+    st.grown = std::move(levels);
+    return estimate(index, v, &st);
+  }
+  levels.resize(level);
+  if (how) *how = level ? Folded::kGrown : Folded::kFootprint;
   st = s;
+  st.grown = std::move(levels);
   st.valid = true;
-  return finish(v, fit, ok, st);
+  return finishAt(v, fit, ok, level, level ? st.grown.back().plane : st.plane, missing, st);
 }
 
 double TraversabilityEstimator::faceRise(const IndexedVoxel& v, const IndexedVoxel& u,

@@ -429,19 +429,28 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
       for (const auto& [key, st] : b.footprints) {
         uint32_t slot = footprints_.find(key);
         if (slot == FootprintStateCache::kNone) slot = footprints_.insert(key);
-        footprints_.at(slot) = st;
+        footprints_.set(slot, st);
       }
     }
   }
-  std::atomic<std::size_t> folded{0};
+  // Per voxel: how its estimate came (TraversabilityEstimator::Folded), and how the capacity
+  // of its grown discs changed (the cache's memory count).
+  std::vector<uint8_t> how(slots.size(), 0);
+  std::vector<int16_t> grown_delta(slots.size(), 0);
   const auto estimateOf = [&](std::size_t i) {
     if (slots.empty() || slots[i] == FootprintStateCache::kNone) {
       return estimator_.estimate(index_, *todo[i]);
     }
     FootprintState& st = footprints_.at(slots[i]);
-    if (!st.valid) return estimator_.estimate(index_, *todo[i], &st);
-    folded.fetch_add(1, std::memory_order_relaxed);
-    return estimator_.estimateFolding(index_, *todo[i], st, changes);
+    const std::size_t capacity = st.grown.capacity();
+    TraversabilityEstimator::Folded folded = TraversabilityEstimator::Folded::kAnew;
+    const VoxelEstimate e = st.valid
+                                ? estimator_.estimateFolding(index_, *todo[i], st, changes, &folded)
+                                : estimator_.estimate(index_, *todo[i], &st);
+    how[i] = static_cast<uint8_t>(folded);
+    grown_delta[i] = static_cast<int16_t>(static_cast<std::ptrdiff_t>(st.grown.capacity()) -
+                                          static_cast<std::ptrdiff_t>(capacity));
+    return e;
   };
   if (replayed) {
     parallelForBalancedWith(todo.size(), threads_, cursor, write);
@@ -475,7 +484,14 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
     }
     record_->batches_.push_back(std::move(b));
   }
-  last_folded_ = folded.load();
+  last_folded_ = last_folded_grown_ = 0;
+  std::ptrdiff_t grown = 0;
+  for (std::size_t i = 0; i < how.size(); ++i) {
+    last_folded_ += how[i] != static_cast<uint8_t>(TraversabilityEstimator::Folded::kAnew);
+    last_folded_grown_ += how[i] == static_cast<uint8_t>(TraversabilityEstimator::Folded::kGrown);
+    grown += grown_delta[i];
+  }
+  footprints_.addGrownCapacity(grown);
   last_gathered_ = todo.size() - last_folded_;
   const std::size_t first_changed = last_changed_.size();
   for (std::size_t i = 0; i < todo.size(); ++i) {
@@ -650,6 +666,7 @@ TraversabilityMap::FoldStats TraversabilityMap::foldStats() const {
   s.kept = footprints_.size();
   s.bytes = footprints_.memoryBytes();
   s.folded = last_folded_;
+  s.folded_grown = last_folded_grown_;
   s.gathered = last_gathered_;
   return s;
 }

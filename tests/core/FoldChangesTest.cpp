@@ -61,7 +61,7 @@ void runTwins(unsigned refresh_every, double res) {
   std::vector<Box> boxes = stepsBeamRampAndAMovingBox();
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-3.0, 3.0);
-  std::size_t folded = 0;
+  std::size_t folded = 0, folded_grown = 0;
   for (int scan = 0; scan < 24; ++scan) {
     if (scan % 6 == 3) {
       boxes[0].x0 += 0.4;
@@ -80,12 +80,14 @@ void runTwins(unsigned refresh_every, double res) {
     }
     if (fold.traversabilityPending()) continue;
     folded += fold.foldStats().folded;
+    folded_grown += fold.foldStats().folded_grown;
     EXPECT_EQ(anew.foldStats().folded, 0u);
     expectSameScores(fold, anew);
   }
   for (TraversabilityMap* m : {&fold, &anew}) m->refreshTraversability();
   expectSameScores(fold, anew);
   EXPECT_GT(folded, 1000u);
+  EXPECT_GT(folded_grown, 1000u);  // supports that grew were folded into too
   EXPECT_GT(fold.foldStats().kept, 0u);
   EXPECT_EQ(anew.foldStats().kept, 0u);
 }
@@ -188,12 +190,12 @@ TEST(FootprintStateCache, FindsWhatWasInsertedThroughGrowthUntilCleared) {
   for (uint64_t k : keys) {
     ASSERT_EQ(cache.find(k), FootprintStateCache::kNone);
     slots.push_back(cache.insert(k));
-    cache.at(slots.back()).count = static_cast<int32_t>(k & 0x7FFFFFFF);
+    cache.at(slots.back()).plane.count = static_cast<int32_t>(k & 0x7FFFFFFF);
   }
   EXPECT_EQ(cache.size(), keys.size());
   for (std::size_t i = 0; i < keys.size(); ++i) {
     ASSERT_EQ(cache.find(keys[i]), slots[i]);
-    EXPECT_EQ(cache.at(slots[i]).count, static_cast<int32_t>(keys[i] & 0x7FFFFFFF));
+    EXPECT_EQ(cache.at(slots[i]).plane.count, static_cast<int32_t>(keys[i] & 0x7FFFFFFF));
     EXPECT_FALSE(cache.at(slots[i]).valid);
   }
   EXPECT_EQ(cache.find(FootprintStateCache::packKey(1, 2, 3) + (uint64_t{1} << 48)),

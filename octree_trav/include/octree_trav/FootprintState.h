@@ -2,26 +2,30 @@
 
 #include <cstdint>
 #include <limits>
+#include <vector>
+
+#include "octree_trav/PlaneMoments.h"
 
 namespace octotrav {
 
-/// What the first gather of a surface voxel's estimate (its footprint) found, kept as sums and
-/// counts that a changed voxel in the footprint adds to and takes from. The plane's moments
-/// are integers (weights in 2^-16 of the kernel times the endpoint count, offsets in columns
-/// and heights in res / 16, the unit heights are quantised to), so the sums are exact and do
-/// not depend on the order of the additions: updated change by change they hold the same bits
-/// as a new gather.
+/// What the gathers of a surface voxel's estimate found, kept as sums and counts that a changed
+/// voxel adds to and takes from: the footprint (the first gather), and for a support that grew,
+/// each larger disc it grew through. The sums are exact (PlaneMoments): updated change by change
+/// they hold the same bits as new gathers.
 struct FootprintState {
   static constexpr int kFaceWords = 8;  ///< squares of up to 512 columns (res >= 0.035 m at 0.35 m)
 
-  /// Plane moments of the surface voxels within the band: sum of w, w x, w y, w z, then the
-  /// upper triangle of w p p^T (x, y, z relative to the voxel).
-  int64_t s0 = 0, sx = 0, sy = 0, sz = 0;
-  int64_t sxx = 0, sxy = 0, sxz = 0, syy = 0, syz = 0, szz = 0;
+  /// One disc a support grew through beyond the footprint.
+  struct Level {
+    PlaneMoments plane;    ///< the surface voxels of the whole disc within the band, its kernel
+    int32_t seen[8] = {};  ///< per sector, voxels within [-band, clearance] in its ring only
+  };
+
+  /// The surface voxels of the footprint within the band.
+  PlaneMoments plane;
   /// The geometric step, max(0, max |dz| - d tan(s*)) over those voxels: a maximum, so taking
   /// away a voxel that attains it cannot be folded in (the estimate is made anew).
   double h_geom = 0.0;
-  int32_t count = 0;      ///< those voxels with a positive weight
   int32_t seen[8] = {};   ///< per sector, voxels within [-band, clearance] of the voxel
   int32_t obstacles = 0;  ///< voxels within (step, clearance] above it, any column
   /// Footprint columns (by offset, row major over the square around the voxel) holding a
@@ -33,7 +37,10 @@ struct FootprintState {
   /// elsewhere is compared with it and only a change of that column reads the others again.
   double face_rise = -std::numeric_limits<double>::infinity();
   int32_t face_at = -1;
-  bool valid = false;  ///< holds the footprint of the index as it is
+  bool valid = false;  ///< holds the gathers of the index as it is
+  /// The discs the support grew through, smallest first; it ended at the last one (empty: it
+  /// stayed at the footprint).
+  std::vector<Level> grown;
 };
 
 }  // namespace octotrav

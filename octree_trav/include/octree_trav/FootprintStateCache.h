@@ -32,8 +32,13 @@ class FootprintStateCache {
   std::size_t size() const { return states_.size(); }
   /// Whether `more` footprints fit without passing the cap.
   bool fits(std::size_t more) const { return states_.size() + more <= max_states_; }
-  /// Bytes held (the table and the footprints).
+  /// Bytes held (the table, the footprints and their grown discs).
   std::size_t memoryBytes() const;
+  /// Counts the grown discs' capacity (FootprintState::grown) that the footprints' owners
+  /// added (or took away, negative), so that memoryBytes() need not read every footprint.
+  void addGrownCapacity(std::ptrdiff_t levels) { grown_capacity_ += levels; }
+  /// Copies a footprint into a slot, counting its grown discs.
+  void set(uint32_t slot, const FootprintState& s);
 
  private:
   std::size_t home(uint64_t key) const {
@@ -45,6 +50,7 @@ class FootprintStateCache {
   std::vector<uint64_t> keys_;   ///< key + 1; 0 is an empty slot
   std::vector<uint32_t> slots_;  ///< index into states_
   std::vector<FootprintState> states_;
+  std::ptrdiff_t grown_capacity_ = 0;
   int shift_ = 64;
 };
 

@@ -47,17 +47,21 @@ class TraversabilityEstimator {
   TraversabilityEstimator(const RobotParams& params, double resolution);
 
   VoxelEstimate estimate(const VoxelIndex& index, const IndexedVoxel& v) const;
-  /// The same, and what the footprint held (keep->valid: the support stayed at the footprint,
-  /// so that estimateFolding() can start from it).
+  /// The same, and what its gathers held (the footprint and the discs the support grew
+  /// through), so that estimateFolding() can start from it (keep->valid).
   VoxelEstimate estimate(const VoxelIndex& index, const IndexedVoxel& v,
                          FootprintState* keep) const;
-  /// The estimate of v from its footprint as `state` held it before `changes` (every voxel
+  /// The estimate of v from its gathers as `state` held them before `changes` (every voxel
   /// changed since, as it was and as it is), with those changes folded in: the same result as
-  /// estimate(), without reading the footprint again. Where a change cannot be folded in (v
-  /// itself, the voxel that gave the step, a support that now grows) v is estimated anew.
-  /// `state` is brought up to date (valid only while the support stays at the footprint).
+  /// estimate(), without reading the footprint or the discs again. Where a change cannot be
+  /// folded in (v itself, the voxel that gave the step, a support that now grows past the discs
+  /// kept) v is estimated anew.
+  /// `state` is brought up to date. `how` (if given) says whether the changes were folded in,
+  /// into a footprint or into a grown support, or the estimate was made anew.
+  enum class Folded { kAnew, kFootprint, kGrown };
   VoxelEstimate estimateFolding(const VoxelIndex& index, const IndexedVoxel& v,
-                                FootprintState& state, const ChangedVoxels& changes) const;
+                                FootprintState& state, const ChangedVoxels& changes,
+                                Folded* how = nullptr) const;
 
   /// Prediction for a column that holds no surface voxel near z_hint (the ground between two
   /// LiDAR rings): Bayesian generalized kernel inference from the surface voxels around it,
@@ -118,12 +122,14 @@ class TraversabilityEstimator {
 
   RobotParams p_;
   double res_;
-  double radius_vox_;                               // footprint radius in voxel edges
-  double rmax_vox_;                                 // largest support radius in voxel edges
-  std::vector<std::vector<double>> kernel_tables_;  // per growth level, by squared distance
-  std::vector<bool> kernel_positive_;               // per growth level: no zero in its table
+  double radius_vox_;  // footprint radius in voxel edges
+  double rmax_vox_;    // largest support radius in voxel edges
+  // Per growth level (0: the footprint): the support radius [m], the disc's squared radius
+  // [voxel edges^2] and the kernel in 2^-16 by squared distance (0 where the kernel is).
+  std::vector<double> radii_;
+  std::vector<int> disc_d2_;
+  std::vector<std::vector<int64_t>> kernel_q_;
   double tan_slope_critical_ = 0;
-  std::vector<float> dist_table_;  // horizontal distance [m] by squared distance
   /// A footprint column's constants for the first gather, by offset (row major, the square of
   /// half side isqrt(discD2(radius_vox_))).
   struct FootColumn {
@@ -156,14 +162,25 @@ class TraversabilityEstimator {
   FootRules rulesFor(const IndexedVoxel& v) const;
   static FootPart footPart(const FootColumn& fc, const IndexedVoxel& u, const FootRules& r);
   static void addPart(FootprintState& s, const FootColumn& fc, const FootPart& p, int sign);
+  /// How one voxel weighs in the disc of a grown support: whether it is seen, and the plane
+  /// voxel it is (count 0: none).
+  struct DiscPart {
+    bool seen = false;
+    int n_eff = 0;   // endpoint count, saturated (0: no plane voxel)
+    int64_t qz = 0;  // height above v [res / 16]
+  };
+  static DiscPart discPart(const IndexedVoxel& u, const FootRules& r);
   static int missingSectors(const FootprintState& s);
-  PlaneFitAccumulator accumulatorOf(const FootprintState& s) const;
-  /// Whether the support stays at the footprint (the first decision of estimate()), with its
-  /// plane when it does.
-  bool staysAtFootprint(const FootprintState& s, PlaneFit& fit, bool& ok) const;
-  /// The estimate of a support that stayed at the footprint.
-  VoxelEstimate finish(const IndexedVoxel& v, const PlaneFit& fit, bool ok,
-                       const FootprintState& st) const;
+  PlaneFitAccumulator accumulatorOf(const PlaneMoments& m) const;
+  /// Whether the support ends at `level` (0: the footprint) with that disc's sums and sectors
+  /// missing so far, and its plane when it does: estimate()'s decision after each gather. A
+  /// sparse support (fewer voxels than a quarter of the disc's columns: rings, not a surface)
+  /// with two or more unobserved sectors grows whatever its plane; otherwise it grows only when
+  /// it cannot fit a plane; the largest disc ends it.
+  bool endsAt(std::size_t level, int missing, const PlaneMoments& m, PlaneFit& fit, bool& ok) const;
+  /// The estimate of a support that ended at `level` (0: the footprint).
+  VoxelEstimate finishAt(const IndexedVoxel& v, const PlaneFit& fit, bool ok, std::size_t level,
+                         const PlaneMoments& m, int missing, const FootprintState& st) const;
   VoxelEstimate finishWith(const IndexedVoxel& v, const PlaneFit& fit, bool ok, const Support& s,
                            bool blocked, double h_geom, double face_rise) const;
   static void setFaceColumn(FootprintState& s, std::size_t at, bool on);

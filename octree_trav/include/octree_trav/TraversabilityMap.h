@@ -155,15 +155,17 @@ class TraversabilityMap {
   /// cost). Turning it off forgets what it kept.
   void setPredictionMemo(bool on);
   bool predictionMemo() const { return memo_on_; }
-  /// The update keeps each footprint estimate's sums (FootprintState) and folds the changed
-  /// voxels into them instead of reading the footprint again: the same estimates, bit for bit.
+  /// The update keeps each surface estimate's sums (FootprintState: the footprint and the
+  /// discs a support grew through) and folds the changed voxels into them instead of reading
+  /// them again: the same estimates, bit for bit.
   /// On by default; off, every voxel is estimated anew (the reference, and a benchmark of the
   /// difference). Turning it off forgets what it kept.
   void setFoldChanges(bool on);
   bool foldChanges() const { return fold_on_; }
-  /// Footprints kept, and estimates of the last update that folded changes in / read anew.
+  /// Footprints kept, and estimates of the last update that folded changes in (of them, into
+  /// a grown support) / read anew.
   struct FoldStats {
-    std::size_t kept = 0, bytes = 0, folded = 0, gathered = 0;
+    std::size_t kept = 0, bytes = 0, folded = 0, folded_grown = 0, gathered = 0;
   };
   FoldStats foldStats() const;
   PredictionMemo::Stats predictionMemoStats() const { return memo_->stats(); }
@@ -271,7 +273,7 @@ class TraversabilityMap {
   FootprintStateCache footprints_;
   std::vector<std::pair<uint64_t, VoxelChange>> before_;
   bool fold_on_ = true;
-  std::size_t last_folded_ = 0, last_gathered_ = 0;
+  std::size_t last_folded_ = 0, last_folded_grown_ = 0, last_gathered_ = 0;
   /// Notes how the index voxel at key is before a change (absent: null).
   void noteBefore(const octomap::OcTreeKey& key, const IndexedVoxel* v);
   /// The changes since the last update, as they were and as they are (none unless needed);
