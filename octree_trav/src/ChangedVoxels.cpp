@@ -8,6 +8,8 @@ namespace octotrav {
 void ChangedVoxels::clear() {
   changes_.clear();
   begin_.clear();
+  faces_.clear();
+  has_faces_ = false;
   cx0_ = cy0_ = w_ = h_ = 0;
 }
 

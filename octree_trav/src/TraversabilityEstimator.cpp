@@ -434,7 +434,9 @@ VoxelEstimate TraversabilityEstimator::estimateFolding(const VoxelIndex& index,
         // footprint's is kept with its column: if that column's fell, the others are read
         // again below.
         read[at >> 6] |= bit;
-        const double rise = columnRise(index, v, static_cast<int>(at));
+        const double rise = changes.hasColumnFaces()
+                                ? riseOfFaces(v, changes.facesBegin(c), changes.facesEnd(c))
+                                : columnRise(index, v, static_cast<int>(at));
         setFaceColumn(s, at, rise != kNoFace);
         if (static_cast<int>(at) == s.face_at) {
           if (rise != kNoFace && rise >= s.face_rise) {
@@ -593,6 +595,44 @@ double TraversabilityEstimator::columnRise(const VoxelIndex& index, const Indexe
     while (low != first && (low - 1)->kz + 1 == low->kz) --low;
     const double rise = faceRise(v, u, *low);
     if (rise != kNoFace && (best == kNoFace || rise > best)) best = rise;
+  }
+  return best;
+}
+
+void TraversabilityEstimator::columnFaces(const VoxelIndex& index, int kx, int ky,
+                                          std::vector<ColumnFace>& out) const {
+  const IndexedVoxel *first, *last;
+  index.columnVoxels(kx, ky, 0, 65535, first, last);
+  const double z_origin = -32768.0 * res_;
+  const IndexedVoxel* low = first;  // the lowest voxel of the stack under p
+  for (const IndexedVoxel* p = first; p != last; ++p) {
+    if (p != first && (p - 1)->kz + 1 != p->kz) low = p;
+    // faceRise()'s heights, for every voxel v: a stack that columnRise() sees cut off at the
+    // bottom of its read range starts more than half a voxel below v, as the whole stack does,
+    // so neither is a face for v.
+    if (low == p || !p->surface()) continue;
+    const double top_floor = z_origin + static_cast<double>(p->kz) * res_;
+    const double low_floor = z_origin + static_cast<double>(low->kz) * res_;
+    ColumnFace f;
+    f.kz = p->kz;
+    f.z = p->z;
+    f.top = std::clamp(2.0 * p->z - top_floor, static_cast<double>(p->z), top_floor + res_);
+    f.foot = std::clamp(2.0 * low->z - (low_floor + res_), low_floor, static_cast<double>(low->z));
+    out.push_back(f);
+  }
+}
+
+double TraversabilityEstimator::riseOfFaces(const IndexedVoxel& v, const ColumnFace* first,
+                                            const ColumnFace* last) const {
+  // columnRise()'s tests, in the same order.
+  double best = kNoFace;
+  for (const ColumnFace* f = first; f != last; ++f) {
+    if (f->kz < v.kz || f->kz > static_cast<int>(v.kz) + band_k_) continue;
+    const double dz = static_cast<double>(f->z) - static_cast<double>(v.z);
+    if (dz <= 0.0 || dz > p_.neighbour_band_m) continue;
+    if (f->foot < static_cast<double>(v.z) - 0.5 * res_) continue;  // a slab's body
+    const double rise = f->top - f->foot;
+    if (best == kNoFace || rise > best) best = rise;
   }
   return best;
 }

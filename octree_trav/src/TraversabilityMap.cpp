@@ -648,6 +648,11 @@ ChangedVoxels TraversabilityMap::takeChanges(bool needed) {
   }
   before_.clear();
   out.assign(std::move(changes));
+  // The faces of each changed column, once: the estimates whose footprints hold it compare
+  // heights instead of reading it again.
+  out.findColumnFaces([this](int kx, int ky, std::vector<ColumnFace>& faces) {
+    estimator_.columnFaces(index_, kx, ky, faces);
+  });
   return out;
 }
 

@@ -47,10 +47,21 @@ std::vector<Box> stepsBeamRampAndAMovingBox() {
   return boxes;
 }
 
+// A deck 0.9 m over the floor with a step on it, and a box moving on the floor beneath (the
+// first box): seen from above and from below the deck in turn, columns change on both storeys.
+std::vector<Box> deckWithAStepOverAMovingBox() {
+  return {{-1.0, -0.6, -0.5, 0.5, 0, 0.3},
+          {-2.5, 2.5, -2.5, 2.5, 0.9, 1.0},
+          {0.5, 2.5, -2.5, 2.5, 1.0, 1.15}};
+}
+
 // Twin maps on the same scans, one folding the changes into the footprints it kept and one
 // estimating every dependent voxel anew, hold the same bits after every scan; the folding one
-// did fold (the comparison is not between two maps that both estimated anew).
-void runTwins(unsigned refresh_every, double res) {
+// did fold (the comparison is not between two maps that both estimated anew). The sensor is
+// at the given heights in turn.
+void runTwins(unsigned refresh_every, double res,
+              std::vector<Box> boxes = stepsBeamRampAndAMovingBox(),
+              std::vector<float> heights = {0.6f}) {
   RobotParams p = testParams(res);
   p.max_range_m = 10.0;
   TraversabilityMap fold(p), anew(p);
@@ -58,7 +69,6 @@ void runTwins(unsigned refresh_every, double res) {
   ASSERT_TRUE(fold.foldChanges());
   ASSERT_FALSE(anew.foldChanges());
   for (TraversabilityMap* m : {&fold, &anew}) m->setRefreshEvery(refresh_every);
-  std::vector<Box> boxes = stepsBeamRampAndAMovingBox();
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-3.0, 3.0);
   std::size_t folded = 0, folded_grown = 0;
@@ -67,7 +77,8 @@ void runTwins(unsigned refresh_every, double res) {
       boxes[0].x0 += 0.4;
       boxes[0].x1 += 0.4;
     }
-    const octomap::point3d o(static_cast<float>(u(rng)), static_cast<float>(u(rng)), 0.6f);
+    const octomap::point3d o(static_cast<float>(u(rng)), static_cast<float>(u(rng)),
+                             heights[static_cast<std::size_t>(scan) % heights.size()]);
     std::mt19937 rng_scan(static_cast<unsigned>(scan));
     const octomap::Pointcloud pc = castScan(o, boxes, rng_scan, p.max_range_m);
     for (TraversabilityMap* m : {&fold, &anew}) ASSERT_TRUE(m->insertScanWorld(pc, o).isOk());
@@ -97,6 +108,12 @@ TEST(FoldChanges, TwinMapsHoldTheSameBitsScanAfterScan) { runTwins(1, 0.05); }
 TEST(FoldChanges, TheSameWithTheUpdateEveryThreeScans) { runTwins(3, 0.05); }
 
 TEST(FoldChanges, TheSameAtTenCentimetres) { runTwins(1, 0.1); }
+
+// An update that folds in scans from above and below a deck: the changed columns hold changes
+// on both storeys, and each voxel reads the faces of its own.
+TEST(FoldChanges, TheSameOnTwoStoreys) {
+  runTwins(3, 0.05, deckWithAStepOverAMovingBox(), {0.6f, 1.6f});
+}
 
 // The server's two copies take turns: the one that computes records its estimates and the
 // footprints it kept, the other replays both. Each copy, in its turn to compute, folds into

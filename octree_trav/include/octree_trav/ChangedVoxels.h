@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "octree_trav/ColumnFace.h"
 #include "octree_trav/VoxelIndex.h"
 
 namespace octotrav {
@@ -13,6 +14,8 @@ namespace octotrav {
 struct VoxelChange {
   IndexedVoxel before, after;
   bool had_before = false, has_after = false;
+  /// The faces of its column now: ChangedVoxels::faces()[faces_begin, faces_end).
+  uint32_t faces_begin = 0, faces_end = 0;
 
   const IndexedVoxel& either() const { return has_after ? after : before; }
 };
@@ -22,10 +25,35 @@ struct VoxelChange {
 /// table of the cells, a few hundred kilobytes for a scan's), each cell's changes together.
 class ChangedVoxels {
  public:
-  /// Replaces the changes (each key once).
+  /// Replaces the changes (each key once; in key order, a column's changes stay together).
   void assign(std::vector<VoxelChange> changes);
   void clear();
   std::size_t size() const { return changes_.size(); }
+
+  /// Finds the faces of each changed column once: faces_of(kx, ky, out) appends the column's
+  /// (ColumnFace) to out; each change then names its column's.
+  template <typename F>
+  void findColumnFaces(F&& faces_of) {
+    faces_.clear();
+    // Within a cell the changes come column by column (assign() keeps the key order).
+    for (std::size_t i = 0; i < changes_.size();) {
+      const IndexedVoxel& k = changes_[i].either();
+      const uint32_t first = static_cast<uint32_t>(faces_.size());
+      faces_of(static_cast<int>(k.kx), static_cast<int>(k.ky), faces_);
+      const uint32_t last = static_cast<uint32_t>(faces_.size());
+      for (; i < changes_.size(); ++i) {
+        const IndexedVoxel& c = changes_[i].either();
+        if (c.kx != k.kx || c.ky != k.ky) break;
+        changes_[i].faces_begin = first;
+        changes_[i].faces_end = last;
+      }
+    }
+    has_faces_ = true;
+  }
+  /// Whether findColumnFaces() ran since the last assign().
+  bool hasColumnFaces() const { return has_faces_; }
+  const ColumnFace* facesBegin(const VoxelChange& c) const { return faces_.data() + c.faces_begin; }
+  const ColumnFace* facesEnd(const VoxelChange& c) const { return faces_.data() + c.faces_end; }
 
   /// Calls f(const VoxelChange&) for each change whose column lies within the square
   /// |kx' - kx| <= r, |ky' - ky| <= r, and for some columns around it (those of the same cells).
@@ -48,6 +76,8 @@ class ChangedVoxels {
   std::vector<VoxelChange> changes_;  ///< by cell, row major over the box
   /// changes of cell (cx, cy) are [begin_[k], begin_[k + 1]), k = (cy - cy0_) w_ + (cx - cx0_)
   std::vector<uint32_t> begin_;
+  std::vector<ColumnFace> faces_;
+  bool has_faces_ = false;
   int cx0_ = 0, cy0_ = 0, w_ = 0, h_ = 0;
 };
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "octree_trav/ColumnFace.h"
 #include "octree_trav/FootprintState.h"
 #include "octree_trav/PlaneFit.h"
 #include "octree_trav/RobotParams.h"
@@ -70,6 +71,10 @@ class TraversabilityEstimator {
   VoxelAnswer infer(const VoxelIndex& index, const octomap::OcTreeKey& column_key, double z_hint,
                     double resolution) const;
 
+  /// The faces of column (kx, ky) as the index holds them (bottom up), appended to out: for
+  /// estimateFolding(), through ChangedVoxels::findColumnFaces().
+  void columnFaces(const VoxelIndex& index, int kx, int ky, std::vector<ColumnFace>& out) const;
+
   /// Surface test on the index: no occupied voxel directly above.
   static bool isSurface(const VoxelIndex& index, const octomap::OcTreeKey& k) {
     if (k[2] == 65535) return true;
@@ -114,6 +119,8 @@ class TraversabilityEstimator {
   /// From the tops and masks of the first gather (marking the face columns in st).
   FaceRise faceRiseOfTops(const IndexedVoxel& v, const FootprintColumns& foot,
                           FootprintState* st) const;
+  /// From a column's faces (columnFaces()): the same as columnRise() of that column.
+  double riseOfFaces(const IndexedVoxel& v, const ColumnFace* first, const ColumnFace* last) const;
   /// From the index: one footprint column, the columns marked, every footprint column.
   double columnRise(const VoxelIndex& index, const IndexedVoxel& v, int at) const;
   FaceRise faceRiseOfColumns(const VoxelIndex& index, const IndexedVoxel& v,
