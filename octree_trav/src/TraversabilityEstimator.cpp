@@ -419,8 +419,13 @@ VoxelEstimate TraversabilityEstimator::estimateFolding(const VoxelIndex& index,
     const int dx = static_cast<int>(k.kx) - v.kx, dy = static_cast<int>(k.ky) - v.ky;
     const int d2 = dx * dx + dy * dy;
     if (again || d2 > reach_d2 || k.kz < kz_lo || k.kz > kz_hi) return;
-    if (dx == 0 && dy == 0 && k.kz == v.kz) {
-      again = true;  // the voxel itself: every height difference moves
+    // The voxel itself: a new height moves every height difference, and a surface bit that
+    // flips makes it another estimate; a new count (or fill) changes only its own weight,
+    // folded in as any change.
+    if (dx == 0 && dy == 0 && k.kz == v.kz &&
+        !(c.had_before && c.has_after && c.before.z == c.after.z &&
+          c.before.surface() == c.after.surface())) {
+      again = true;
       return;
     }
     if (d2 <= foot_d2) {

@@ -410,9 +410,10 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
       emptied = true;
     }
     slots.assign(todo.size(), FootprintStateCache::kNone);
+    // A voxel no longer surface is looked up too: its estimate leaves its footprint invalid.
     parallelFor(todo.size(), threads_, [&](std::size_t i) {
       const IndexedVoxel& v = *todo[i];
-      if (v.surface()) slots[i] = footprints_.find(FootprintStateCache::packKey(v.kx, v.ky, v.kz));
+      slots[i] = footprints_.find(FootprintStateCache::packKey(v.kx, v.ky, v.kz));
     });
     for (std::size_t i = 0; i < todo.size(); ++i) {
       const IndexedVoxel& v = *todo[i];
