@@ -50,7 +50,9 @@ void FootprintStateCache::rehash(std::size_t table_size) {
   }
   keys_.swap(keys);
   slots_.swap(slots);
-  states_.reserve(std::min(table_size / 2, max_states_));
+  // Once, for all it may hold: a footprint's discs make moving one more than a copy, and
+  // address space not yet written costs nothing.
+  if (states_.capacity() < max_states_) states_.reserve(max_states_);
 }
 
 void FootprintStateCache::clear() {

@@ -322,13 +322,16 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
   dirty_.forEach([&](int cx, int cy, const DirtyCells::Range& r) {
     cells.push_back(DirtyCell{cx, cy, r});
   });
-  // The cells in contiguous shares, one per thread, each into a list of its own; the lists are
+  // The cells in contiguous shares, several per thread, taken as the threads finish (the
+  // cells near the robot hold most of the voxels), each into a list of its own; the lists are
   // joined in share order, so the order is the cells' whatever the threads.
   const std::size_t shares =
-      std::max<std::size_t>(1, std::min<std::size_t>(threads_, cells.size() / 256));
+      threads_ > 1
+          ? std::max<std::size_t>(1, std::min<std::size_t>(8 * threads_, cells.size() / 64))
+          : 1;
   std::vector<std::vector<const IndexedVoxel*>> parts(shares);
-  parallelFor(
-      shares, static_cast<unsigned>(shares),
+  parallelForBalanced(
+      shares, threads_,
       [&](std::size_t k) {
         std::vector<const IndexedVoxel*>& out = parts[k];
         const std::size_t a = cells.size() * k / shares, b = cells.size() * (k + 1) / shares;
@@ -353,7 +356,7 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
           });
         }
       },
-      1);
+      1, 1);
   // Pointers into the index: nothing is inserted or erased until the estimates are written.
   std::vector<const IndexedVoxel*> todo;
   if (shares == 1) {
