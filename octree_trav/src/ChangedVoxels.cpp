@@ -7,6 +7,7 @@ namespace octotrav {
 
 void ChangedVoxels::clear() {
   changes_.clear();
+  keys_.clear();
   begin_.clear();
   faces_.clear();
   has_faces_ = false;
@@ -42,7 +43,13 @@ void ChangedVoxels::assign(std::vector<VoxelChange> changes) {
   for (std::size_t k = 1; k <= cells; ++k) begin_[k] += begin_[k - 1];
   changes_.resize(changes.size());
   std::vector<uint32_t> at(begin_.begin(), begin_.end() - 1);
-  for (VoxelChange& c : changes) changes_[at[cellOf(c)]++] = c;
+  keys_.resize(changes.size());
+  for (VoxelChange& c : changes) {
+    const uint32_t i = at[cellOf(c)]++;
+    changes_[i] = c;
+    const IndexedVoxel& v = c.either();
+    keys_[i] = Key{v.kx, v.ky, v.kz};
+  }
 }
 
 }  // namespace octotrav

@@ -66,6 +66,12 @@ void FootprintStateCache::clear() {
   shift_ = 64;
 }
 
+void FootprintStateCache::empty() {
+  std::fill(keys_.begin(), keys_.end(), uint64_t{0});
+  states_.clear();
+  grown_capacity_ = 0;
+}
+
 std::size_t FootprintStateCache::memoryBytes() const {
   return keys_.capacity() * sizeof(uint64_t) + slots_.capacity() * sizeof(uint32_t) +
          states_.capacity() * sizeof(FootprintState) +

@@ -414,8 +414,7 @@ VoxelEstimate TraversabilityEstimator::estimateFolding(const VoxelIndex& index,
   bool again = false;        // a change the sums cannot take: gather anew
   bool faces_again = false;  // the column of the largest face changed: read the face columns
   uint64_t read[FootprintState::kFaceWords] = {};  // columns whose faces were read
-  changes.forEachNear(v.kx, v.ky, VoxelIndex::isqrt(reach_d2), [&](const VoxelChange& c) {
-    const IndexedVoxel& k = c.either();
+  const auto foldChange = [&](const ChangedVoxels::Key& k, const VoxelChange& c) {
     const int dx = static_cast<int>(k.kx) - v.kx, dy = static_cast<int>(k.ky) - v.ky;
     const int d2 = dx * dx + dy * dy;
     if (again || d2 > reach_d2 || k.kz < kz_lo || k.kz > kz_hi) return;
@@ -485,7 +484,8 @@ VoxelEstimate TraversabilityEstimator::estimateFolding(const VoxelIndex& index,
     };
     if (c.had_before) fold(c.before, -1);
     if (c.has_after) fold(c.after, 1);
-  });
+  };
+  changes.forEachKeyNear(v.kx, v.ky, VoxelIndex::isqrt(reach_d2), foldChange);
   if (again) {
     st.grown = std::move(levels);
     return estimate(index, v, &st);

@@ -409,7 +409,7 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
   const ChangedVoxels changes = takeChanges(folding && !replayed);
   if (folding && !replayed) {
     if (!footprints_.fits(todo.size())) {
-      footprints_.clear();
+      footprints_.empty();
       emptied = true;
     }
     slots.assign(todo.size(), FootprintStateCache::kNone);

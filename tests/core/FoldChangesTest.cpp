@@ -193,7 +193,7 @@ TEST(FoldChanges, TurningItOffForgetsWhatWasKept) {
   EXPECT_EQ(map.foldStats().kept, 0u);
 }
 
-TEST(FootprintStateCache, FindsWhatWasInsertedThroughGrowthUntilCleared) {
+TEST(FootprintStateCache, FindsWhatWasInsertedThroughGrowthUntilEmptiedOrCleared) {
   FootprintStateCache cache(100000);
   std::vector<uint64_t> keys;
   std::mt19937_64 rng(5);
@@ -220,6 +220,16 @@ TEST(FootprintStateCache, FindsWhatWasInsertedThroughGrowthUntilCleared) {
   EXPECT_TRUE(cache.fits(80000));
   EXPECT_FALSE(cache.fits(80001));
   EXPECT_GT(cache.memoryBytes(), keys.size() * sizeof(FootprintState));
+  // Emptied, it keeps its memory and takes the keys again from the start.
+  cache.empty();
+  EXPECT_EQ(cache.size(), 0u);
+  EXPECT_EQ(cache.find(keys[0]), FootprintStateCache::kNone);
+  for (std::size_t i = 0; i < 100; ++i) {
+    ASSERT_EQ(cache.find(keys[i]), FootprintStateCache::kNone);
+    EXPECT_EQ(cache.insert(keys[i]), static_cast<uint32_t>(i));
+  }
+  for (std::size_t i = 0; i < 100; ++i) ASSERT_EQ(cache.find(keys[i]), static_cast<uint32_t>(i));
+  EXPECT_EQ(cache.find(keys[100]), FootprintStateCache::kNone);
   cache.clear();
   EXPECT_EQ(cache.size(), 0u);
   EXPECT_EQ(cache.find(keys[0]), FootprintStateCache::kNone);

@@ -55,10 +55,21 @@ class ChangedVoxels {
   const ColumnFace* facesBegin(const VoxelChange& c) const { return faces_.data() + c.faces_begin; }
   const ColumnFace* facesEnd(const VoxelChange& c) const { return faces_.data() + c.faces_end; }
 
+  /// A change's key, kept apart from the change: a voxel's fold reads the keys of every change
+  /// in the cells around it and only the few in its reach read the change itself.
+  struct Key {
+    uint16_t kx, ky, kz;
+  };
+
   /// Calls f(const VoxelChange&) for each change whose column lies within the square
   /// |kx' - kx| <= r, |ky' - ky| <= r, and for some columns around it (those of the same cells).
   template <typename F>
   void forEachNear(int kx, int ky, int r, F&& f) const {
+    forEachKeyNear(kx, ky, r, [&f](const Key&, const VoxelChange& c) { f(c); });
+  }
+  /// The same, calling f(const Key&, const VoxelChange&).
+  template <typename F>
+  void forEachKeyNear(int kx, int ky, int r, F&& f) const {
     if (changes_.empty()) return;
     const int b = VoxelIndex::kCellBits;
     const int cx0 = std::max((kx - r) >> b, cx0_), cx1 = std::min((kx + r) >> b, cx0_ + w_ - 1);
@@ -67,13 +78,14 @@ class ChangedVoxels {
       const uint32_t* row = begin_.data() + static_cast<std::size_t>(cy - cy0_) * w_;
       for (int cx = cx0; cx <= cx1; ++cx) {
         const std::size_t c = static_cast<std::size_t>(cx - cx0_);
-        for (uint32_t i = row[c], e = row[c + 1]; i < e; ++i) f(changes_[i]);
+        for (uint32_t i = row[c], e = row[c + 1]; i < e; ++i) f(keys_[i], changes_[i]);
       }
     }
   }
 
  private:
   std::vector<VoxelChange> changes_;  ///< by cell, row major over the box
+  std::vector<Key> keys_;             ///< changes_[i]'s key
   /// changes of cell (cx, cy) are [begin_[k], begin_[k + 1]), k = (cy - cy0_) w_ + (cx - cx0_)
   std::vector<uint32_t> begin_;
   std::vector<ColumnFace> faces_;

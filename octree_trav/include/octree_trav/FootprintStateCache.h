@@ -28,7 +28,11 @@ class FootprintStateCache {
   /// clear(); the reference from at() until the next insert().
   uint32_t insert(uint64_t key);
   FootprintState& at(uint32_t slot) { return states_[slot]; }
+  /// Forgets every footprint and frees the memory.
   void clear();
+  /// Forgets every footprint, keeping the memory for the next ones (an update that found the
+  /// table full: the pages stay mapped, which a fresh table would fault in again).
+  void empty();
   std::size_t size() const { return states_.size(); }
   /// Whether `more` footprints fit without passing the cap.
   bool fits(std::size_t more) const { return states_.size() + more <= max_states_; }
