@@ -445,6 +445,15 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
     if (slots.empty() || slots[i] == FootprintStateCache::kNone) {
       return estimator_.estimate(index_, *todo[i]);
     }
+    // The footprints lie apart in memory, each a few cache lines: the next ones are fetched
+    // while this one is folded (a thread runs its items in order).
+    for (std::size_t j = i + 1; j <= i + 4 && j < slots.size(); ++j) {
+      if (slots[j] == FootprintStateCache::kNone) continue;
+      const char* next = reinterpret_cast<const char*>(&footprints_.at(slots[j]));
+      for (std::size_t line = 0; line < sizeof(FootprintState); line += 64) {
+        __builtin_prefetch(next + line);
+      }
+    }
     FootprintState& st = footprints_.at(slots[i]);
     const std::size_t capacity = st.grown.capacity();
     TraversabilityEstimator::Folded folded = TraversabilityEstimator::Folded::kAnew;
