@@ -66,10 +66,25 @@ void FootprintStateCache::clear() {
   shift_ = 64;
 }
 
-void FootprintStateCache::empty() {
+void FootprintStateCache::setMaxStates(std::size_t max_states) {
+  max_states_ = max_states;
+  if (states_.size() > max_states_) clear();
+}
+
+void FootprintStateCache::retainOnly(const std::vector<uint64_t>& keys) {
+  std::vector<std::pair<uint64_t, FootprintState>> kept;
+  for (uint64_t k : keys) {
+    const uint32_t slot = find(k);
+    if (slot != kNone) kept.emplace_back(k, std::move(states_[slot]));
+  }
   std::fill(keys_.begin(), keys_.end(), uint64_t{0});
   states_.clear();
   grown_capacity_ = 0;
+  for (auto& [k, st] : kept) {
+    if (find(k) != kNone) continue;  // a key given twice
+    grown_capacity_ += static_cast<std::ptrdiff_t>(st.grown.capacity());
+    states_[insert(k)] = std::move(st);
+  }
 }
 
 std::size_t FootprintStateCache::memoryBytes() const {

@@ -407,9 +407,19 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
   // The changes since the last update, as they were and are, for the footprints kept (not
   // needed where the estimates are replayed).
   const ChangedVoxels changes = takeChanges(folding && !replayed);
-  if (folding && !replayed) {
+  // An update of more voxels than the table holds keeps none (estimated anew).
+  if (folding && !replayed && todo.size() > footprints_.maxStates()) {
+    footprints_.clear();
+    emptied = true;
+  } else if (folding && !replayed) {
     if (!footprints_.fits(todo.size())) {
-      footprints_.empty();
+      // Full: only the footprints this update folds into stay (the copy that replays it keeps
+      // the same ones: it empties its table and takes this batch's).
+      std::vector<uint64_t> keys(todo.size());
+      for (std::size_t i = 0; i < todo.size(); ++i) {
+        keys[i] = FootprintStateCache::packKey(todo[i]->kx, todo[i]->ky, todo[i]->kz);
+      }
+      footprints_.retainOnly(keys);
       emptied = true;
     }
     slots.assign(todo.size(), FootprintStateCache::kNone);

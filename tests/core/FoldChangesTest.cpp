@@ -61,7 +61,7 @@ std::vector<Box> deckWithAStepOverAMovingBox() {
 // at the given heights in turn.
 void runTwins(unsigned refresh_every, double res,
               std::vector<Box> boxes = stepsBeamRampAndAMovingBox(),
-              std::vector<float> heights = {0.6f}) {
+              std::vector<float> heights = {0.6f}, std::size_t capacity = 0) {
   RobotParams p = testParams(res);
   p.max_range_m = 10.0;
   TraversabilityMap fold(p), anew(p);
@@ -69,6 +69,8 @@ void runTwins(unsigned refresh_every, double res,
   ASSERT_TRUE(fold.foldChanges());
   ASSERT_FALSE(anew.foldChanges());
   for (TraversabilityMap* m : {&fold, &anew}) m->setRefreshEvery(refresh_every);
+  if (capacity > 0) fold.setFoldCapacity(capacity);
+  std::size_t retained = 0, kept_before = 0;
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-3.0, 3.0);
   std::size_t folded = 0, folded_grown = 0;
@@ -92,6 +94,11 @@ void runTwins(unsigned refresh_every, double res,
     if (fold.traversabilityPending()) continue;
     folded += fold.foldStats().folded;
     folded_grown += fold.foldStats().folded_grown;
+    retained += fold.foldStats().kept < kept_before;
+    kept_before = fold.foldStats().kept;
+    if (capacity > 0) {
+      EXPECT_LE(fold.foldStats().kept, capacity);
+    }
     EXPECT_EQ(anew.foldStats().folded, 0u);
     expectSameScores(fold, anew);
   }
@@ -99,6 +106,9 @@ void runTwins(unsigned refresh_every, double res,
   expectSameScores(fold, anew);
   EXPECT_GT(folded, 1000u);
   EXPECT_GT(folded_grown, 1000u);  // supports that grew were folded into too
+  if (capacity > 0) {
+    EXPECT_GE(retained, 3u) << "the table never filled";
+  }
   EXPECT_GT(fold.foldStats().kept, 0u);
   EXPECT_EQ(anew.foldStats().kept, 0u);
 }
@@ -109,6 +119,12 @@ TEST(FoldChanges, TheSameWithTheUpdateEveryThreeScans) { runTwins(3, 0.05); }
 
 TEST(FoldChanges, TheSameAtTenCentimetres) { runTwins(1, 0.1); }
 
+// A table too small for the map fills again and again: each time only the footprints the
+// update folds into stay.
+TEST(FoldChanges, TheSameWhenTheTableFills) {
+  runTwins(1, 0.05, stepsBeamRampAndAMovingBox(), {0.6f}, 12000);
+}
+
 // An update that folds in scans from above and below a deck: the changed columns hold changes
 // on both storeys, and each voxel reads the faces of its own.
 TEST(FoldChanges, TheSameOnTwoStoreys) {
@@ -118,15 +134,19 @@ TEST(FoldChanges, TheSameOnTwoStoreys) {
 // The server's two copies take turns: the one that computes records its estimates and the
 // footprints it kept, the other replays both. Each copy, in its turn to compute, folds into
 // what the other kept, and the two stay equal to a map that folds every scan itself.
-TEST(FoldChanges, CopiesTakingTurnsKeepWhatTheOtherFolded) {
+void runCopiesTakingTurns(std::size_t capacity) {
   RobotParams p = testParams(0.05);
   p.max_range_m = 10.0;
   TraversabilityMap a(p), b(p), alone(p);
+  if (capacity > 0) {
+    for (TraversabilityMap* m : {&a, &b, &alone}) m->setFoldCapacity(capacity);
+  }
   std::vector<Box> boxes = stepsBeamRampAndAMovingBox();
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-3.0, 3.0);
   EstimateLog log;
   std::size_t folded[2] = {0, 0};
+  std::size_t retained = 0, kept_before = 0;
   for (int scan = 0; scan < 12; ++scan) {
     if (scan == 6) {
       boxes[0].x0 += 0.4;
@@ -149,13 +169,23 @@ TEST(FoldChanges, CopiesTakingTurnsKeepWhatTheOtherFolded) {
     ASSERT_TRUE(alone.insertScanWorld(pc, o).isOk());
     EXPECT_EQ(a.foldStats().kept, alone.foldStats().kept);
     EXPECT_EQ(b.foldStats().kept, alone.foldStats().kept);
+    retained += alone.foldStats().kept < kept_before;
+    kept_before = alone.foldStats().kept;
     expectSameScores(alone, a);
     expectSameScores(alone, b);
   }
   // Both copies folded in their turns (after the first scan, which had nothing kept).
   EXPECT_GT(folded[0], 1000u);
   EXPECT_GT(folded[1], 1000u);
+  if (capacity > 0) {
+    EXPECT_GE(retained, 1u) << "the table never filled";
+  }
 }
+
+TEST(FoldChanges, CopiesTakingTurnsKeepWhatTheOtherFolded) { runCopiesTakingTurns(0); }
+
+// The table fills: the copy that computes keeps only what it folds into, and so does the other.
+TEST(FoldChanges, CopiesTakingTurnsWhenTheTableFills) { runCopiesTakingTurns(12000); }
 
 // Voxels finer than the footprint's face columns allow (a 0.35 m footprint at 0.03 m is 24
 // columns across): nothing is kept or looked up, and the map is what estimating anew gives.
@@ -193,7 +223,7 @@ TEST(FoldChanges, TurningItOffForgetsWhatWasKept) {
   EXPECT_EQ(map.foldStats().kept, 0u);
 }
 
-TEST(FootprintStateCache, FindsWhatWasInsertedThroughGrowthUntilEmptiedOrCleared) {
+TEST(FootprintStateCache, FindsWhatWasInsertedThroughGrowthUntilForgotten) {
   FootprintStateCache cache(100000);
   std::vector<uint64_t> keys;
   std::mt19937_64 rng(5);
@@ -220,16 +250,23 @@ TEST(FootprintStateCache, FindsWhatWasInsertedThroughGrowthUntilEmptiedOrCleared
   EXPECT_TRUE(cache.fits(80000));
   EXPECT_FALSE(cache.fits(80001));
   EXPECT_GT(cache.memoryBytes(), keys.size() * sizeof(FootprintState));
-  // Emptied, it keeps its memory and takes the keys again from the start.
-  cache.empty();
-  EXPECT_EQ(cache.size(), 0u);
-  EXPECT_EQ(cache.find(keys[0]), FootprintStateCache::kNone);
+  // Keeping only some, it finds those with what they held and nothing else; it takes new
+  // keys again.
+  std::vector<uint64_t> some(keys.begin(), keys.begin() + 100);
+  some.push_back(keys[5]);                                    // given twice
+  some.push_back(FootprintStateCache::packKey(7, 7, 7) + 1);  // never inserted
+  cache.retainOnly(some);
+  EXPECT_EQ(cache.size(), 100u);
   for (std::size_t i = 0; i < 100; ++i) {
-    ASSERT_EQ(cache.find(keys[i]), FootprintStateCache::kNone);
-    EXPECT_EQ(cache.insert(keys[i]), static_cast<uint32_t>(i));
+    const uint32_t slot = cache.find(keys[i]);
+    ASSERT_NE(slot, FootprintStateCache::kNone);
+    EXPECT_EQ(cache.at(slot).plane.count, static_cast<int32_t>(keys[i] & 0x7FFFFFFF));
   }
-  for (std::size_t i = 0; i < 100; ++i) ASSERT_EQ(cache.find(keys[i]), static_cast<uint32_t>(i));
   EXPECT_EQ(cache.find(keys[100]), FootprintStateCache::kNone);
+  EXPECT_EQ(cache.find(some.back()), FootprintStateCache::kNone);
+  const uint32_t fresh = cache.insert(keys[100]);
+  EXPECT_EQ(cache.find(keys[100]), fresh);
+  EXPECT_EQ(cache.size(), 101u);
   cache.clear();
   EXPECT_EQ(cache.size(), 0u);
   EXPECT_EQ(cache.find(keys[0]), FootprintStateCache::kNone);

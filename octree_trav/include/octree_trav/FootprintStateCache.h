@@ -30,10 +30,14 @@ class FootprintStateCache {
   FootprintState& at(uint32_t slot) { return states_[slot]; }
   /// Forgets every footprint and frees the memory.
   void clear();
-  /// Forgets every footprint, keeping the memory for the next ones (an update that found the
-  /// table full: the pages stay mapped, which a fresh table would fault in again).
-  void empty();
+  /// Forgets every footprint but those of `keys` (packed), keeping the memory for the next ones
+  /// (an update that found the table full keeps the footprints it is about to fold into: the
+  /// ones around the robot).
+  void retainOnly(const std::vector<uint64_t>& keys);
   std::size_t size() const { return states_.size(); }
+  /// The cap; a table holding more than a new cap is cleared.
+  void setMaxStates(std::size_t max_states);
+  std::size_t maxStates() const { return max_states_; }
   /// Whether `more` footprints fit without passing the cap.
   bool fits(std::size_t more) const { return states_.size() + more <= max_states_; }
   /// Bytes held (the table, the footprints and their grown discs).

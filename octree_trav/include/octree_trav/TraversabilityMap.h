@@ -162,6 +162,10 @@ class TraversabilityMap {
   /// difference). Turning it off forgets what it kept.
   void setFoldChanges(bool on);
   bool foldChanges() const { return fold_on_; }
+  /// The most footprints kept (131,072 by default, about 30 MB and more for grown supports):
+  /// an update that would pass it keeps only those it folds into.
+  void setFoldCapacity(std::size_t footprints) { footprints_.setMaxStates(footprints); }
+  std::size_t foldCapacity() const { return footprints_.maxStates(); }
   /// Footprints kept, and estimates of the last update that folded changes in (of them, into
   /// a grown support) / read anew.
   struct FoldStats {
