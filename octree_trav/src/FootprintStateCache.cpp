@@ -88,8 +88,10 @@ void FootprintStateCache::retainOnly(const std::vector<uint64_t>& keys) {
 }
 
 std::size_t FootprintStateCache::memoryBytes() const {
+  // The footprints held, not the capacity reserved for the cap: pages not yet written are not
+  // memory the process holds.
   return keys_.capacity() * sizeof(uint64_t) + slots_.capacity() * sizeof(uint32_t) +
-         states_.capacity() * sizeof(FootprintState) +
+         states_.size() * sizeof(FootprintState) +
          static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, grown_capacity_)) *
              sizeof(FootprintState::Level);
 }

@@ -40,7 +40,7 @@ class FootprintStateCache {
   std::size_t maxStates() const { return max_states_; }
   /// Whether `more` footprints fit without passing the cap.
   bool fits(std::size_t more) const { return states_.size() + more <= max_states_; }
-  /// Bytes held (the table, the footprints and their grown discs).
+  /// Bytes held (the table, the footprints and their grown discs; not the cap's reserve).
   std::size_t memoryBytes() const;
   /// Counts the grown discs' capacity (FootprintState::grown) that the footprints' owners
   /// added (or took away, negative), so that memoryBytes() need not read every footprint.
