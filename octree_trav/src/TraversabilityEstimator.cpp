@@ -102,27 +102,38 @@ TravState TraversabilityEstimator::state(float t, float sigma2) const {
   return t < p_.t_threshold ? TravState::kTraversable : TravState::kNonTraversable;
 }
 
+inline TraversabilityEstimator::DiscPart TraversabilityEstimator::discPart(const IndexedVoxel& u,
+                                                                           const FootRules& r) {
+  DiscPart p;
+  const double dz = static_cast<double>(u.z) - r.zs;
+  p.seen = dz >= -r.band && dz <= r.clearance;
+  if (u.surface() && std::abs(dz) <= r.band) {
+    // Bayesian generalized kernel inference: each supporting voxel is a pseudo-observation of
+    // weight k(d) * min(n, n_sat) / n_sat; the same weights fit the plane.
+    p.n_eff = (u.flags & kFlagFilled) ? r.n_sat : std::min<int>(u.n, r.n_sat);
+    // Heights are multiples of res / 16 above their voxel's floor: the difference is one too.
+    const double q = dz * r.inv_q;
+    p.qz = static_cast<int64_t>(q < 0.0 ? q - 0.5 : q + 0.5);
+  }
+  return p;
+}
+
 inline TraversabilityEstimator::FootPart TraversabilityEstimator::footPart(const FootColumn& fc,
                                                                            const IndexedVoxel& u,
                                                                            const FootRules& r) {
+  // A disc's part (footprint's are the first disc's), and what only the footprint reads.
+  const DiscPart d = discPart(u, r);
   FootPart p;
   const double dz = static_cast<double>(u.z) - r.zs;
   p.top = u.kz <= r.kz_band_hi && u.kz >= r.vkz && fc.sector >= 0 && u.surface() && dz > 0.0 &&
           dz <= r.band;
-  p.seen = fc.sector >= 0 && dz >= -r.band && dz <= r.clearance;
+  p.seen = fc.sector >= 0 && d.seen;
   p.obstacle = dz > r.h_crit && dz <= r.clearance;
-  if (u.surface() && std::abs(dz) <= r.band) {
-    const int n_eff = (u.flags & kFlagFilled) ? r.n_sat : std::min<int>(u.n, r.n_sat);
-    if (n_eff > 0) {
-      // Bayesian generalized kernel inference: each supporting voxel is a pseudo-observation of
-      // weight k(d) * min(n, n_sat) / n_sat; the same weights fit the plane.
-      p.plane = true;
-      p.w = fc.k0_q * n_eff;
-      // Heights are multiples of res / 16 above their voxel's floor: the difference is one too.
-      const double q = dz * r.inv_q;
-      p.qz = static_cast<int64_t>(q < 0.0 ? q - 0.5 : q + 0.5);
-      p.h = std::abs(static_cast<double>(static_cast<float>(dz))) - fc.d * r.tan_s;
-    }
+  if (d.n_eff > 0) {
+    p.plane = true;
+    p.w = fc.k0_q * d.n_eff;
+    p.qz = d.qz;
+    p.h = std::abs(static_cast<double>(static_cast<float>(dz))) - fc.d * r.tan_s;
   }
   return p;
 }
@@ -132,20 +143,6 @@ inline void TraversabilityEstimator::addPart(FootprintState& s, const FootColumn
   if (p.seen) s.seen[fc.sector] += sign;
   s.obstacles += p.obstacle ? sign : 0;
   if (p.plane && p.w > 0) s.plane.add(p.w, fc.ix, fc.iy, p.qz, sign);
-}
-
-inline TraversabilityEstimator::DiscPart TraversabilityEstimator::discPart(const IndexedVoxel& u,
-                                                                           const FootRules& r) {
-  // The same tests and quantisation as footPart(): a disc holds the footprint.
-  DiscPart p;
-  const double dz = static_cast<double>(u.z) - r.zs;
-  p.seen = dz >= -r.band && dz <= r.clearance;
-  if (u.surface() && std::abs(dz) <= r.band) {
-    p.n_eff = (u.flags & kFlagFilled) ? r.n_sat : std::min<int>(u.n, r.n_sat);
-    const double q = dz * r.inv_q;
-    p.qz = static_cast<int64_t>(q < 0.0 ? q - 0.5 : q + 0.5);
-  }
-  return p;
 }
 
 TraversabilityEstimator::FootRules TraversabilityEstimator::rulesFor(const IndexedVoxel& v) const {

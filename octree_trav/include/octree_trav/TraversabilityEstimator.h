@@ -55,8 +55,8 @@ class TraversabilityEstimator {
   /// The estimate of v from its gathers as `state` held them before `changes` (every voxel
   /// changed since, as it was and as it is), with those changes folded in: the same result as
   /// estimate(), without reading the footprint or the discs again. Where a change cannot be
-  /// folded in (v itself, the voxel that gave the step, a support that now grows past the discs
-  /// kept) v is estimated anew.
+  /// folded in (v's own height or surface bit, the voxel that gave the step, a support that now
+  /// grows past the discs kept) v is estimated anew.
   /// `state` is brought up to date. `how` (if given) says whether the changes were folded in,
   /// into a footprint or into a grown support, or the estimate was made anew.
   enum class Folded { kAnew, kFootprint, kGrown };
@@ -132,7 +132,7 @@ class TraversabilityEstimator {
   double radius_vox_;  // footprint radius in voxel edges
   double rmax_vox_;    // largest support radius in voxel edges
   // Per growth level (0: the footprint): the support radius [m], the disc's squared radius
-  // [voxel edges^2] and the kernel in 2^-16 by squared distance (0 where the kernel is).
+  // [voxel edges^2] and the kernel in 2^-16 by squared distance (0 where the kernel is 0).
   std::vector<double> radii_;
   std::vector<int> disc_d2_;
   std::vector<std::vector<int64_t>> kernel_q_;
