@@ -412,26 +412,23 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
     footprints_.clear();
     emptied = true;
   } else if (folding && !replayed) {
+    std::vector<uint64_t> keys(todo.size());
+    for (std::size_t i = 0; i < todo.size(); ++i) {
+      keys[i] = FootprintStateCache::packKey(todo[i]->kx, todo[i]->ky, todo[i]->kz);
+    }
     if (!footprints_.fits(todo.size())) {
       // Full: only the footprints this update folds into stay (the copy that replays it keeps
       // the same ones: it empties its table and takes this batch's).
-      std::vector<uint64_t> keys(todo.size());
-      for (std::size_t i = 0; i < todo.size(); ++i) {
-        keys[i] = FootprintStateCache::packKey(todo[i]->kx, todo[i]->ky, todo[i]->kz);
-      }
       footprints_.retainOnly(keys);
       emptied = true;
     }
     slots.assign(todo.size(), FootprintStateCache::kNone);
     // A voxel no longer surface is looked up too: its estimate leaves its footprint invalid.
-    parallelFor(todo.size(), threads_, [&](std::size_t i) {
-      const IndexedVoxel& v = *todo[i];
-      slots[i] = footprints_.find(FootprintStateCache::packKey(v.kx, v.ky, v.kz));
-    });
+    parallelFor(todo.size(), threads_,
+                [&](std::size_t i) { slots[i] = footprints_.find(keys[i]); });
     for (std::size_t i = 0; i < todo.size(); ++i) {
-      const IndexedVoxel& v = *todo[i];
-      if (v.surface() && slots[i] == FootprintStateCache::kNone) {
-        slots[i] = footprints_.insert(FootprintStateCache::packKey(v.kx, v.ky, v.kz));
+      if (todo[i]->surface() && slots[i] == FootprintStateCache::kNone) {
+        slots[i] = footprints_.insert(keys[i]);
       }
     }
   } else if (replayed) {
@@ -455,10 +452,9 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
     if (slots.empty() || slots[i] == FootprintStateCache::kNone) {
       return estimator_.estimate(index_, *todo[i]);
     }
-    // The footprints lie apart in memory, each a few cache lines: the next ones are fetched
-    // while this one is folded (a thread runs its items in order).
-    for (std::size_t j = i + 1; j <= i + 4 && j < slots.size(); ++j) {
-      if (slots[j] == FootprintStateCache::kNone) continue;
+    // The footprints lie apart in memory, each a few cache lines: the one four items on is
+    // fetched while this one is folded (a thread runs its items in order).
+    if (const std::size_t j = i + 4; j < slots.size() && slots[j] != FootprintStateCache::kNone) {
       const char* next = reinterpret_cast<const char*>(&footprints_.at(slots[j]));
       for (std::size_t line = 0; line < sizeof(FootprintState); line += 64) {
         __builtin_prefetch(next + line);
