@@ -346,6 +346,12 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
             // that disc can change it.
             const int r = static_cast<int>(v.reach);
             if (r + 1 < dist) return;
+            // Not a surface voxel, and its node says so already: its estimate is that again
+            // (whatever changed around it) and writes nothing. A wall's voxels, re-measured.
+            if (!v.surface() && v.node_bits == 0 && v.t_q == TravOcTreeNode::kNoScore &&
+                std::isnan(v.sigma2)) {
+              return;
+            }
             if (v.reach != 0xFFFF && (v.kx != last_x || v.ky != last_y || r != last_r)) {
               last_x = v.kx;
               last_y = v.ky;
@@ -424,12 +430,15 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
     }
     slots.assign(todo.size(), FootprintStateCache::kNone);
     // A voxel no longer surface is looked up too: its estimate leaves its footprint invalid.
-    parallelFor(todo.size(), threads_,
-                [&](std::size_t i) { slots[i] = footprints_.find(keys[i]); });
+    // A surface voxel with none is marked for a slot, so that the inserts after read no index
+    // entry again.
+    constexpr uint32_t kToInsert = FootprintStateCache::kNone - 1;
+    parallelFor(todo.size(), threads_, [&](std::size_t i) {
+      const uint32_t slot = footprints_.find(keys[i]);
+      slots[i] = slot == FootprintStateCache::kNone && todo[i]->surface() ? kToInsert : slot;
+    });
     for (std::size_t i = 0; i < todo.size(); ++i) {
-      if (todo[i]->surface() && slots[i] == FootprintStateCache::kNone) {
-        slots[i] = footprints_.insert(keys[i]);
-      }
+      if (slots[i] == kToInsert) slots[i] = footprints_.insert(keys[i]);
     }
   } else if (replayed) {
     // The estimates were made by the copy that recorded them: keep what it kept.
