@@ -72,19 +72,29 @@ void FootprintStateCache::setMaxStates(std::size_t max_states) {
 }
 
 void FootprintStateCache::retainOnly(const std::vector<uint64_t>& keys) {
-  std::vector<std::pair<uint64_t, FootprintState>> kept;
+  // The kept footprints move down in place, in slot order (a slot never moves up, so none is
+  // overwritten before it has moved): no copy of them, and the memory stays for the next ones.
+  std::vector<std::pair<uint32_t, uint64_t>> kept;  // slot, key
+  kept.reserve(keys.size());
   for (uint64_t k : keys) {
     const uint32_t slot = find(k);
-    if (slot != kNone) kept.emplace_back(k, std::move(states_[slot]));
+    if (slot != kNone) kept.emplace_back(slot, k);
   }
+  std::sort(kept.begin(), kept.end());
+  kept.erase(std::unique(kept.begin(), kept.end()), kept.end());  // a key given twice
   std::fill(keys_.begin(), keys_.end(), uint64_t{0});
-  states_.clear();
+  const std::size_t mask = keys_.size() - 1;
   grown_capacity_ = 0;
-  for (auto& [k, st] : kept) {
-    if (find(k) != kNone) continue;  // a key given twice
-    grown_capacity_ += static_cast<std::ptrdiff_t>(st.grown.capacity());
-    states_[insert(k)] = std::move(st);
+  for (std::size_t j = 0; j < kept.size(); ++j) {
+    const auto [slot, key] = kept[j];
+    if (slot != j) states_[j] = std::move(states_[slot]);
+    grown_capacity_ += static_cast<std::ptrdiff_t>(states_[j].grown.capacity());
+    std::size_t i = home(key);
+    while (keys_[i] != 0) i = (i + 1) & mask;
+    keys_[i] = key + 1;
+    slots_[i] = static_cast<uint32_t>(j);
   }
+  states_.resize(kept.size());
 }
 
 std::size_t FootprintStateCache::memoryBytes() const {
