@@ -17,6 +17,7 @@ octotrav_library(octotrav_core SHARED SOURCES
   src/TraversabilityEstimator.cpp
   src/ColumnInference.cpp
   src/PredictionMemo.cpp
+  src/TreeSearchBatch.cpp
   src/TraversabilityMap.cpp
 )
 target_include_directories(octotrav_core PUBLIC

@@ -18,6 +18,7 @@
 #include "octree_trav/ParallelFor.h"
 #include "octree_trav/PredictionMemo.h"
 #include "octree_trav/TreePathCursor.h"
+#include "octree_trav/TreeSearchBatch.h"
 
 namespace octotrav {
 
@@ -225,8 +226,9 @@ void TraversabilityMap::rebuildIndex() {
   }
 }
 
-bool TraversabilityMap::writeEstimate(IndexedVoxel* v, const VoxelEstimate& e,
-                                      TreePathCursor& nodes) {
+template <typename NodeOf>
+bool TraversabilityMap::writeEstimateWith(IndexedVoxel* v, const VoxelEstimate& e,
+                                          NodeOf&& node_of) {
   const uint16_t reach = reachOf(e);
   // A score whose support stayed at the footprint says so in its node, for a map loaded later.
   const bool local = e.surface && reach <= footprint_reach_;
@@ -241,7 +243,7 @@ bool TraversabilityMap::writeEstimate(IndexedVoxel* v, const VoxelEstimate& e,
     v->reach = reach;
     return false;
   }
-  TravOcTreeNode* node = nodes.search(v->key());
+  TravOcTreeNode* node = node_of();
   if (!node) return false;
   const uint16_t old_t = node->scoreQuantized();
   const float old_s = node->sigma2();
@@ -265,6 +267,16 @@ bool TraversabilityMap::writeEstimate(IndexedVoxel* v, const VoxelEstimate& e,
   const uint8_t answer_flags = static_cast<uint8_t>(~TravOcTreeNode::kFlagLocalSupport);
   return old_t != node->scoreQuantized() || !same_sigma ||
          (old_f & answer_flags) != (node->flags() & answer_flags);
+}
+
+bool TraversabilityMap::writeEstimate(IndexedVoxel* v, const VoxelEstimate& e,
+                                      TreePathCursor& nodes) {
+  return writeEstimateWith(v, e, [&] { return nodes.search(v->key()); });
+}
+
+bool TraversabilityMap::writeEstimate(IndexedVoxel* v, const VoxelEstimate& e,
+                                      TravOcTreeNode* node) {
+  return writeEstimateWith(v, e, [node] { return node; });
 }
 
 std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeKey>& changed) {
@@ -388,8 +400,7 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
   }
   // Each estimate is written as soon as it is made, on its thread: writing touches only the
   // voxel's own node and index entry, which no estimate reads (they read heights, counts and
-  // flags), and the tree look-up of each node is a chain of cache misses worth sharing out.
-  // The todo list runs cell by cell: consecutive look-ups share most of their path.
+  // flags), and the tree look-ups are chains of cache misses worth sharing out.
   // Per voxel: whether its answer changed (kChanged), and what kind of estimate it was.
   constexpr uint8_t kChanged = 1, kFootprint = 2, kGrown = 4;
   // Stayed at the footprint: the same test as the node's local-support flag (writeEstimate).
@@ -399,10 +410,28 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
     return o;
   };
   std::vector<uint8_t> answer_changed(todo.size(), 0);
-  const auto cursor = [this] { return TreePathCursor(*tree_); };
-  const auto write = [&](TreePathCursor& nodes, std::size_t i) {
-    answer_changed[i] =
-        outcome(results[i], writeEstimate(const_cast<IndexedVoxel*>(todo[i]), results[i], nodes));
+  // Each thread finds the nodes of its items a window at a time, all paths at once (their cache
+  // misses overlap): the threads take windows whole (the grain below is one window).
+  constexpr std::size_t kWindow = 64;
+  struct NodeWindow {
+    std::size_t base = std::numeric_limits<std::size_t>::max();
+    TravOcTreeNode* nodes[kWindow];
+  };
+  const auto window = [] { return NodeWindow{}; };
+  const auto nodeOf = [&](NodeWindow& w, std::size_t i) {
+    const std::size_t b = i - i % kWindow;
+    if (b != w.base) {
+      const std::size_t m = std::min(kWindow, todo.size() - b);
+      octomap::OcTreeKey keys[kWindow];
+      for (std::size_t j = 0; j < m; ++j) keys[j] = todo[b + j]->key();
+      searchTreeBatch(*tree_, keys, m, w.nodes);
+      w.base = b;
+    }
+    return w.nodes[i - b];
+  };
+  const auto write = [&](NodeWindow& w, std::size_t i) {
+    answer_changed[i] = outcome(
+        results[i], writeEstimate(const_cast<IndexedVoxel*>(todo[i]), results[i], nodeOf(w, i)));
   };
   if (!replayed && replay_) ++replay_->mismatches_;
   // Each surface voxel's kept footprint (slots looked up by the threads at once, then the
@@ -481,22 +510,26 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
     return e;
   };
   if (replayed) {
-    parallelForBalancedWith(todo.size(), threads_, cursor, write);
+    parallelForBalancedWith(todo.size(), threads_, window, write, kWindow);
   } else if (record_) {
     results.resize(todo.size());
-    parallelForBalancedWith(todo.size(), threads_, cursor,
-                            [&](TreePathCursor& nodes, std::size_t i) {
-                              results[i] = estimateOf(i);
-                              write(nodes, i);
-                            });
+    parallelForBalancedWith(
+        todo.size(), threads_, window,
+        [&](NodeWindow& w, std::size_t i) {
+          results[i] = estimateOf(i);
+          write(w, i);
+        },
+        kWindow);
   } else {
     // Nothing keeps the estimates: each is written and dropped (no list of them to fill).
     parallelForBalancedWith(
-        todo.size(), threads_, cursor, [&](TreePathCursor& nodes, std::size_t i) {
+        todo.size(), threads_, window,
+        [&](NodeWindow& w, std::size_t i) {
           const VoxelEstimate e = estimateOf(i);
-          answer_changed[i] =
-              outcome(e, writeEstimate(const_cast<IndexedVoxel*>(todo[i]), e, nodes));
-        });
+          answer_changed[i] = outcome(
+              e, writeEstimate(const_cast<IndexedVoxel*>(todo[i]), e, nodeOf(w, i)));
+        },
+        kWindow);
   }
   if (record_) {
     EstimateLog::Batch b;

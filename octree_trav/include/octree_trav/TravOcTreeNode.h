@@ -83,6 +83,10 @@ class TravOcTreeNode : public octomap::OcTreeNode {
   bool operator==(const TravOcTreeNode& rhs) const;
   bool operator!=(const TravOcTreeNode& rhs) const { return !(*this == rhs); }
 
+  /// The array of the children's pointers (nullptr without children): what a search reads
+  /// next, for a prefetch (searchTreeBatch).
+  const void* childrenArray() const { return children; }
+
   /// The node's bytes of a .ot file; the stream forms, which OctoMap's generic code calls, write
   /// a last touch of 0 and drop the one read (TravOcTree's reader and writer carry it).
   std::istream& readData(std::istream& s);

@@ -241,6 +241,11 @@ class TraversabilityMap {
   std::size_t updatePending();
   /// Writes an estimate to the node and the index entry v; returns whether the answer changed.
   bool writeEstimate(IndexedVoxel* v, const VoxelEstimate& e, TreePathCursor& nodes);
+  /// The same, to v's node found already (searchTreeBatch; nullptr: none).
+  bool writeEstimate(IndexedVoxel* v, const VoxelEstimate& e, TravOcTreeNode* node);
+  /// The two above: node_of() is called only when the node must change.
+  template <typename NodeOf>
+  bool writeEstimateWith(IndexedVoxel* v, const VoxelEstimate& e, NodeOf&& node_of);
   VoxelAnswer answerFrom(const IndexedVoxel& v) const;
   /// A prediction for a column with no voxel near z, through the memo.
   VoxelAnswer predict(const octomap::OcTreeKey& key, double z) const;
