@@ -526,8 +526,8 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
         todo.size(), threads_, window,
         [&](NodeWindow& w, std::size_t i) {
           const VoxelEstimate e = estimateOf(i);
-          answer_changed[i] = outcome(
-              e, writeEstimate(const_cast<IndexedVoxel*>(todo[i]), e, nodeOf(w, i)));
+          answer_changed[i] =
+              outcome(e, writeEstimate(const_cast<IndexedVoxel*>(todo[i]), e, nodeOf(w, i)));
         },
         kWindow);
   }

@@ -90,8 +90,8 @@ TEST(SearchTreeBatch, FindsWhatSearchFinds) {
   keys.emplace_back(0, 0, 0);
   keys.emplace_back(65535, 65535, 65535);
   std::shuffle(keys.begin(), keys.end(), std::mt19937(5));
-  for (const std::size_t n : {keys.size(), std::size_t{1}, std::size_t{64}, std::size_t{65},
-                              std::size_t{200}}) {
+  for (const std::size_t n :
+       {keys.size(), std::size_t{1}, std::size_t{64}, std::size_t{65}, std::size_t{200}}) {
     std::vector<TravOcTreeNode*> found(n, reinterpret_cast<TravOcTreeNode*>(1));
     searchTreeBatch(*tree, keys.data(), n, found.data());
     std::size_t hits = 0, misses = 0, pruned = 0;
