@@ -33,6 +33,10 @@ void searchTreeBatch(const TravOcTree& tree, const octomap::OcTreeKey* keys, std
       }
       n_open = kept;
     }
+    // The nodes found, read next by the caller.
+    for (std::size_t j = 0; j < m; ++j) {
+      if (out[base + j]) __builtin_prefetch(out[base + j]);
+    }
   }
 }
 
