@@ -1,6 +1,7 @@
 # The core: a shared library, so that the TravOcTree registration is never dropped and
 # AbstractOcTree::read finds the type in every program that links it.
 octotrav_library(octotrav_core SHARED SOURCES
+  src/HugePages.cpp
   src/NodePool.cpp
   src/WorkerPool.cpp
   src/TravOcTreeNode.cpp

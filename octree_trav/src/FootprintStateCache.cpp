@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "octree_trav/HugePages.h"
+
 namespace octotrav {
 
 namespace {
@@ -52,7 +54,10 @@ void FootprintStateCache::rehash(std::size_t table_size) {
   slots_.swap(slots);
   // Once, for all it may hold: a footprint's discs make moving one more than a copy, and
   // address space not yet written costs nothing.
-  if (states_.capacity() < max_states_) states_.reserve(max_states_);
+  if (states_.capacity() < max_states_) {
+    states_.reserve(max_states_);
+    adviseHugePages(states_.data(), states_.capacity() * sizeof(FootprintState));
+  }
 }
 
 void FootprintStateCache::clear() {

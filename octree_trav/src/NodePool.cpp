@@ -3,6 +3,8 @@
 #include <mutex>
 #include <new>
 
+#include "octree_trav/HugePages.h"
+
 namespace octotrav {
 
 namespace {
@@ -72,7 +74,11 @@ struct CacheFlusher {
 thread_local CacheFlusher t_flusher;
 
 char* newChunk(Shared& s) {
-  char* chunk = static_cast<char*>(::operator new(NodePool::kChunkBytes));
+  // Aligned to its size, so that it can be one huge page (adviseHugePages): the tree's walks
+  // miss the TLB far less, and a chunk costs one page fault instead of 512.
+  char* chunk = static_cast<char*>(
+      ::operator new (NodePool::kChunkBytes, std::align_val_t{NodePool::kChunkBytes}));
+  adviseHugePages(chunk, NodePool::kChunkBytes);
   s.reserved += NodePool::kChunkBytes;
   return chunk;
 }

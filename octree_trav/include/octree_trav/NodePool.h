@@ -15,7 +15,7 @@ namespace octotrav {
 class NodePool {
  public:
   static constexpr std::size_t kBlockBytes = 24;
-  static constexpr std::size_t kChunkBytes = std::size_t{1} << 20;
+  static constexpr std::size_t kChunkBytes = std::size_t{1} << 21;
 
   /// A block of kBlockBytes, aligned for any node; throws std::bad_alloc when out of memory.
   static void* allocate();
