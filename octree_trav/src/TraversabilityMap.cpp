@@ -617,11 +617,37 @@ void TraversabilityMap::indexChanges(const std::vector<octomap::OcTreeKey>& keys
   const bool folding = foldingChanges();
   std::vector<octomap::OcTreeKey> changed;
   changed.reserve(keys.size());
+  const int n_sat = std::max(1, params_.saturation_points);
+  // With the batch's leaves, each key once, the keys that change nothing the estimator reads
+  // (most of them: re-measured voxels, and free ones that stay free) are found by the threads
+  // at once: the index is only read, and an unchanged entry's count set (each key's own entry).
+  // The rest are applied below, in order, as before.
+  std::vector<uint8_t> unchanged;
+  if (leaves && unique) {
+    unchanged.assign(keys.size(), 0);
+    parallelFor(keys.size(), threads_, [&](std::size_t i) {
+      const TravOcTreeNode& node = (*leaves)[i];
+      if (!tree_->isNodeOccupied(&node)) {
+        unchanged[i] = index_.find(keys[i]) == nullptr;
+        return;
+      }
+      const IndexedVoxel fresh = indexedFrom(keys[i], node);
+      IndexedVoxel* old = index_.findMutable(keys[i]);
+      if (old && sameEstimatorInput(*old, fresh, n_sat)) {
+        old->n = fresh.n;
+        unchanged[i] = 1;
+      }
+    });
+  }
   // Nothing below creates or deletes a node.
   TreePathCursor nodes(*tree_);
   for (std::size_t i = 0; i < keys.size(); ++i) {
     const octomap::OcTreeKey& k = keys[i];
     if (!unique && !seen.insert(packKey(k)).second) continue;
+    if (!unchanged.empty() && unchanged[i]) {
+      ++last_unchanged_;
+      continue;
+    }
     changed.push_back(k);
     // The batch's copy of the leaf spares a search: a tree look-up here was mostly cache misses.
     TravOcTreeNode* searched = leaves ? nullptr : nodes.search(k);
@@ -629,7 +655,7 @@ void TraversabilityMap::indexChanges(const std::vector<octomap::OcTreeKey>& keys
     if (node && tree_->isNodeOccupied(node)) {
       const IndexedVoxel fresh = indexedFrom(k, *node);
       IndexedVoxel* old = index_.findMutable(k);
-      if (old && sameEstimatorInput(*old, fresh, std::max(1, params_.saturation_points))) {
+      if (old && sameEstimatorInput(*old, fresh, n_sat)) {
         // Re-measured but unchanged as the estimator sees it: nothing depends on the change.
         old->n = fresh.n;
         changed.pop_back();
