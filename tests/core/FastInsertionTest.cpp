@@ -202,8 +202,8 @@ TEST(FastInsertion, TheThreadCountDoesNotChangeTheMap) {
   EXPECT_EQ(one.counts().surface_voxels, two.counts().surface_voxels);
 }
 
-// Random hits and misses, batched (on one thread, and split between two) and one key at a
-// time: the same leaves, the same node count.
+// Random hits and misses, batched (on one thread, and cut into subtrees for two or three) and one
+// key at a time: the same leaves, the same node count.
 class TravOcTreeBatch : public ::testing::TestWithParam<unsigned> {};
 
 TEST_P(TravOcTreeBatch, EqualsUpdatingOneKeyAtATime) {
@@ -273,7 +273,7 @@ TEST_P(TravOcTreeBatch, EqualsUpdatingOneKeyAtATime) {
   EXPECT_FLOAT_EQ(batch_tree.getRoot()->getLogOdds(), seq_tree.getRoot()->getLogOdds());
 }
 
-INSTANTIATE_TEST_SUITE_P(Threads, TravOcTreeBatch, ::testing::Values(1u, 2u));
+INSTANTIATE_TEST_SUITE_P(Threads, TravOcTreeBatch, ::testing::Values(1u, 2u, 3u));
 
 // One scan both ways: the same occupied voxels, nearly the same free space.
 TEST(FastInsertion, MatchesExactInsertionOnAScan) {

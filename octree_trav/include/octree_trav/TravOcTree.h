@@ -49,7 +49,8 @@ class TravOcTree : public octomap::OccupancyOcTreeBase<TravOcTreeNode> {
   /// leaves end as OctoMap's updateNode would leave them one key at a time (same clamping,
   /// same pruning), but each inner node on the way is visited, pruned and refreshed once.
   /// Appends to `changed` the hits and the misses that turned an occupied voxel free, in batch
-  /// order. With threads = 2, disjoint subtrees are updated on two threads (same result).
+  /// order. With threads > 1, the batch is cut into subtrees of similar size that the threads
+  /// take as each gets free, the nodes above them finished after (same result).
   /// With `changed_leaves`, also appends, for each key appended to `changed`, a copy of its
   /// leaf as the batch left it (the node's value, no children): the caller reads the changed
   /// leaves without a search, each taken while the batch had it in cache.
@@ -144,8 +145,19 @@ class TravOcTree : public octomap::OccupancyOcTreeBase<TravOcTreeNode> {
   /// Reads the nodes from memory; bytes left over are reported through `rest`.
   bool readDataFrom(const char* begin, const char* end, const char*& rest);
   struct BatchContext;
+  struct BatchPlan;
   void applyKeyUpdatesRecurs(TravOcTreeNode* node, bool just_created, unsigned depth,
                              const KeyUpdate* begin, const KeyUpdate* end, BatchContext& ctx);
+  /// Cuts a batch into subtrees of at most `grain` updates (the threads' tasks), making the
+  /// nodes above them on the way; those nodes are finished once the tasks are done.
+  void planKeyUpdates(TravOcTreeNode* node, bool just_created, unsigned depth,
+                      const KeyUpdate* begin, const KeyUpdate* end, std::ptrdiff_t grain,
+                      float clamp_min, BatchPlan& plan);
+  /// A pruned leaf that only misses into clamped free space reach: nothing to do below it.
+  static bool onlyNoopMisses(const TravOcTreeNode* node, const KeyUpdate* begin,
+                             const KeyUpdate* end, float clamp_min);
+  /// An inner node after its children: pruned, or given their maximum.
+  void finishKeyUpdates(TravOcTreeNode* node);
   /// Last touch [s] of the touched nodes, by touchKey: rare, so kept out of every node. An
   /// entry means something only while its node's touch count is not 0.
   std::unordered_map<uint64_t, uint32_t> last_touch_;
