@@ -1,9 +1,14 @@
 #include "ScanFile.h"
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+
 #include <fstream>
 
 namespace octotrav::bench {
@@ -14,10 +19,6 @@ constexpr char kMagic[8] = {'O', 'T', 'S', 'C', 'A', 'N', 'S', '1'};
 template <typename T>
 void put(std::ofstream& f, T v) {
   f.write(reinterpret_cast<const char*>(&v), sizeof(T));
-}
-template <typename T>
-bool get(std::ifstream& f, T& v) {
-  return static_cast<bool>(f.read(reinterpret_cast<char*>(&v), sizeof(T)));
 }
 }  // namespace
 
@@ -51,50 +52,112 @@ Status writeScanFile(const std::string& path, const std::vector<RecordedScan>& s
   return Status::ok();
 }
 
-Result<std::vector<RecordedScan>> readScanFile(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) return Status::io("readScanFile: cannot open '" + path + "'");
-  f.seekg(0, std::ios::end);
-  const std::streamoff file_size = f.tellg();
-  f.seekg(0, std::ios::beg);
-  char magic[8];
-  uint64_t count = 0;
-  if (!f.read(magic, sizeof(magic)) || std::memcmp(magic, kMagic, sizeof(kMagic)) != 0 ||
-      !get(f, count)) {
+namespace {
+// A scan's record: stamp and pose (8 float64), point count (uint32), then the points.
+constexpr std::size_t kScanHeaderBytes = 8 * sizeof(double) + sizeof(uint32_t);
+constexpr std::size_t kPointBytes = 3 * sizeof(float);
+
+template <typename T>
+T load(const char* p) {
+  T v;
+  std::memcpy(&v, p, sizeof(T));
+  return v;
+}
+}  // namespace
+
+Result<ScanFileReader> ScanFileReader::open(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return Status::io("readScanFile: cannot open '" + path + "'");
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    return Status::io("readScanFile: '" + path + "' is not a regular file");
+  }
+  ScanFileReader r;
+  r.bytes_ = static_cast<std::size_t>(st.st_size);
+  if (r.bytes_ > 0) {
+    // Populated at once: one call maps the pages of the page cache, instead of a fault each.
+    void* m = ::mmap(nullptr, r.bytes_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+    if (m == MAP_FAILED) {
+      ::close(fd);
+      return Status::io("readScanFile: cannot map '" + path + "'");
+    }
+    r.data_ = static_cast<const char*>(m);
+  }
+  ::close(fd);
+  const std::size_t head = sizeof(kMagic) + sizeof(uint64_t);
+  if (r.bytes_ < head || std::memcmp(r.data_, kMagic, sizeof(kMagic)) != 0) {
     return Status::invalid("readScanFile: '" + path + "' is not a scan file (bad header)");
   }
-  std::vector<RecordedScan> scans;
-  // octomap::Pointcloud has no move constructor and copies point by point: each scan is built in
-  // place, so that growing the list never copies one (a bad count only caps the reservation).
-  scans.reserve(static_cast<std::size_t>(std::min<uint64_t>(count, uint64_t{1} << 16)));
+  const uint64_t count = load<uint64_t>(r.data_ + sizeof(kMagic));
+  // A bad count only caps the reservation; the records themselves are counted.
+  r.offsets_.reserve(static_cast<std::size_t>(std::min<uint64_t>(count, uint64_t{1} << 16)));
+  std::size_t at = head;
   for (uint64_t k = 0; k < count; ++k) {
-    RecordedScan& s = scans.emplace_back();
-    double v[7];
-    uint32_t n = 0;
-    bool ok = get(f, s.stamp_s);
-    for (double& x : v) ok = ok && get(f, x);
+    if (r.bytes_ - at < kScanHeaderBytes) break;
+    const uint32_t n = load<uint32_t>(r.data_ + at + 8 * sizeof(double));
     // A point count the rest of the file cannot hold is a damaged file, not an allocation.
-    if (!ok || !get(f, n) || std::streamoff{n} * 12 > file_size - f.tellg()) {
-      scans.pop_back();
-      break;
-    }
-    s.T_W_S =
-        octomap::pose6d(octomap::point3d(float(v[0]), float(v[1]), float(v[2])),
-                        octomath::Quaternion(float(v[3]), float(v[4]), float(v[5]), float(v[6])));
-    std::vector<float> xyz(3 * std::size_t{n});
-    if (!f.read(reinterpret_cast<char*>(xyz.data()), std::streamsize(xyz.size() * sizeof(float)))) {
-      scans.pop_back();
-      break;
-    }
-    s.points_sensor.reserve(n);
-    for (uint32_t i = 0; i < n; ++i)
-      s.points_sensor.push_back(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
+    if ((r.bytes_ - at - kScanHeaderBytes) / kPointBytes < n) break;
+    r.offsets_.push_back(at);
+    at += kScanHeaderBytes + std::size_t{n} * kPointBytes;
   }
-  if (scans.size() != count) {
+  if (r.offsets_.size() != count) {
     return Status::invalid("readScanFile: '" + path + "' ends after " +
-                           std::to_string(scans.size()) + " of its " + std::to_string(count) +
+                           std::to_string(r.offsets_.size()) + " of its " + std::to_string(count) +
                            " scans");
   }
+  return r;
+}
+
+ScanFileReader::ScanFileReader(ScanFileReader&& other) noexcept
+    : data_(other.data_), bytes_(other.bytes_), offsets_(std::move(other.offsets_)) {
+  other.data_ = nullptr;
+  other.bytes_ = 0;
+}
+
+ScanFileReader& ScanFileReader::operator=(ScanFileReader&& other) noexcept {
+  if (this != &other) {
+    if (data_) ::munmap(const_cast<char*>(data_), bytes_);
+    data_ = other.data_;
+    bytes_ = other.bytes_;
+    offsets_ = std::move(other.offsets_);
+    other.data_ = nullptr;
+    other.bytes_ = 0;
+  }
+  return *this;
+}
+
+ScanFileReader::~ScanFileReader() {
+  if (data_) ::munmap(const_cast<char*>(data_), bytes_);
+}
+
+void ScanFileReader::read(std::size_t i, RecordedScan& out) const {
+  const char* p = data_ + offsets_.at(i);
+  double v[8];
+  std::memcpy(v, p, sizeof(v));
+  out.stamp_s = v[0];
+  out.T_W_S =
+      octomap::pose6d(octomap::point3d(float(v[1]), float(v[2]), float(v[3])),
+                      octomath::Quaternion(float(v[4]), float(v[5]), float(v[6]), float(v[7])));
+  const uint32_t n = load<uint32_t>(p + 8 * sizeof(double));
+  const char* xyz = p + kScanHeaderBytes;
+  out.points_sensor.clear();
+  out.points_sensor.reserve(n);
+  for (uint32_t k = 0; k < n; ++k, xyz += kPointBytes) {
+    float q[3];
+    std::memcpy(q, xyz, sizeof(q));
+    out.points_sensor.push_back(q[0], q[1], q[2]);
+  }
+}
+
+Result<std::vector<RecordedScan>> readScanFile(const std::string& path) {
+  auto reader = ScanFileReader::open(path);
+  if (!reader) return reader.status();
+  std::vector<RecordedScan> scans;
+  // octomap::Pointcloud has no move constructor and copies point by point: each scan is built in
+  // place, so that growing the list never copies one.
+  scans.reserve(reader->size());
+  for (std::size_t i = 0; i < reader->size(); ++i) reader->read(i, scans.emplace_back());
   return scans;
 }
 

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -145,20 +146,20 @@ int main(int argc, char** argv) {
   }
   octotrav::RobotParams params = *robot;
 
-  // The input: a recorded file (read before the clock starts) or scans simulated one at a time
-  // (simulation time is left out of every figure).
-  std::vector<octotrav::bench::RecordedScan> recorded;
+  // The input: a recorded file (mapped before the clock starts, each scan copied out off the
+  // clock) or scans simulated one at a time (simulation time is left out of every figure).
+  std::optional<octotrav::bench::ScanFileReader> recorded;
   std::unique_ptr<octotrav::bench::SimulatedScans> sim;
   if (!scans_file.empty()) {
-    auto r = octotrav::bench::readScanFile(scans_file);
+    auto r = octotrav::bench::ScanFileReader::open(scans_file);
     if (!r) {
       std::cerr << "octotrav_bench_ingest: " << r.status().message() << "\n";
       return 2;
     }
     recorded = std::move(r.value());
-    if (first_scan >= recorded.size()) {
+    if (first_scan >= recorded->size()) {
       return usage("--first-scan " + std::to_string(first_scan) + ": '" + scans_file + "' holds " +
-                   std::to_string(recorded.size()) + " scans");
+                   std::to_string(recorded->size()) + " scans");
     }
   } else {
     auto s = octotrav::bench::SimulatedScans::open(scene, params, {max_scans, speed});
@@ -208,8 +209,10 @@ int main(int argc, char** argv) {
   std::size_t fold_bytes_max = 0;
   std::size_t points = 0;
   std::size_t index = first_scan;
-  const std::size_t end_index =
-      max_scans > 0 ? std::min(recorded.size(), index + std::size_t(max_scans)) : recorded.size();
+  const std::size_t end_index = !recorded ? 0
+                                : max_scans > 0
+                                    ? std::min(recorded->size(), index + std::size_t(max_scans))
+                                    : recorded->size();
   octotrav::bench::RecordedScan scan;
   const auto t_all = Clock::now();
   for (;;) {
@@ -219,7 +222,8 @@ int main(int argc, char** argv) {
       s = &scan;
     } else {
       if (index >= end_index) break;
-      s = &recorded[index++];
+      recorded->read(index++, scan);  // off the clock, as a simulated scan's making
+      s = &scan;
     }
     points += s->points_sensor.size();
     const auto t0 = Clock::now();
