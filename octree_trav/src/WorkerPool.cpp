@@ -1,6 +1,11 @@
 #include "octree_trav/WorkerPool.h"
 
 #include <algorithm>
+#include <chrono>
+
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
 
 namespace octotrav {
 
@@ -34,7 +39,10 @@ void WorkerPool::run(unsigned helpers, const std::function<void()>& task) {
       ++idle_;
     }
     job.open = std::min(helpers, idle_);
-    if (job.open > 0) jobs_.push_back(&job);
+    if (job.open > 0) {
+      jobs_.push_back(&job);
+      posted_.fetch_add(1, std::memory_order_release);
+    }
   }
   if (job.open > 1) {
     work_.notify_all();
@@ -59,6 +67,21 @@ void WorkerPool::run(unsigned helpers, const std::function<void()>& task) {
 void WorkerPool::helperLoop() {
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {
+    if (jobs_.empty()) {
+      // A scan's parallel loops come a fraction of a millisecond apart: waiting for the next
+      // one awake for a moment spares the wake-up from sleep (about 50 us on a virtual machine)
+      // that each would otherwise start with.
+      const unsigned seen = posted_.load(std::memory_order_relaxed);
+      lock.unlock();
+      const auto until = std::chrono::steady_clock::now() + kAwake;
+      for (unsigned i = 1; posted_.load(std::memory_order_acquire) == seen; ++i) {
+#if defined(__x86_64__) || defined(__i386__)
+        _mm_pause();
+#endif
+        if (i % 64 == 0 && std::chrono::steady_clock::now() >= until) break;
+      }
+      lock.lock();
+    }
     work_.wait(lock, [this] { return !jobs_.empty(); });
     Job* job = jobs_.front();
     --idle_;

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstddef>
 #include <functional>
@@ -50,10 +52,13 @@ class WorkerPool {
   // A generous cap: a machine's cores, not a caller's whim, bound what helps.
   static constexpr unsigned kMaxHelpers = 64;
 
+  // How long a helper that ran out of jobs waits for the next one before it sleeps.
+  static constexpr std::chrono::microseconds kAwake{200};
   mutable std::mutex mutex_;
-  std::condition_variable work_;  // a job was posted
-  std::condition_variable done_;  // a helper left a job
-  std::vector<Job*> jobs_;        // jobs with open > 0
+  std::atomic<unsigned> posted_{0};  // jobs posted so far (wraps)
+  std::condition_variable work_;     // a job was posted
+  std::condition_variable done_;     // a helper left a job
+  std::vector<Job*> jobs_;           // jobs with open > 0
   std::vector<std::thread> helpers_;
   unsigned idle_ = 0;
 };
