@@ -1,6 +1,9 @@
 #include "octree_trav/FreeSpaceCaster.h"
 
+#include <algorithm>
 #include <array>
+
+#include "octree_trav/ParallelFor.h"
 
 namespace octotrav {
 
@@ -264,40 +267,118 @@ void FreeSpaceCaster::mergeFrom(const FreeSpaceCaster& other) {
   crossings_ += other.crossings_;
 }
 
-std::size_t FreeSpaceCaster::freedCount() const {
+std::size_t FreeSpaceCaster::freedIn(const Block& b) const {
+  const uint64_t* freed = words_.data() + b.offset + words_per_bitset_;
   std::size_t n = 0;
-  for (const Block& b : blocks_) {
-    const uint64_t* freed = words_.data() + b.offset + words_per_bitset_;
-    for (std::size_t w = 0; w < words_per_bitset_; ++w) {
-      n += static_cast<std::size_t>(__builtin_popcountll(freed[w]));
-    }
+  for (std::size_t w = 0; w < words_per_bitset_; ++w) {
+    n += static_cast<std::size_t>(__builtin_popcountll(freed[w]));
   }
   return n;
 }
 
-void FreeSpaceCaster::collect(std::vector<KeyUpdate>& out) const {
-  forEachFreed([&out](const KeyUpdate& u) { out.push_back(u); });
+std::size_t FreeSpaceCaster::freedCount() const {
+  std::size_t n = 0;
+  for (const Block& b : blocks_) n += freedIn(b);
+  return n;
 }
 
-void FreeSpaceCaster::collectWith(const std::vector<KeyUpdate>& hits,
-                                  std::vector<KeyUpdate>& out) const {
-  std::size_t h = 0;
-  forEachFreed([&](const KeyUpdate& m) {
-    while (h < hits.size() && hits[h].morton < m.morton) out.push_back(hits[h++]);
-    if (h < hits.size() && hits[h].morton == m.morton) return;
-    out.push_back(m);
-  });
-  while (h < hits.size()) out.push_back(hits[h++]);
-}
-
-template <typename F>
-void FreeSpaceCaster::forEachFreed(F&& f) const {
+std::vector<std::pair<uint64_t, std::size_t>> FreeSpaceCaster::blockOrder() const {
   std::vector<std::pair<uint64_t, std::size_t>> order;
   order.reserve(blocks_.size());
   for (std::size_t i = 0; i < blocks_.size(); ++i) {
     order.emplace_back(mortonOf(blocks_[i].bx, blocks_[i].by, blocks_[i].bz), i);
   }
   std::sort(order.begin(), order.end());
+  return order;
+}
+
+void FreeSpaceCaster::collect(std::vector<KeyUpdate>& out) const {
+  const auto order = blockOrder();
+  forEachFreed(order, 0, order.size(), [&out](const KeyUpdate& u) { out.push_back(u); });
+}
+
+std::size_t FreeSpaceCaster::collectInto(const std::vector<KeyUpdate>& hits,
+                                         std::vector<KeyUpdate>& out, unsigned threads) const {
+  const auto order = blockOrder();
+  std::vector<std::size_t> freed(order.size());
+  std::size_t total = 0;
+  for (std::size_t i = 0; i < order.size(); ++i)
+    total += freed[i] = freedIn(blocks_[order[i].second]);
+  // Runs of blocks with about equal shares of the freed voxels; each run's hits are those from
+  // its first block's code on (a block's voxels share its code's high bits).
+  constexpr std::size_t kMinPerThread = 8192;
+  const std::size_t n_runs = std::max<std::size_t>(
+      1, std::min<std::size_t>({threads, order.size(), (total + hits.size()) / kMinPerThread}));
+  std::vector<std::size_t> cut(n_runs + 1, order.size()), hit_cut(n_runs + 1, hits.size());
+  cut[0] = hit_cut[0] = 0;
+  const unsigned s3 = 3 * shift_;
+  for (std::size_t r = 1, b = 0, sum = 0; r < n_runs; ++r) {
+    while (b < order.size() && sum < total * r / n_runs) sum += freed[b++];
+    cut[r] = b;
+    const uint64_t first = b < order.size() ? order[b].first << s3 : ~uint64_t{0};
+    hit_cut[r] = static_cast<std::size_t>(
+        std::lower_bound(hits.begin(), hits.end(), first,
+                         [](const KeyUpdate& h, uint64_t code) { return h.morton < code; }) -
+        hits.begin());
+  }
+  // Each run writes from where the runs before it end: their hits and freed voxels, less the
+  // hits that were also freed (a look-up per hit, mostly cache misses: on the threads too).
+  std::vector<std::size_t> at(n_runs + 1, 0), kept_hits(n_runs, 0);
+  parallelFor(
+      n_runs, threads,
+      [&](std::size_t r) {
+        std::size_t n = 0;
+        for (std::size_t h = hit_cut[r]; h < hit_cut[r + 1]; ++h) n += !isFreed(hits[h].key);
+        kept_hits[r] = n;
+      },
+      1);
+  for (std::size_t r = 0, b = 0; r < n_runs; ++r) {
+    std::size_t n = kept_hits[r];
+    for (; b < cut[r + 1]; ++b) n += freed[b];
+    at[r + 1] = at[r] + n;
+  }
+  // With room to spare: growing to the exact size reallocated it (fresh pages to fault in)
+  // whenever a scan was a little larger than the largest so far. Emptied first, so that what it
+  // held is not copied over.
+  if (out.size() < at[n_runs]) {
+    out.clear();
+    out.resize(at[n_runs] + at[n_runs] / 2);
+  }
+  parallelFor(
+      n_runs, threads,
+      [&](std::size_t r) {
+        KeyUpdate* o = out.data() + at[r];
+        std::size_t h = hit_cut[r];
+        const std::size_t h_end = hit_cut[r + 1];
+        forEachFreed(order, cut[r], cut[r + 1], [&](const KeyUpdate& m) {
+          while (h < h_end && hits[h].morton < m.morton) *o++ = hits[h++];
+          if (h < h_end && hits[h].morton == m.morton) return;
+          *o++ = m;
+        });
+        while (h < h_end) *o++ = hits[h++];
+      },
+      1);
+  return at[n_runs];
+}
+
+bool FreeSpaceCaster::isFreed(const octomap::OcTreeKey& key) const {
+  const uint32_t bx = uint32_t{key[0]} >> shift_, by = uint32_t{key[1]} >> shift_,
+                 bz = uint32_t{key[2]} >> shift_;
+  if (bx < lo_[0] || by < lo_[1] || bz < lo_[2]) return false;
+  const uint32_t x = bx - lo_[0], y = by - lo_[1], z = bz - lo_[2];
+  if (x >= dims_[0] || y >= dims_[1] || z >= dims_[2]) return false;
+  const uint32_t slot = table_[(std::size_t{z} * dims_[1] + y) * dims_[0] + x];
+  if (slot == 0) return false;
+  const uint32_t mask = (1u << shift_) - 1u;
+  const uint32_t bit =
+      spread_[key[0] & mask] | (spread_[key[1] & mask] << 1) | (spread_[key[2] & mask] << 2);
+  const uint64_t* freed = words_.data() + blocks_[slot - 1].offset + words_per_bitset_;
+  return (freed[bit >> 6] >> (bit & 63)) & 1u;
+}
+
+template <typename F>
+void FreeSpaceCaster::forEachFreed(const std::vector<std::pair<uint64_t, std::size_t>>& order,
+                                   std::size_t b0, std::size_t b1, F&& f) const {
   // A bit's key from its word's and its 6 low bits' shares (disjoint bits of each axis):
   // a table look-up per bit instead of un-interleaving the whole code.
   static const std::array<std::array<uint8_t, 3>, 64> kLow = [] {
@@ -308,7 +389,8 @@ void FreeSpaceCaster::forEachFreed(F&& f) const {
     return t;
   }();
   const unsigned s3 = 3 * shift_;
-  for (const auto& [block_code, i] : order) {
+  for (std::size_t k = b0; k < b1; ++k) {
+    const auto& [block_code, i] = order[k];
     const Block& b = blocks_[i];
     const uint64_t* freed = words_.data() + b.offset + words_per_bitset_;
     const uint32_t block_key[3] = {b.bx << shift_, b.by << shift_, b.bz << shift_};

@@ -64,7 +64,15 @@ void TravOcTree::applyKeyUpdates(const std::vector<KeyUpdate>& updates,
                                  const std::vector<float>& heights,
                                  std::vector<octomap::OcTreeKey>& changed, unsigned threads,
                                  std::vector<TravOcTreeNode>* changed_leaves) {
-  if (updates.empty()) return;
+  applyKeyUpdates(updates.data(), updates.data() + updates.size(), heights, changed, threads,
+                  changed_leaves);
+}
+
+void TravOcTree::applyKeyUpdates(const KeyUpdate* first, const KeyUpdate* last,
+                                 const std::vector<float>& heights,
+                                 std::vector<octomap::OcTreeKey>& changed, unsigned threads,
+                                 std::vector<TravOcTreeNode>* changed_leaves) {
+  if (first == last) return;
   const auto context = [&](std::vector<octomap::OcTreeKey>& c, std::vector<TravOcTreeNode>* l) {
     return BatchContext{heights,           c, l, prob_hit_log, prob_miss_log, clamping_thres_min,
                         clamping_thres_max};
@@ -75,12 +83,12 @@ void TravOcTree::applyKeyUpdates(const std::vector<KeyUpdate>& updates,
     ++tree_size;
     created_root = true;
   }
-  const std::ptrdiff_t total = static_cast<std::ptrdiff_t>(updates.size());
+  const std::ptrdiff_t total = last - first;
   threads = std::max(
       1u, std::min<unsigned>(threads, static_cast<unsigned>(total / kMinUpdatesPerThread)));
   if (threads == 1) {
     BatchContext ctx = context(changed, changed_leaves);
-    applyKeyUpdatesRecurs(root, created_root, 0, updates.data(), updates.data() + total, ctx);
+    applyKeyUpdatesRecurs(root, created_root, 0, first, last, ctx);
     return;
   }
 
@@ -90,8 +98,7 @@ void TravOcTree::applyKeyUpdates(const std::vector<KeyUpdate>& updates,
   BatchPlan plan;
   const std::ptrdiff_t grain =
       std::max<std::ptrdiff_t>(kMinUpdatesPerThread / 4, total / (kTasksPerThread * threads));
-  planKeyUpdates(root, created_root, 0, updates.data(), updates.data() + total, grain,
-                 clamping_thres_min, plan);
+  planKeyUpdates(root, created_root, 0, first, last, grain, clamping_thres_min, plan);
   const std::size_t n_tasks = plan.tasks.size();
   std::vector<std::vector<octomap::OcTreeKey>> changed_of(n_tasks);
   std::vector<std::vector<TravOcTreeNode>> leaves_of(changed_leaves ? n_tasks : 0);

@@ -1084,15 +1084,10 @@ void TraversabilityMap::insertRaysFast(const octomap::Pointcloud& cloud,
 
   // One sorted batch, the misses merged in as they are collected: a voxel hit in this scan is
   // not freed by it (occupied wins).
-  auto& batch = s.batch;
-  batch.clear();
   s.changed_leaves.clear();
-  // With room to spare: reserving the exact size reallocated the batch (fresh pages to fault in,
-  // 9 MB a scan at 0.05 m) whenever a scan was a little larger than the largest so far.
-  const std::size_t need = hit_updates.size() + caster.freedCount();
-  if (batch.capacity() < need) batch.reserve(need + need / 2);
-  caster.collectWith(hit_updates, batch);
-  tree_->applyKeyUpdates(batch, heights, changed, threads_, &s.changed_leaves);
+  const std::size_t n = caster.collectInto(hit_updates, s.batch, threads_);
+  tree_->applyKeyUpdates(s.batch.data(), s.batch.data() + n, heights, changed, threads_,
+                         &s.changed_leaves);
 }
 
 Result<TouchStats> TraversabilityMap::applyTouches(const std::vector<TouchObservation>& contacts) {

@@ -169,6 +169,74 @@ TEST(FreeSpaceCaster, SplitBetweenCastersAndMergedEqualsOneCaster) {
   EXPECT_EQ(a.crossings(), one.crossings());
 }
 
+// A scan's batch, hits merged into the freed voxels (a hit that is also freed stays a hit), the
+// same on one thread as on two or three writing runs of blocks, into an empty batch or into one
+// a larger earlier batch left full.
+TEST(FreeSpaceCaster, CollectIntoMergesTheHitsTheSameOnAnyThreads) {
+  const double res = 0.1;
+  TravOcTree tree(res);
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u(-12.0, 12.0);
+  const octomap::point3d o(0.12f, -0.3f, 0.6f);
+  const octomap::OcTreeKey lo = tree.coordToKey(-13.0, -13.0, -3.0),
+                           hi = tree.coordToKey(13.0, 13.0, 3.0);
+  FreeSpaceCaster caster(res);
+  caster.begin(lo, hi);
+  std::vector<KeyUpdate> hits;
+  for (int i = 0; i < 3000; ++i) {
+    const octomap::point3d end(float(u(rng)), float(u(rng)), float(u(rng) / 6));
+    caster.cast(o, end);
+    KeyUpdate h;
+    h.key = tree.coordToKey(end);
+    h.morton = mortonOf(h.key);
+    h.hit = true;
+    h.sample_begin = static_cast<uint32_t>(i);
+    h.sample_count = 1;
+    hits.push_back(h);
+  }
+  std::vector<KeyUpdate> freed;
+  caster.collect(freed);
+  // Every fifth freed voxel hit too.
+  for (std::size_t i = 0; i < freed.size(); i += 5) {
+    KeyUpdate h = freed[i];
+    h.hit = true;
+    h.sample_count = 1;
+    hits.push_back(h);
+  }
+  std::sort(hits.begin(), hits.end(),
+            [](const KeyUpdate& a, const KeyUpdate& b) { return a.morton < b.morton; });
+  hits.erase(
+      std::unique(hits.begin(), hits.end(),
+                  [](const KeyUpdate& a, const KeyUpdate& b) { return a.morton == b.morton; }),
+      hits.end());
+  std::vector<KeyUpdate> want = hits;
+  for (const KeyUpdate& f : freed) {
+    const bool hit = std::binary_search(
+        hits.begin(), hits.end(), f,
+        [](const KeyUpdate& a, const KeyUpdate& b) { return a.morton < b.morton; });
+    if (!hit) want.push_back(f);
+  }
+  std::sort(want.begin(), want.end(),
+            [](const KeyUpdate& a, const KeyUpdate& b) { return a.morton < b.morton; });
+  ASSERT_GT(freed.size(), 40000u);
+  ASSERT_GT(want.size(), hits.size() + 30000u);
+  for (unsigned threads : {1u, 2u, 3u}) {
+    for (std::size_t leftover : {std::size_t{0}, want.size() + 5000}) {
+      std::vector<KeyUpdate> out(leftover);
+      for (KeyUpdate& x : out) x.morton = ~uint64_t{0};
+      const std::size_t n = caster.collectInto(hits, out, threads);
+      ASSERT_EQ(n, want.size()) << threads << " threads";
+      ASSERT_GE(out.size(), n);
+      for (std::size_t i = 0; i < n; ++i) {
+        ASSERT_EQ(out[i].morton, want[i].morton) << threads << " threads, entry " << i;
+        ASSERT_EQ(out[i].key, want[i].key);
+        ASSERT_EQ(out[i].hit, want[i].hit);
+        ASSERT_EQ(out[i].sample_begin, want[i].sample_begin);
+      }
+    }
+  }
+}
+
 // The fast insertion on one and on two threads: the same tree, leaf by leaf.
 TEST(FastInsertion, TheThreadCountDoesNotChangeTheMap) {
   RobotParams p = test::testParams(0.1);

@@ -65,22 +65,33 @@ class FreeSpaceCaster {
   void collect(std::vector<KeyUpdate>& out) const;
   /// The number of voxels collect() would append.
   std::size_t freedCount() const;
-  /// Appends the union of `hits` (sorted by Morton code) and the freed voxels as misses, in
-  /// Morton order; a freed voxel that is also hit is left out (occupied wins). The batch a scan
-  /// applies, without a list of the misses on their own.
-  void collectWith(const std::vector<KeyUpdate>& hits, std::vector<KeyUpdate>& out) const;
+  /// Writes the union of `hits` (sorted by Morton code) and the freed voxels as misses, in
+  /// Morton order, into `out` from its start; a freed voxel that is also hit is left out
+  /// (occupied wins). Returns how many it wrote. `out` is grown when too small, never shrunk:
+  /// past the count it holds what an earlier call left (a batch reused scan after scan is not
+  /// cleared and refilled with default values each time). The batch a scan applies, without a
+  /// list of the misses on their own; on up to `threads` threads, each writing a run of blocks.
+  std::size_t collectInto(const std::vector<KeyUpdate>& hits, std::vector<KeyUpdate>& out,
+                          unsigned threads = 1) const;
 
   std::size_t crossings() const { return crossings_; }
 
  private:
-  /// Calls f(const KeyUpdate&) for every freed voxel, as a miss, in Morton order.
+  /// The blocks in Morton order: (block code, block number).
+  std::vector<std::pair<uint64_t, std::size_t>> blockOrder() const;
+  /// Calls f(const KeyUpdate&) for every freed voxel of the blocks order[b0, b1), as a miss, in
+  /// Morton order.
   template <typename F>
-  void forEachFreed(F&& f) const;
+  void forEachFreed(const std::vector<std::pair<uint64_t, std::size_t>>& order, std::size_t b0,
+                    std::size_t b1, F&& f) const;
   struct Block {
     uint32_t bx, by, bz;
     std::size_t offset;    // of its words in words_: candidate bits, then freed bits
     std::size_t surfaces;  // its first surface height in surface_z_ (in bit order)
   };
+  std::size_t freedIn(const Block& b) const;
+  /// Whether a ray freed the voxel at key.
+  bool isFreed(const octomap::OcTreeKey& key) const;
 
   // A block's bitmaps and surfaces, as a ray in it reads them.
   struct BlockView {

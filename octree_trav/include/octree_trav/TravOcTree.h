@@ -57,6 +57,10 @@ class TravOcTree : public octomap::OccupancyOcTreeBase<TravOcTreeNode> {
   void applyKeyUpdates(const std::vector<KeyUpdate>& updates, const std::vector<float>& heights,
                        std::vector<octomap::OcTreeKey>& changed, unsigned threads = 1,
                        std::vector<TravOcTreeNode>* changed_leaves = nullptr);
+  /// The same for the updates [begin, end).
+  void applyKeyUpdates(const KeyUpdate* begin, const KeyUpdate* end,
+                       const std::vector<float>& heights, std::vector<octomap::OcTreeKey>& changed,
+                       unsigned threads = 1, std::vector<TravOcTreeNode>* changed_leaves = nullptr);
 
   /// Reads the node data after the header, refusing what OctoMap's reader silently accepts:
   /// a stream that ends early, a node deeper than the tree, more nodes than expectedNodes()
