@@ -15,6 +15,7 @@ octotrav_library(octotrav_core SHARED SOURCES
   src/RobotParams.cpp
   src/VoxelIndex.cpp
   src/PlaneFit.cpp
+  src/SymmetricEigen3.cpp
   src/TraversabilityEstimator.cpp
   src/ColumnInference.cpp
   src/PredictionMemo.cpp

@@ -1,8 +1,8 @@
 // octotrav_bench_kernels: Google Benchmark kernels of the core on a synthetic site: point
 // queries (one by one and in a batch), .ot write and read, load (read + index), a full
-// recomputation. The site is a SITE x SITE m rolling floor (default 50 m) at RES (default 0.05 m),
-// built straight into the tree (no ray casting), scored once. Options before Google Benchmark's
-// own:
+// recomputation, and the plane fit's eigen solver against Eigen's closed form. The site is a SITE x
+// SITE m rolling floor (default 50 m) at RES (default 0.05 m), built straight into the tree (no ray
+// casting), scored once. Options before Google Benchmark's own:
 //   --site-m M  --resolution M
 //   --map FILE [--x0 X --y0 Y --size M]  also BM_MapQueries10kBatch: 10,000 points drawn from
 //       the square on the ground (z = 0) of a saved map, in one batch, the points and the map
@@ -12,6 +12,8 @@
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -22,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "octree_trav/SymmetricEigen3.h"
 #include "octree_trav/TraversabilityMap.h"
 #include "octree_trav/robot/RobotConfig.h"
 
@@ -88,6 +91,50 @@ std::vector<std::array<double, 3>> floorPoints(std::size_t n) {
   }
   return pts;
 }
+
+// 4,096 covariances of floor patches (a thin third axis, rotated at random): what every estimate
+// solves.
+const std::vector<Eigen::Matrix3d>& patchCovariances() {
+  static const std::vector<Eigen::Matrix3d> all = [] {
+    std::mt19937 rng(2);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::normal_distribution<double> g(0.0, 1.0);
+    std::vector<Eigen::Matrix3d> v;
+    for (int i = 0; i < 4096; ++i) {
+      const double l2 = 0.01 + u(rng), l1 = l2 * (0.05 + 0.95 * u(rng));
+      const double l0 = l1 * std::pow(10.0, -1.0 - 5.0 * u(rng));
+      const Eigen::Matrix3d r =
+          Eigen::Quaterniond(g(rng), g(rng), g(rng), g(rng)).normalized().toRotationMatrix();
+      v.push_back(r * Eigen::Vector3d(l0, l1, l2).asDiagonal() * r.transpose());
+    }
+    return v;
+  }();
+  return all;
+}
+
+// The plane fit's solver against Eigen's closed form (its baseline), on the same matrices.
+void BM_SymmetricEigen3(benchmark::State& state) {
+  const auto& m = patchCovariances();
+  for (auto _ : state) {
+    for (const Eigen::Matrix3d& a : m) benchmark::DoNotOptimize(octotrav::SymmetricEigen3::of(a));
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(m.size()));
+}
+BENCHMARK(BM_SymmetricEigen3);
+
+void BM_EigenComputeDirect(benchmark::State& state) {
+  const auto& m = patchCovariances();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+  for (auto _ : state) {
+    for (const Eigen::Matrix3d& a : m) {
+      es.computeDirect(a);
+      benchmark::DoNotOptimize(es.eigenvalues());
+      benchmark::DoNotOptimize(es.eigenvectors());
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(m.size()));
+}
+BENCHMARK(BM_EigenComputeDirect);
 
 void BM_PointQueries10k(benchmark::State& state) {
   auto& map = site();

@@ -1,8 +1,9 @@
 #include "octree_trav/PlaneFit.h"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+
+#include "octree_trav/SymmetricEigen3.h"
 
 namespace octotrav {
 
@@ -22,15 +23,14 @@ bool PlaneFitAccumulator::solve(PlaneFit& out) const {
     for (int j = 0; j < i; ++j) s2(i, j) = s2(j, i);
   Eigen::Matrix3d cov = s2 / w_ - mean * mean.transpose();
   cov = 0.5 * (cov + cov.transpose());
-  // The closed form for 3 x 3 (no iterations): the estimator solves one per voxel.
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-  es.computeDirect(cov);
-  if (es.info() != Eigen::Success || !es.eigenvalues().allFinite()) return false;
+  // The estimator solves one per surface voxel of every update.
+  const SymmetricEigen3 es = SymmetricEigen3::of(cov);
+  if (!es.ok) return false;
   out.centroid = mean + origin_;
-  out.eigenvalues = es.eigenvalues();
-  Eigen::Vector3d n = es.eigenvectors().col(0);
+  out.eigenvalues = es.values;
+  Eigen::Vector3d n = es.smallest_vector;
   if (n.z() < 0) n = -n;
-  out.normal = n.normalized();
+  out.normal = n;
   out.weight = w_;
   return true;
 }

@@ -7,7 +7,7 @@ octotrav_add_test(core_tests PREFIX core
           IncrementalUpdateTest.cpp TraversabilityMapTest.cpp RegistryTest.cpp
           FastInsertionTest.cpp VoxelIndexTest.cpp ColumnInferenceTest.cpp QueryPointsTest.cpp
           TravOcTreeTouchTest.cpp NodePoolTest.cpp EstimateLogTest.cpp TreePathCursorTest.cpp DirtyCellsTest.cpp
-          WorkerPoolTest.cpp PredictionMemoTest.cpp FoldChangesTest.cpp
+          WorkerPoolTest.cpp PredictionMemoTest.cpp FoldChangesTest.cpp SymmetricEigen3Test.cpp
   LIBS octotrav::octotrav_core)
 target_compile_definitions(core_tests PRIVATE
   OCTOTRAV_REGISTRY_READER="$<TARGET_FILE:octotrav_registry_reader>")
