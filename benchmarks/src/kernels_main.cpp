@@ -1,6 +1,7 @@
 // octotrav_bench_kernels: Google Benchmark kernels of the core on a synthetic site: point
 // queries (one by one and in a batch), .ot write and read, load (read + index), a full
-// recomputation, and the plane fit's eigen solver against Eigen's closed form. The site is a SITE x
+// recomputation, the free-space casting of a scan's rays, and the plane fit's eigen solver
+// against Eigen's closed form. The site is a SITE x
 // SITE m rolling floor (default 50 m) at RES (default 0.05 m), built straight into the tree (no ray
 // casting), scored once. Options before Google Benchmark's own:
 //   --site-m M  --resolution M
@@ -24,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "octree_trav/FreeSpaceCaster.h"
 #include "octree_trav/SymmetricEigen3.h"
 #include "octree_trav/TraversabilityMap.h"
 #include "octree_trav/robot/RobotConfig.h"
@@ -91,6 +93,34 @@ std::vector<std::array<double, 3>> floorPoints(std::size_t n) {
   }
   return pts;
 }
+
+// A scan's free-space casting alone: 4,096 rays from 0.6 m above the floor to points 2-28 m away
+// on it and above it, into a caster begun anew each time (no surfaces: every crossing frees).
+void BM_FreeSpaceCast(benchmark::State& state) {
+  const double res = g_res;
+  octotrav::TravOcTree tree(res);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> r(2.0, 28.0), a(-M_PI, M_PI), z(-0.6, 2.0);
+  const octomap::point3d o(0.03f, -0.02f, 0.6f);
+  std::vector<octomap::point3d> ends;
+  for (int i = 0; i < 4096; ++i) {
+    const double d = r(rng), t = a(rng);
+    ends.emplace_back(static_cast<float>(d * std::cos(t)), static_cast<float>(d * std::sin(t)),
+                      static_cast<float>(z(rng)));
+  }
+  const octomap::OcTreeKey lo = tree.coordToKey(-29.0, -29.0, -1.0),
+                           hi = tree.coordToKey(29.0, 29.0, 3.0);
+  octotrav::FreeSpaceCaster caster(res);
+  std::size_t crossings = 0;
+  for (auto _ : state) {
+    caster.begin(lo, hi);
+    for (const octomap::point3d& e : ends) caster.cast(o, e);
+    crossings += caster.crossings();
+  }
+  state.counters["crossings_per_s"] =
+      benchmark::Counter(static_cast<double>(crossings), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_FreeSpaceCast)->Unit(benchmark::kMillisecond);
 
 // 4,096 covariances of floor patches (a thin third axis, rotated at random): what every estimate
 // solves.
