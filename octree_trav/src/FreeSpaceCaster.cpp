@@ -322,20 +322,25 @@ std::size_t FreeSpaceCaster::collectInto(const std::vector<KeyUpdate>& hits,
         hits.begin());
   }
   // Each run writes from where the runs before it end: their hits and freed voxels, less the
-  // hits that were also freed (a look-up per hit, mostly cache misses: on the threads too).
+  // hits that were also freed (a look-up per hit, mostly cache misses: on the threads too). One
+  // run alone writes from the start, into room for all of them.
   std::vector<std::size_t> at(n_runs + 1, 0), kept_hits(n_runs, 0);
-  parallelFor(
-      n_runs, threads,
-      [&](std::size_t r) {
-        std::size_t n = 0;
-        for (std::size_t h = hit_cut[r]; h < hit_cut[r + 1]; ++h) n += !isFreed(hits[h].key);
-        kept_hits[r] = n;
-      },
-      1);
-  for (std::size_t r = 0, b = 0; r < n_runs; ++r) {
-    std::size_t n = kept_hits[r];
-    for (; b < cut[r + 1]; ++b) n += freed[b];
-    at[r + 1] = at[r] + n;
+  if (n_runs == 1) {
+    at[1] = total + hits.size();
+  } else {
+    parallelFor(
+        n_runs, threads,
+        [&](std::size_t r) {
+          std::size_t n = 0;
+          for (std::size_t h = hit_cut[r]; h < hit_cut[r + 1]; ++h) n += !isFreed(hits[h].key);
+          kept_hits[r] = n;
+        },
+        1);
+    for (std::size_t r = 0, b = 0; r < n_runs; ++r) {
+      std::size_t n = kept_hits[r];
+      for (; b < cut[r + 1]; ++b) n += freed[b];
+      at[r + 1] = at[r] + n;
+    }
   }
   // With room to spare: growing to the exact size reallocated it (fresh pages to fault in)
   // whenever a scan was a little larger than the largest so far. Emptied first, so that what it
@@ -344,10 +349,12 @@ std::size_t FreeSpaceCaster::collectInto(const std::vector<KeyUpdate>& hits,
     out.clear();
     out.resize(at[n_runs] + at[n_runs] / 2);
   }
+  std::size_t wrote_alone = 0;
   parallelFor(
       n_runs, threads,
       [&](std::size_t r) {
-        KeyUpdate* o = out.data() + at[r];
+        KeyUpdate* const begin = out.data() + at[r];
+        KeyUpdate* o = begin;
         std::size_t h = hit_cut[r];
         const std::size_t h_end = hit_cut[r + 1];
         forEachFreed(order, cut[r], cut[r + 1], [&](const KeyUpdate& m) {
@@ -356,9 +363,10 @@ std::size_t FreeSpaceCaster::collectInto(const std::vector<KeyUpdate>& hits,
           *o++ = m;
         });
         while (h < h_end) *o++ = hits[h++];
+        if (n_runs == 1) wrote_alone = static_cast<std::size_t>(o - begin);
       },
       1);
-  return at[n_runs];
+  return n_runs == 1 ? wrote_alone : at[n_runs];
 }
 
 bool FreeSpaceCaster::isFreed(const octomap::OcTreeKey& key) const {
