@@ -187,17 +187,28 @@ void TravOcTree::planKeyUpdates(TravOcTreeNode* node, bool just_created, unsigne
 void TravOcTree::applyKeyUpdatesRecurs(TravOcTreeNode* node, bool just_created, unsigned depth,
                                        const KeyUpdate* begin, const KeyUpdate* end,
                                        BatchContext& ctx) {
+  // OctoMap's updateNodeLogOdds, the same float operations inlined: it is virtual, and the
+  // addition it calls is compiled into liboctomap, two calls per update.
+  const auto addLogOdds = [&](TravOcTreeNode* leaf, float delta) {
+    float l = leaf->getLogOdds() + delta;
+    if (l < ctx.clamp_min) {
+      l = ctx.clamp_min;
+    } else if (l > ctx.clamp_max) {
+      l = ctx.clamp_max;
+    }
+    leaf->setLogOdds(l);
+  };
   const auto updateLeaf = [&](TravOcTreeNode* leaf, bool created, const KeyUpdate& u) {
     const bool was_occupied = !created && isNodeOccupied(leaf);
     if (u.hit) {
-      updateNodeLogOdds(leaf, ctx.hit_log);
+      addLogOdds(leaf, ctx.hit_log);
       for (uint32_t i = 0; i < u.sample_count; ++i) {
         leaf->addHeightSample(ctx.heights[u.sample_begin + i]);
       }
       ctx.changed.push_back(u.key);
       if (ctx.leaves) ctx.leaves->push_back(*leaf);
     } else {
-      updateNodeLogOdds(leaf, ctx.miss_log);
+      addLogOdds(leaf, ctx.miss_log);
       if (was_occupied && !isNodeOccupied(leaf)) {
         ctx.changed.push_back(u.key);
         if (ctx.leaves) ctx.leaves->push_back(*leaf);
