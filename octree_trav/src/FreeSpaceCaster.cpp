@@ -276,12 +276,6 @@ std::size_t FreeSpaceCaster::freedIn(const Block& b) const {
   return n;
 }
 
-std::size_t FreeSpaceCaster::freedCount() const {
-  std::size_t n = 0;
-  for (const Block& b : blocks_) n += freedIn(b);
-  return n;
-}
-
 std::vector<std::pair<uint64_t, std::size_t>> FreeSpaceCaster::blockOrder() const {
   std::vector<std::pair<uint64_t, std::size_t>> order;
   order.reserve(blocks_.size());

@@ -33,7 +33,8 @@ struct FastInsertScratch {
   std::vector<octomap::point3d> truncated;  // rays cut at max range
   std::vector<octomap::point3d> ray_ends;   // the rays cast, one per voxel
   std::vector<double> ray_cost;             // running sum of their lengths
-  std::vector<KeyUpdate> hit_updates, batch;
+  std::vector<KeyUpdate> hit_updates;
+  std::vector<KeyUpdate> batch;  // written over each scan: only collectInto's count is this scan's
   std::vector<float> heights;
   std::vector<TravOcTreeNode> changed_leaves;  // the batch's changed leaves, as it left them
 };

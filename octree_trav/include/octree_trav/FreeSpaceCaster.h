@@ -63,8 +63,6 @@ class FreeSpaceCaster {
 
   /// Appends every freed voxel as a miss, in Morton order.
   void collect(std::vector<KeyUpdate>& out) const;
-  /// The number of voxels collect() would append.
-  std::size_t freedCount() const;
   /// Writes the union of `hits` (sorted by Morton code) and the freed voxels as misses, in
   /// Morton order, into `out` from its start; a freed voxel that is also hit is left out
   /// (occupied wins). Returns how many it wrote. `out` is grown when too small, never shrunk:
