@@ -325,7 +325,7 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
     }
   }
   // Then, per voxel, whether a changed column lies within its own reach.
-  const ChangedColumns columns(changed);
+  const ChangedColumns columns(changed, footprint_reach_);
   struct DirtyCell {
     int cx, cy;
     DirtyCells::Range range;
