@@ -398,9 +398,10 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
       ++replay_->replayed_;
     }
   }
-  // Each estimate is written as soon as it is made, on its thread: writing touches only the
-  // voxel's own node and index entry, which no estimate reads (they read heights, counts and
-  // flags), and the tree look-ups are chains of cache misses worth sharing out.
+  // Each estimate is written on its thread, within the window of items it was made in: writing
+  // touches only the voxel's own node and index entry, which no estimate reads (they read
+  // heights, counts and flags), and the tree look-ups are chains of cache misses worth sharing
+  // out.
   // Per voxel: whether its answer changed (kChanged), and what kind of estimate it was.
   constexpr uint8_t kChanged = 1, kFootprint = 2, kGrown = 4;
   // Stayed at the footprint: the same test as the node's local-support flag (writeEstimate).
@@ -410,28 +411,43 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
     return o;
   };
   std::vector<uint8_t> answer_changed(todo.size(), 0);
-  // Each thread finds the nodes of its items a window at a time, all paths at once (their cache
-  // misses overlap): the threads take windows whole (the grain below is one window).
+  // An estimate that leaves its node as it is (about a third at 0.05 m) is settled at once; the
+  // others wait for the end of their window of items, whose nodes each thread then finds all
+  // at once (their cache misses overlap). The threads take windows whole (the grain below is
+  // one window), so a window's items are all its thread's.
   constexpr std::size_t kWindow = 64;
   struct NodeWindow {
-    std::size_t base = std::numeric_limits<std::size_t>::max();
-    TravOcTreeNode* nodes[kWindow];
+    std::size_t count = 0;
+    std::size_t items[kWindow];
+    VoxelEstimate estimates[kWindow];
   };
   const auto window = [] { return NodeWindow{}; };
-  const auto nodeOf = [&](NodeWindow& w, std::size_t i) {
-    const std::size_t b = i - i % kWindow;
-    if (b != w.base) {
-      const std::size_t m = std::min(kWindow, todo.size() - b);
-      octomap::OcTreeKey keys[kWindow];
-      for (std::size_t j = 0; j < m; ++j) keys[j] = todo[b + j]->key();
-      searchTreeBatch(*tree_, keys, m, w.nodes);
-      w.base = b;
+  const auto settle = [&](NodeWindow& w, std::size_t i, const VoxelEstimate& e) {
+    bool needs_node = false;
+    const bool changed =
+        writeEstimateWith(const_cast<IndexedVoxel*>(todo[i]), e, [&]() -> TravOcTreeNode* {
+          needs_node = true;
+          return nullptr;
+        });
+    if (needs_node) {
+      w.items[w.count] = i;
+      w.estimates[w.count++] = e;
+    } else {
+      answer_changed[i] = outcome(e, changed);
     }
-    return w.nodes[i - b];
-  };
-  const auto write = [&](NodeWindow& w, std::size_t i) {
-    answer_changed[i] = outcome(
-        results[i], writeEstimate(const_cast<IndexedVoxel*>(todo[i]), results[i], nodeOf(w, i)));
+    if (w.count > 0 && (i % kWindow == kWindow - 1 || i + 1 == todo.size())) {
+      octomap::OcTreeKey keys[kWindow];
+      TravOcTreeNode* nodes[kWindow];
+      for (std::size_t j = 0; j < w.count; ++j) keys[j] = todo[w.items[j]]->key();
+      searchTreeBatch(*tree_, keys, w.count, nodes);
+      for (std::size_t j = 0; j < w.count; ++j) {
+        const std::size_t k = w.items[j];
+        answer_changed[k] =
+            outcome(w.estimates[j],
+                    writeEstimate(const_cast<IndexedVoxel*>(todo[k]), w.estimates[j], nodes[j]));
+      }
+      w.count = 0;
+    }
   };
   if (!replayed && replay_) ++replay_->mismatches_;
   // Each surface voxel's kept footprint (slots looked up by the threads at once, then the
@@ -510,26 +526,23 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
     return e;
   };
   if (replayed) {
-    parallelForBalancedWith(todo.size(), threads_, window, write, kWindow);
+    parallelForBalancedWith(
+        todo.size(), threads_, window,
+        [&](NodeWindow& w, std::size_t i) { settle(w, i, results[i]); }, kWindow);
   } else if (record_) {
     results.resize(todo.size());
     parallelForBalancedWith(
         todo.size(), threads_, window,
         [&](NodeWindow& w, std::size_t i) {
           results[i] = estimateOf(i);
-          write(w, i);
+          settle(w, i, results[i]);
         },
         kWindow);
   } else {
     // Nothing keeps the estimates: each is written and dropped (no list of them to fill).
     parallelForBalancedWith(
         todo.size(), threads_, window,
-        [&](NodeWindow& w, std::size_t i) {
-          const VoxelEstimate e = estimateOf(i);
-          answer_changed[i] =
-              outcome(e, writeEstimate(const_cast<IndexedVoxel*>(todo[i]), e, nodeOf(w, i)));
-        },
-        kWindow);
+        [&](NodeWindow& w, std::size_t i) { settle(w, i, estimateOf(i)); }, kWindow);
   }
   if (record_) {
     EstimateLog::Batch b;
