@@ -464,21 +464,26 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
     emptied = true;
   } else if (folding && !replayed) {
     std::vector<uint64_t> keys(todo.size());
-    for (std::size_t i = 0; i < todo.size(); ++i) {
-      keys[i] = FootprintStateCache::packKey(todo[i]->kx, todo[i]->ky, todo[i]->kz);
-    }
-    if (!footprints_.fits(todo.size())) {
+    const auto keyOf = [&](std::size_t i) {
+      return FootprintStateCache::packKey(todo[i]->kx, todo[i]->ky, todo[i]->kz);
+    };
+    // Mostly the keys are made by the threads that look them up (each reads its items' index
+    // entries once).
+    const bool full = !footprints_.fits(todo.size());
+    if (full) {
       // Full: only the footprints this update folds into stay (the copy that replays it keeps
       // the same ones: it empties its table and takes this batch's).
+      for (std::size_t i = 0; i < todo.size(); ++i) keys[i] = keyOf(i);
       footprints_.retainOnly(keys);
       emptied = true;
     }
-    slots.assign(todo.size(), FootprintStateCache::kNone);
+    slots.resize(todo.size());
     // A voxel no longer surface is looked up too: its estimate leaves its footprint invalid.
     // A surface voxel with none is marked for a slot, so that the inserts after read no index
     // entry again.
     constexpr uint32_t kToInsert = FootprintStateCache::kNone - 1;
     parallelFor(todo.size(), threads_, [&](std::size_t i) {
+      if (!full) keys[i] = keyOf(i);
       const uint32_t slot = footprints_.find(keys[i]);
       slots[i] = slot == FootprintStateCache::kNone && todo[i]->surface() ? kToInsert : slot;
     });
