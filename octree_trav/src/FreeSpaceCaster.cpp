@@ -209,18 +209,17 @@ void FreeSpaceCaster::cast(const octomap::point3d& origin, const octomap::point3
     if (inside) {
       const std::size_t w = bit >> 6;
       const uint64_t m = uint64_t{1} << (bit & 63);
-      if (!(blk.freed[w] & m)) {
-        if (!(blk.cand[w] & m)) {
-          blk.freed[w] |= m;
-        } else {
-          const float z_surface = blk.zs[blk.rank[w] + __builtin_popcountll(blk.cand[w] & (m - 1))];
-          const double c[3] = {coord(keyAt(0)), coord(keyAt(1)), coord(keyAt(2))};
-          const double t = std::clamp(
-              ((c[0] - o[0]) * d[0] + (c[1] - o[1]) * d[1] + (c[2] - o[2]) * d[2]) / len2, 0.0,
-              1.0);
-          // Below the measured surface: evidence against it. Above: the ray passed over it.
-          if (o[2] + t * d[2] < z_surface - pass_margin) blk.freed[w] |= m;
-        }
+      // Most voxels hold no surface: freed with no test of whether they were already (near the
+      // sensor most are, far from it few: a branch on it is mispredicted often).
+      if (!(blk.cand[w] & m)) {
+        blk.freed[w] |= m;
+      } else if (!(blk.freed[w] & m)) {
+        const float z_surface = blk.zs[blk.rank[w] + __builtin_popcountll(blk.cand[w] & (m - 1))];
+        const double c[3] = {coord(keyAt(0)), coord(keyAt(1)), coord(keyAt(2))};
+        const double t = std::clamp(
+            ((c[0] - o[0]) * d[0] + (c[1] - o[1]) * d[1] + (c[2] - o[2]) * d[2]) / len2, 0.0, 1.0);
+        // Below the measured surface: evidence against it. Above: the ray passed over it.
+        if (o[2] + t * d[2] < z_surface - pass_margin) blk.freed[w] |= m;
       }
     }
     // Step to the next voxel.
