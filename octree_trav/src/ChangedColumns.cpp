@@ -11,7 +11,7 @@ namespace {
 constexpr std::size_t kMaxBins = std::size_t{1} << 22;
 }
 
-ChangedColumns::ChangedColumns(const std::vector<octomap::OcTreeKey>& changed, int disc_radius) {
+ChangedColumns::ChangedColumns(const std::vector<octomap::OcTreeKey>& changed, int kept_disc_d2) {
   if (changed.empty()) return;
   int xmin = INT_MAX, ymin = INT_MAX, xmax = INT_MIN, ymax = INT_MIN;
   for (const auto& k : changed) {
@@ -32,17 +32,20 @@ ChangedColumns::ChangedColumns(const std::vector<octomap::OcTreeKey>& changed, i
   sat_.assign(stride * (std::size_t(h_) + 1), 0u);
   // Each changed column once (box-relative, packed), for the disc's bitmap.
   std::vector<uint32_t> columns;
-  const bool disc = disc_radius >= 0 && shift_ == 0;
+  if (kept_disc_d2 >= 0) {
+    disc_d2_ = kept_disc_d2;
+    disc_r_ = static_cast<int>(std::sqrt(static_cast<double>(kept_disc_d2)));
+    while (disc_r_ * disc_r_ > kept_disc_d2) --disc_r_;
+    while ((disc_r_ + 1) * (disc_r_ + 1) <= kept_disc_d2) ++disc_r_;
+  }
+  const bool disc = kept_disc_d2 >= 0 && shift_ == 0;
   for (const auto& k : changed) {
     const int x = (k[0] >> shift_) - x0_, y = (k[1] >> shift_) - y0_;
     uint32_t& bin = sat_[(std::size_t(y) + 1) * stride + std::size_t(x) + 1];
     if (disc && bin == 0u) columns.push_back((static_cast<uint32_t>(y) << 16) | uint32_t(x));
     bin = 1u;
   }
-  if (disc) {
-    disc_r_ = disc_radius;
-    buildDisc(columns);
-  }
+  if (disc) buildDisc(columns);
   for (int y = 1; y <= h_; ++y) {
     uint32_t row = 0;
     for (int x = 1; x <= w_; ++x) {
@@ -58,10 +61,10 @@ void ChangedColumns::buildDisc(const std::vector<uint32_t>& columns) {
   const std::size_t width = std::size_t(w_) + 2 * std::size_t(r);
   disc_words_ = (width + 63) / 64;
   disc_.assign(disc_words_ * (std::size_t(h_) + 2 * std::size_t(r)), 0u);
-  // The disc's half-width per row offset: floor(sqrt(r^2 - dy^2)), as anyWithinDisc reads it.
+  // The disc's half-width per row offset: floor(sqrt(d2 - dy^2)).
   std::vector<int> half(static_cast<std::size_t>(r) + 1);
   for (int dy = 0, w = r; dy <= r; ++dy) {
-    while (w * w > r * r - dy * dy) --w;
+    while (w * w > disc_d2_ - dy * dy) --w;
     half[static_cast<std::size_t>(dy)] = w;
   }
   const auto setSpan = [&](std::size_t row, std::size_t a, std::size_t b) {  // bits [a, b]
@@ -100,6 +103,16 @@ bool ChangedColumns::anyInBins(int xa, int xb, int ya, int yb) const {
   return at(xb + 1, yb + 1) - at(xa, yb + 1) - at(xb + 1, ya) + at(xa, ya) > 0;
 }
 
+bool ChangedColumns::anyWithinKeptDisc(int kx, int ky) const {
+  if (sat_.empty()) return false;
+  if (disc_.empty()) return anyWithin(kx, ky, std::max(0, disc_r_));
+  const int r = disc_r_;
+  const int x = kx - x0_ + r, y = ky - y0_ + r;
+  if (x < 0 || y < 0 || x >= w_ + 2 * r || y >= h_ + 2 * r) return false;
+  const uint64_t word = disc_[std::size_t(y) * disc_words_ + (std::size_t(x) >> 6)];
+  return (word >> (x & 63)) & 1u;
+}
+
 bool ChangedColumns::anyWithin(int kx, int ky, int r) const {
   if (sat_.empty()) return false;
   return anyInBins((kx - r) >> shift_, (kx + r) >> shift_, (ky - r) >> shift_, (ky + r) >> shift_);
@@ -107,12 +120,6 @@ bool ChangedColumns::anyWithin(int kx, int ky, int r) const {
 
 bool ChangedColumns::anyWithinDisc(int kx, int ky, int r) const {
   if (sat_.empty()) return false;
-  if (r == disc_r_ && !disc_.empty()) {
-    const int x = kx - x0_ + r, y = ky - y0_ + r;
-    if (x < 0 || y < 0 || x >= w_ + 2 * r || y >= h_ + 2 * r) return false;
-    const uint64_t word = disc_[std::size_t(y) * disc_words_ + (std::size_t(x) >> 6)];
-    return (word >> (x & 63)) & 1u;
-  }
   if (shift_ > 0 || r <= 0) return anyWithin(kx, ky, r);
   if (!anyWithin(kx, ky, r)) return false;
   // Rows from the middle out (a change near the voxel is found first), each row's half-width

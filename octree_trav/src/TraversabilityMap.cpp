@@ -325,7 +325,9 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
     }
   }
   // Then, per voxel, whether a changed column lies within its own reach.
-  const ChangedColumns columns(changed, footprint_reach_);
+  // Most surface voxels' last estimate stayed at the footprint: the disc it read (not the disc
+  // of its reach, rounded up to whole columns) is kept as a bitmap.
+  const ChangedColumns columns(changed, estimator_.footprintDiscD2());
   struct DirtyCell {
     int cx, cy;
     DirtyCells::Range range;
@@ -368,7 +370,8 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
               last_x = v.kx;
               last_y = v.ky;
               last_r = r;
-              last_hit = columns.anyWithinDisc(v.kx, v.ky, r);
+              last_hit = r == footprint_reach_ ? columns.anyWithinKeptDisc(v.kx, v.ky)
+                                               : columns.anyWithinDisc(v.kx, v.ky, r);
             }
             if (v.reach == 0xFFFF || last_hit) out.push_back(&v);
           });

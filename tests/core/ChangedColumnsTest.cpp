@@ -2,16 +2,17 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <vector>
 
 namespace octotrav {
 namespace {
 
-bool bruteDisc(const std::vector<octomap::OcTreeKey>& changed, int kx, int ky, int r) {
+bool bruteDisc(const std::vector<octomap::OcTreeKey>& changed, int kx, int ky, int d2_max) {
   for (const auto& k : changed) {
     const int dx = k[0] - kx, dy = k[1] - ky;
-    if (dx * dx + dy * dy <= r * r) return true;
+    if (dx * dx + dy * dy <= d2_max) return true;
   }
   return false;
 }
@@ -26,35 +27,31 @@ std::vector<octomap::OcTreeKey> randomColumns(std::mt19937& rng, int n, int x0, 
   return keys;
 }
 
-// The kept disc answers as the row-by-row test does, at every column around the changes
-// (beyond the box's edges too), for radii across a word of the bitmap and past it.
+// The kept disc answers as the brute-force disc does, at every column around the changes (beyond
+// the box's edges too), for discs across a word of the bitmap and past it, their squared radii
+// squares or not (0.35 m at 0.1 m reads to 12, not 16); other radii, row by row, as well.
 TEST(ChangedColumnsTest, KeptDiscAnswersAsTheDiscDoes) {
   std::mt19937 rng(7);
-  for (const int r : {0, 1, 4, 7, 31, 40, 70}) {
+  for (const int d2 : {0, 1, 2, 12, 16, 49, 50, 961, 1000, 4900}) {
     for (const int n : {1, 5, 60}) {
       const auto changed = randomColumns(rng, n, 32700, 32600, 90);
-      const ChangedColumns kept(changed, r);
-      const ChangedColumns plain(changed);
+      const ChangedColumns kept(changed, d2);
+      const int r = static_cast<int>(std::sqrt(static_cast<double>(d2))) + 1;
       for (int ky = 32600 - r - 3; ky < 32600 + 90 + r + 3; ++ky) {
         for (int kx = 32700 - r - 3; kx < 32700 + 90 + r + 3; ++kx) {
-          const bool want = bruteDisc(changed, kx, ky, r);
-          ASSERT_EQ(kept.anyWithinDisc(kx, ky, r), want) << "r " << r << " at " << kx << ", " << ky;
-          ASSERT_EQ(plain.anyWithinDisc(kx, ky, r), want)
+          ASSERT_EQ(kept.anyWithinKeptDisc(kx, ky), bruteDisc(changed, kx, ky, d2))
+              << "d2 " << d2 << " at " << kx << ", " << ky;
+          ASSERT_EQ(kept.anyWithinDisc(kx, ky, r), bruteDisc(changed, kx, ky, r * r))
               << "r " << r << " at " << kx << ", " << ky;
         }
-      }
-      // Other radii still go through the summed-area table.
-      for (int i = 0; i < 200; ++i) {
-        const int kx = 32650 + static_cast<int>(rng() % 190),
-                  ky = 32550 + static_cast<int>(rng() % 190);
-        ASSERT_EQ(kept.anyWithinDisc(kx, ky, r + 3), bruteDisc(changed, kx, ky, r + 3));
       }
     }
   }
 }
 
 TEST(ChangedColumnsTest, NothingChangedFindsNothing) {
-  const ChangedColumns none({}, 4);
+  const ChangedColumns none({}, 16);
+  EXPECT_FALSE(none.anyWithinKeptDisc(32768, 32768));
   EXPECT_FALSE(none.anyWithinDisc(32768, 32768, 4));
   EXPECT_FALSE(none.anyWithin(32768, 32768, 100));
 }
@@ -65,13 +62,17 @@ TEST(ChangedColumnsTest, BinnedBoxNeverAnswersNoWrongly) {
   std::mt19937 rng(11);
   auto changed = randomColumns(rng, 40, 1000, 1000, 100);
   changed.emplace_back(60000, 60000, 32768);
-  const ChangedColumns cols(changed, 4);
+  const ChangedColumns cols(changed, 12);
   for (int i = 0; i < 2000; ++i) {
     const int kx = 990 + static_cast<int>(rng() % 130), ky = 990 + static_cast<int>(rng() % 130);
-    if (bruteDisc(changed, kx, ky, 4)) {
+    if (bruteDisc(changed, kx, ky, 12)) {
+      EXPECT_TRUE(cols.anyWithinKeptDisc(kx, ky));
+    }
+    if (bruteDisc(changed, kx, ky, 16)) {
       EXPECT_TRUE(cols.anyWithinDisc(kx, ky, 4));
     }
   }
+  EXPECT_TRUE(cols.anyWithinKeptDisc(60002, 60001));
   EXPECT_TRUE(cols.anyWithinDisc(60002, 60001, 4));
 }
 

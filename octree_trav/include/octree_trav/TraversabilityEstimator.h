@@ -86,6 +86,9 @@ class TraversabilityEstimator {
   /// band's levels a 64-bit mask.
   bool keepsFootprints() const { return fold_ok_; }
   double readRadiusVoxels() const { return rmax_vox_; }
+  /// The squared column distance [voxel edges^2] an estimate whose support stayed at the
+  /// footprint reads to: columns with dx^2 + dy^2 <= footprintDiscD2().
+  int footprintDiscD2() const { return disc_d2_.front(); }
   int bandKeys() const { return band_k_; }
   int upKeys() const { return up_k_; }
   const RobotParams& params() const { return p_; }
