@@ -1,6 +1,7 @@
 #include "octree_trav/TraversabilityMap.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -816,43 +817,62 @@ Result<ScanInsertStats> TraversabilityMap::insertScan(const octomap::Pointcloud&
   if (!std::isfinite(tr.x()) || !std::isfinite(tr.y()) || !std::isfinite(tr.z())) {
     return Status::invalid("TraversabilityMap::insertScan: sensor position is not finite");
   }
-  octomap::Pointcloud world;
-  world.reserve(points_sensor.size());
-  ScanInsertStats pre;
   // The rotation as a matrix, once: a fraction of a quaternion product per point (normalised:
   // a rigid rotation even for a quaternion a little off unit norm).
   const double w = q.u() / qn, x = q.x() / qn, y = q.y() / qn, z = q.z() / qn;
   const double R[3][3] = {{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
                           {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
                           {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}};
-  for (std::size_t i = 0; i < points_sensor.size(); ++i) {
-    const octomap::point3d& p = points_sensor[i];
+  return insertPoints(ScanPoints{points_sensor, R, tr});
+}
+
+bool TraversabilityMap::admitPoint(const ScanPoints& scan, std::size_t i, ScanInsertStats& st,
+                                   octomap::point3d& world, octomap::OcTreeKey& key) const {
+  const octomap::point3d& p = scan.points[i];
+  if (scan.rotation) {
+    // In the sensor frame: a point at the sensor itself is a beam with no return.
     if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z())) {
-      ++pre.dropped_nonfinite;
-      continue;
+      ++st.dropped_nonfinite;
+      return false;
     }
     if (p.x() == 0.f && p.y() == 0.f && p.z() == 0.f) {
-      ++pre.dropped_no_return;
-      continue;
+      ++st.dropped_no_return;
+      return false;
     }
+    const double(*R)[3] = scan.rotation;
     const double px = p.x(), py = p.y(), pz = p.z();
-    world.push_back(
-        octomap::point3d(static_cast<float>(R[0][0] * px + R[0][1] * py + R[0][2] * pz + tr.x()),
-                         static_cast<float>(R[1][0] * px + R[1][1] * py + R[1][2] * pz + tr.y()),
-                         static_cast<float>(R[2][0] * px + R[2][1] * py + R[2][2] * pz + tr.z())));
+    const octomap::point3d& t = scan.origin;
+    world =
+        octomap::point3d(static_cast<float>(R[0][0] * px + R[0][1] * py + R[0][2] * pz + t.x()),
+                         static_cast<float>(R[1][0] * px + R[1][1] * py + R[1][2] * pz + t.y()),
+                         static_cast<float>(R[2][0] * px + R[2][1] * py + R[2][2] * pz + t.z()));
+  } else {
+    world = p;
   }
-  auto r = insertScanWorld(world, tr);
-  if (!r) return r;
-  r->points_in = points_sensor.size();
-  r->dropped_nonfinite += pre.dropped_nonfinite;
-  r->dropped_no_return += pre.dropped_no_return;
-  return r;
+  if (!std::isfinite(world.x()) || !std::isfinite(world.y()) || !std::isfinite(world.z())) {
+    ++st.dropped_nonfinite;
+    return false;
+  }
+  if (world == scan.origin) {
+    ++st.dropped_no_return;
+    return false;
+  }
+  if (!tree_->coordToKeyChecked(world, key)) {
+    ++st.refused_out_of_range;
+    return false;
+  }
+  return true;
 }
 
 Result<ScanInsertStats> TraversabilityMap::insertScanWorld(const octomap::Pointcloud& points_world,
                                                            const octomap::point3d& origin) {
+  return insertPoints(ScanPoints{points_world, nullptr, origin});
+}
+
+Result<ScanInsertStats> TraversabilityMap::insertPoints(const ScanPoints& scan) {
+  const octomap::point3d& origin = scan.origin;
   ScanInsertStats st;
-  st.points_in = points_world.size();
+  st.points_in = scan.points.size();
   octomap::OcTreeKey origin_key;
   if (!std::isfinite(origin.x()) || !std::isfinite(origin.y()) || !std::isfinite(origin.z()) ||
       !tree_->coordToKeyChecked(origin, origin_key)) {
@@ -862,42 +882,22 @@ Result<ScanInsertStats> TraversabilityMap::insertScanWorld(const octomap::Pointc
                               ") is outside the octree's range");
   }
   const auto t0 = Clock::now();
-  const double max_range = params_.max_range_m;
-  octomap::Pointcloud cloud;
-  cloud.reserve(points_world.size());
-  // Each point's key and whether it is within range, kept for the fast insertion.
-  auto& point_keys = scratch_->point_keys;
-  auto& point_in_range = scratch_->point_in_range;
-  point_keys.clear();
-  point_in_range.clear();
-  octomap::OcTreeKey k;
-  for (std::size_t i = 0; i < points_world.size(); ++i) {
-    const octomap::point3d& p = points_world[i];
-    if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z())) {
-      ++st.dropped_nonfinite;
-      continue;
-    }
-    if (p == origin) {
-      ++st.dropped_no_return;
-      continue;
-    }
-    if (!tree_->coordToKeyChecked(p, k)) {
-      ++st.refused_out_of_range;
-      continue;
-    }
-    const bool in_range = (p - origin).norm() <= max_range;
-    if (!in_range) ++st.beyond_max_range;
-    cloud.push_back(p);
-    point_keys.push_back(k);
-    point_in_range.push_back(in_range);
-  }
-  st.points_used = cloud.size();
-
   std::vector<octomap::OcTreeKey> changed;
   if (mode_ == InsertionMode::kExact) {
+    const double max_range = params_.max_range_m;
+    octomap::Pointcloud cloud;
+    cloud.reserve(scan.points.size());
+    octomap::point3d p;
+    octomap::OcTreeKey k;
+    for (std::size_t i = 0; i < scan.points.size(); ++i) {
+      if (!admitPoint(scan, i, st, p, k)) continue;
+      if ((p - origin).norm() > max_range) ++st.beyond_max_range;
+      cloud.push_back(p);
+    }
+    st.points_used = cloud.size();
     insertRaysExact(cloud, origin, changed);
   } else {
-    insertRaysFast(cloud, origin, changed);
+    insertRaysFast(scan, st, changed);
   }
   st.seconds_insert = secondsSince(t0);
 
@@ -987,42 +987,76 @@ void TraversabilityMap::insertRaysExact(const octomap::Pointcloud& cloud,
   }
 }
 
-void TraversabilityMap::insertRaysFast(const octomap::Pointcloud& cloud,
-                                       const octomap::point3d& origin,
+void TraversabilityMap::insertRaysFast(const ScanPoints& scan, ScanInsertStats& st,
                                        std::vector<octomap::OcTreeKey>& changed) {
   const double max_range = params_.max_range_m;
+  const octomap::point3d& origin = scan.origin;
   FastInsertScratch& s = *scratch_;
-  // Endpoints by voxel (Morton order, then cloud order): each occupied voxel is hit once and
-  // keeps every height sample, and one ray per voxel stands for the rays that end in it.
+  // Endpoints by voxel (Morton order, then point order): each occupied voxel is hit once and
+  // keeps every height sample, and one ray per voxel stands for the rays that end in it. The
+  // points are checked, moved to the map frame and keyed by the threads, each a contiguous
+  // share into lists of its own: joined in share order, the lists are in point order.
+  const std::size_t n_points = scan.points.size();
+  constexpr std::size_t kMinPointsPerShare = 4096;
+  const std::size_t shares =
+      std::max<std::size_t>(1, std::min<std::size_t>(threads_, n_points / kMinPointsPerShare));
+  if (s.world.size() < n_points) s.world.resize(n_points);
+  s.share_hits.resize(shares);
+  s.share_far_ends.resize(shares);
+  std::vector<ScanInsertStats> share_st(shares);
+  std::vector<std::array<octomap::OcTreeKey, 2>> share_box(shares);
+  parallelFor(
+      shares, static_cast<unsigned>(shares),
+      [&](std::size_t t) {
+        auto& hits = t == 0 ? s.hits : s.share_hits[t];
+        auto& far_ends = t == 0 ? s.far_ends : s.share_far_ends[t];
+        hits.clear();
+        far_ends.clear();
+        ScanInsertStats& c = share_st[t];
+        octomap::OcTreeKey key, lo, hi;
+        tree_->coordToKeyChecked(origin, key);
+        lo = hi = key;
+        octomap::point3d p;
+        const std::size_t a = n_points * t / shares, b = n_points * (t + 1) / shares;
+        for (std::size_t i = a; i < b; ++i) {
+          if (!admitPoint(scan, i, c, p, key)) continue;
+          ++c.points_used;
+          if ((p - origin).norm() <= max_range) {
+            s.world[i] = p;
+            hits.emplace_back(mortonOf(key), static_cast<uint32_t>(i));
+          } else {
+            ++c.beyond_max_range;
+            const octomap::point3d end =
+                origin + (p - origin).normalized() * static_cast<float>(max_range);
+            if (!tree_->coordToKeyChecked(end, key)) continue;
+            s.world[i] = end;
+            far_ends.emplace_back(mortonOf(key), static_cast<uint32_t>(i));
+          }
+          for (int k = 0; k < 3; ++k) {
+            lo[k] = std::min(lo[k], key[k]);
+            hi[k] = std::max(hi[k], key[k]);
+          }
+        }
+        share_box[t] = {lo, hi};
+      },
+      1);
   auto& hits = s.hits;
   auto& far_ends = s.far_ends;
-  auto& truncated = s.truncated;
-  hits.clear();
-  far_ends.clear();
-  truncated.clear();
-  octomap::OcTreeKey key, lo, hi;
-  tree_->coordToKeyChecked(origin, key);
-  lo = hi = key;
-  const auto grow = [&](const octomap::OcTreeKey& k) {
-    for (int i = 0; i < 3; ++i) {
-      lo[i] = std::min(lo[i], k[i]);
-      hi[i] = std::max(hi[i], k[i]);
+  octomap::OcTreeKey lo = share_box[0][0], hi = share_box[0][1];
+  for (std::size_t t = 0; t < shares; ++t) {
+    const ScanInsertStats& c = share_st[t];
+    st.dropped_nonfinite += c.dropped_nonfinite;
+    st.dropped_no_return += c.dropped_no_return;
+    st.refused_out_of_range += c.refused_out_of_range;
+    st.beyond_max_range += c.beyond_max_range;
+    st.points_used += c.points_used;
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], share_box[t][0][k]);
+      hi[k] = std::max(hi[k], share_box[t][1][k]);
     }
-  };
-  // The points' keys and ranges as insertScanWorld found them.
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    const octomap::point3d& p = cloud[i];
-    if (s.point_in_range[i]) {
-      key = s.point_keys[i];
-      hits.emplace_back(mortonOf(key), static_cast<uint32_t>(i));
-    } else {
-      const octomap::point3d end =
-          origin + (p - origin).normalized() * static_cast<float>(max_range);
-      if (!tree_->coordToKeyChecked(end, key)) continue;
-      far_ends.emplace_back(mortonOf(key), static_cast<uint32_t>(truncated.size()));
-      truncated.push_back(end);
-    }
-    grow(key);
+    if (t == 0) continue;
+    hits.insert(hits.end(), s.share_hits[t].begin(), s.share_hits[t].end());
+    far_ends.insert(far_ends.end(), s.share_far_ends[t].begin(), s.share_far_ends[t].end());
   }
   sortByMorton(hits, s.sort_tmp);
   sortByMorton(far_ends, s.sort_tmp);
@@ -1050,16 +1084,16 @@ void TraversabilityMap::insertRaysFast(const octomap::Pointcloud& cloud,
     u.hit = true;
     u.sample_begin = static_cast<uint32_t>(heights.size());
     for (; j < hits.size() && hits[j].first == hits[i].first; ++j) {
-      heights.push_back(cloud[hits[j].second].z());
+      heights.push_back(s.world[hits[j].second].z());
     }
     u.sample_count = static_cast<uint32_t>(j - i);
-    addRay(cloud[hits[i].second]);
+    addRay(s.world[hits[i].second]);
     hit_updates.push_back(u);
     i = j;
   }
   for (std::size_t i = 0; i < far_ends.size(); ++i) {
     if (i > 0 && far_ends[i].first == far_ends[i - 1].first) continue;
-    addRay(truncated[far_ends[i].second]);
+    addRay(s.world[far_ends[i].second]);
   }
 
   // The measured surfaces of a block of keys: its index cells' voxels in its kz range. Read

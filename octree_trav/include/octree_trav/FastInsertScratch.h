@@ -25,14 +25,16 @@ struct FastInsertScratch {
 
   double resolution;
   std::vector<std::unique_ptr<FreeSpaceCaster>> casters;
-  std::vector<octomap::OcTreeKey> point_keys;           // per point of the scan: its key
-  std::vector<uint8_t> point_in_range;                  // and whether it lies within max range
+  /// Per point given: the map-frame point (a ray cut at max range: its end), by the point's
+  /// index; the points dropped leave their slots unread.
+  std::vector<octomap::point3d> world;
   std::vector<std::pair<uint64_t, uint32_t>> hits;      // (Morton code, point index)
-  std::vector<std::pair<uint64_t, uint32_t>> far_ends;  // (Morton code, truncated index)
+  std::vector<std::pair<uint64_t, uint32_t>> far_ends;  // (Morton code, point index)
+  /// The hits and far ends the other threads found in their shares of the points.
+  std::vector<std::vector<std::pair<uint64_t, uint32_t>>> share_hits, share_far_ends;
   std::vector<std::pair<uint64_t, uint32_t>> sort_tmp;
-  std::vector<octomap::point3d> truncated;  // rays cut at max range
-  std::vector<octomap::point3d> ray_ends;   // the rays cast, one per voxel
-  std::vector<double> ray_cost;             // running sum of their lengths
+  std::vector<octomap::point3d> ray_ends;  // the rays cast, one per voxel
+  std::vector<double> ray_cost;            // running sum of their lengths
   std::vector<KeyUpdate> hit_updates;
   std::vector<KeyUpdate> batch;  // written over each scan: only collectInto's count is this scan's
   std::vector<float> heights;

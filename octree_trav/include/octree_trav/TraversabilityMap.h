@@ -219,9 +219,22 @@ class TraversabilityMap {
 
  private:
   void rebuildIndex();
+  /// A scan's points as given, in the sensor frame (with the pose's rotation and origin) or, with
+  /// no rotation, in the map frame.
+  struct ScanPoints {
+    const octomap::Pointcloud& points;
+    const double (*rotation)[3];  ///< 3 x 3, row major; null: the points are in the map frame
+    octomap::point3d origin;      ///< the sensor origin in the map frame
+  };
+  /// insertScan and insertScanWorld, from the origin's check on.
+  Result<ScanInsertStats> insertPoints(const ScanPoints& scan);
+  /// Whether point i of the scan is inserted, counting in `st` why not; its map-frame point and
+  /// key when it is.
+  bool admitPoint(const ScanPoints& scan, std::size_t i, ScanInsertStats& st,
+                  octomap::point3d& world, octomap::OcTreeKey& key) const;
   void insertRaysExact(const octomap::Pointcloud& cloud, const octomap::point3d& origin,
                        std::vector<octomap::OcTreeKey>& changed);
-  void insertRaysFast(const octomap::Pointcloud& cloud, const octomap::point3d& origin,
+  void insertRaysFast(const ScanPoints& scan, ScanInsertStats& st,
                       std::vector<octomap::OcTreeKey>& changed);
   IndexedVoxel indexedFrom(const octomap::OcTreeKey& key, const TravOcTreeNode& node) const;
   /// Sets the index entry's surface bit from its column; returns the entry (null: none).
