@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <random>
 #include <set>
 #include <tuple>
@@ -268,6 +269,85 @@ TEST(FastInsertion, TheThreadCountDoesNotChangeTheMap) {
   ASSERT_GT(la.size(), 500u);
   EXPECT_EQ(la, lb);
   EXPECT_EQ(one.counts().surface_voxels, two.counts().surface_voxels);
+}
+
+// A scan large enough to be shared out among the threads, with bad points all through it: the
+// same counts and the same map on one, two and three threads, in the sensor frame and in the
+// map frame; the counts those of the exact insertion.
+TEST(FastInsertion, BadPointsAreCountedTheSameOnAnyThreads) {
+  RobotParams p = test::testParams(0.1);
+  p.max_range_m = 12.0;
+  std::vector<std::unique_ptr<TraversabilityMap>> maps;
+  for (unsigned t = 1; t <= 3; ++t) {
+    maps.push_back(std::make_unique<TraversabilityMap>(p));
+    maps.back()->setThreads(t);
+  }
+  TraversabilityMap exact(p);
+  exact.setInsertionMode(InsertionMode::kExact);
+  const octomap::pose6d pose(0.3, -0.2, 0.5, 0.0, 0.0, 0.4);
+  octomap::Pointcloud pc;
+  std::size_t nonfinite = 0, no_return = 0, refused = 0, beyond = 0;
+  for (int ring = 0; ring < 16; ++ring) {
+    const double el = (-15.0 + 2.0 * ring) * M_PI / 180.0;
+    for (int az = 0; az < 900; ++az) {
+      const int i = ring * 900 + az;
+      if (i % 97 == 0) {
+        pc.push_back(std::nanf(""), 1.f, 0.f);
+        ++nonfinite;
+        continue;
+      }
+      if (i % 89 == 0) {
+        pc.push_back(0.f, 0.f, 0.f);
+        ++no_return;
+        continue;
+      }
+      if (i % 83 == 0) {
+        pc.push_back(1e7f, 0.f, 0.f);
+        ++refused;
+        continue;
+      }
+      const double a = az * 0.4 * M_PI / 180.0;
+      const double dx = std::cos(el) * std::cos(a), dy = std::cos(el) * std::sin(a),
+                   dz = std::sin(el);
+      double t = dz < -1e-6 ? std::min(-0.5 / dz, 15.0) : 15.0;  // the floor, else far
+      if (t > p.max_range_m) ++beyond;
+      pc.push_back(float(dx * t), float(dy * t), float(dz * t));
+    }
+  }
+  for (int scan = 0; scan < 2; ++scan) {
+    std::vector<ScanInsertStats> st;
+    for (auto& m : maps) {
+      auto r = scan == 0 ? m->insertScan(pc, pose) : m->insertScanWorld(pc, pose.trans());
+      ASSERT_TRUE(r.isOk()) << r.status().message();
+      st.push_back(*r);
+    }
+    auto re = scan == 0 ? exact.insertScan(pc, pose) : exact.insertScanWorld(pc, pose.trans());
+    ASSERT_TRUE(re.isOk());
+    st.push_back(*re);
+    for (const ScanInsertStats& c : st) {
+      EXPECT_EQ(c.points_in, pc.size());
+      // In the map frame the sensor-frame zeros are no returns only when they lie at the
+      // origin: here they are points at the origin of the map, a metre from the sensor.
+      EXPECT_EQ(c.dropped_nonfinite, nonfinite);
+      EXPECT_EQ(c.refused_out_of_range, refused);
+      EXPECT_EQ(c.dropped_no_return, st[0].dropped_no_return);
+      EXPECT_EQ(c.beyond_max_range, st[0].beyond_max_range);
+      EXPECT_EQ(c.points_used, st[0].points_used);
+    }
+    if (scan == 0) {
+      EXPECT_EQ(st[0].dropped_no_return, no_return);
+      EXPECT_EQ(st[0].beyond_max_range, beyond);
+    }
+  }
+  std::vector<std::tuple<KeyTuple, unsigned, float>> leaves[3];
+  for (int m = 0; m < 3; ++m) {
+    for (auto it = maps[m]->tree().begin_leafs(); it != maps[m]->tree().end_leafs(); ++it) {
+      leaves[m].emplace_back(tupleOf(it.getKey()), it.getDepth(), it->getLogOdds());
+    }
+  }
+  ASSERT_GT(leaves[0].size(), 500u);
+  EXPECT_EQ(leaves[0], leaves[1]);
+  EXPECT_EQ(leaves[0], leaves[2]);
 }
 
 // Random hits and misses, batched (on one thread, and cut into subtrees for two or three) and one
