@@ -1012,7 +1012,7 @@ void TraversabilityMap::insertRaysFast(const ScanPoints& scan, ScanInsertStats& 
         auto& far_ends = t == 0 ? s.far_ends : s.share_far_ends[t];
         hits.clear();
         far_ends.clear();
-        ScanInsertStats& c = share_st[t];
+        ScanInsertStats c;  // on the stack: the threads' counts would share cache lines
         octomap::OcTreeKey key, lo, hi;
         tree_->coordToKeyChecked(origin, key);
         lo = hi = key;
@@ -1037,6 +1037,7 @@ void TraversabilityMap::insertRaysFast(const ScanPoints& scan, ScanInsertStats& 
             hi[k] = std::max(hi[k], key[k]);
           }
         }
+        share_st[t] = c;
         share_box[t] = {lo, hi};
       },
       1);
