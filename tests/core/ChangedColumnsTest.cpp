@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <random>
 #include <vector>
 
@@ -11,7 +12,7 @@ namespace {
 
 bool bruteDisc(const std::vector<octomap::OcTreeKey>& changed, int kx, int ky, int d2_max) {
   for (const auto& k : changed) {
-    const int dx = k[0] - kx, dy = k[1] - ky;
+    const int64_t dx = k[0] - kx, dy = k[1] - ky;  // across the key range: past 32 bits
     if (dx * dx + dy * dy <= d2_max) return true;
   }
   return false;
