@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <climits>
-#include <cmath>
 #include <cstdlib>
+
+#include "octree_trav/VoxelIndex.h"
 
 namespace octotrav {
 
@@ -34,9 +35,7 @@ ChangedColumns::ChangedColumns(const std::vector<octomap::OcTreeKey>& changed, i
   std::vector<uint32_t> columns;
   if (kept_disc_d2 >= 0) {
     disc_d2_ = kept_disc_d2;
-    disc_r_ = static_cast<int>(std::sqrt(static_cast<double>(kept_disc_d2)));
-    while (disc_r_ * disc_r_ > kept_disc_d2) --disc_r_;
-    while ((disc_r_ + 1) * (disc_r_ + 1) <= kept_disc_d2) ++disc_r_;
+    disc_r_ = VoxelIndex::isqrt(kept_disc_d2);
   }
   const bool disc = kept_disc_d2 >= 0 && shift_ == 0;
   for (const auto& k : changed) {
