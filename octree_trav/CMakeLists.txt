@@ -9,6 +9,7 @@ octotrav_library(octotrav_core SHARED SOURCES
   src/TravOcTreeBatchUpdate.cpp
   src/TravOcTreeBuffer.cpp
   src/FreeSpaceCaster.cpp
+  src/ClampedFreeMask.cpp
   src/ChangedColumns.cpp
   src/ChangedVoxels.cpp
   src/FootprintStateCache.cpp

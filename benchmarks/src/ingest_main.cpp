@@ -205,7 +205,7 @@ int main(int argc, char** argv) {
   std::vector<double> scan_s, trav_s, insert_s;
   std::vector<double> points_n, changed_n, recomputed_n;  // per scan, for --per-scan
   double changed_sum = 0, recomputed_sum = 0, footprint_sum = 0, grown_sum = 0, folded_sum = 0,
-         folded_grown_sum = 0;
+         folded_grown_sum = 0, freed_sum = 0, left_out_sum = 0;
   std::size_t fold_bytes_max = 0;
   std::size_t points = 0;
   std::size_t index = first_scan;
@@ -245,6 +245,8 @@ int main(int argc, char** argv) {
       recomputed_sum += double(r->voxels_recomputed);
       footprint_sum += double(r->recomputed_footprint);
       grown_sum += double(r->recomputed_grown);
+      freed_sum += double(r->voxels_freed);
+      left_out_sum += double(r->misses_left_out);
       if (r->traversability_updated) {
         folded_sum += double(map->foldStats().folded);
         folded_grown_sum += double(map->foldStats().folded_grown);
@@ -295,6 +297,8 @@ int main(int argc, char** argv) {
            ",\"recomputed_grown_per_scan\":" + num(grown_sum / double(scan_s.size())) +
            ",\"folded_per_scan\":" + num(folded_sum / double(scan_s.size())) +
            ",\"folded_grown_per_scan\":" + num(folded_grown_sum / double(scan_s.size())) +
+           ",\"freed_per_scan\":" + num(freed_sum / double(scan_s.size())) +
+           ",\"misses_left_out_per_scan\":" + num(left_out_sum / double(scan_s.size())) +
            ",\"footprints_kept_bytes_max\":" + std::to_string(fold_bytes_max);
     const auto c = map->counts();
     out += ",\"memory_bytes\":" + std::to_string(c.memory_bytes) +

@@ -266,6 +266,21 @@ void FreeSpaceCaster::mergeFrom(const FreeSpaceCaster& other) {
   crossings_ += other.crossings_;
 }
 
+std::size_t FreeSpaceCaster::dropMarked(const ClampedFreeMask& known) {
+  if (shift_ != 3) return 0;
+  std::size_t dropped = 0;
+  for (const Block& b : blocks_) {
+    const ClampedFreeMask::Block* m = known.find(mortonOf(b.bx, b.by, b.bz));
+    if (!m) continue;
+    uint64_t* freed = words_.data() + b.offset + words_per_bitset_;
+    for (std::size_t w = 0; w < 8; ++w) {
+      dropped += static_cast<std::size_t>(__builtin_popcountll(freed[w] & (*m)[w]));
+      freed[w] &= ~(*m)[w];
+    }
+  }
+  return dropped;
+}
+
 std::size_t FreeSpaceCaster::freedIn(const Block& b) const {
   const uint64_t* freed = words_.data() + b.offset + words_per_bitset_;
   std::size_t n = 0;

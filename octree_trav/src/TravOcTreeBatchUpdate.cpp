@@ -13,6 +13,7 @@ struct TravOcTree::BatchContext {
   const std::vector<float>& heights;
   std::vector<octomap::OcTreeKey>& changed;
   std::vector<TravOcTreeNode>* leaves;  // null: not asked for
+  std::vector<uint64_t>* clamped;       // null: not asked for
   float hit_log, miss_log, clamp_min, clamp_max;
 };
 
@@ -63,18 +64,21 @@ unsigned runsOf(const KeyUpdate* begin, const KeyUpdate* end, unsigned depth, un
 void TravOcTree::applyKeyUpdates(const std::vector<KeyUpdate>& updates,
                                  const std::vector<float>& heights,
                                  std::vector<octomap::OcTreeKey>& changed, unsigned threads,
-                                 std::vector<TravOcTreeNode>* changed_leaves) {
+                                 std::vector<TravOcTreeNode>* changed_leaves,
+                                 std::vector<uint64_t>* clamped_misses) {
   applyKeyUpdates(updates.data(), updates.data() + updates.size(), heights, changed, threads,
-                  changed_leaves);
+                  changed_leaves, clamped_misses);
 }
 
 void TravOcTree::applyKeyUpdates(const KeyUpdate* first, const KeyUpdate* last,
                                  const std::vector<float>& heights,
                                  std::vector<octomap::OcTreeKey>& changed, unsigned threads,
-                                 std::vector<TravOcTreeNode>* changed_leaves) {
+                                 std::vector<TravOcTreeNode>* changed_leaves,
+                                 std::vector<uint64_t>* clamped_misses) {
   if (first == last) return;
-  const auto context = [&](std::vector<octomap::OcTreeKey>& c, std::vector<TravOcTreeNode>* l) {
-    return BatchContext{heights,           c, l, prob_hit_log, prob_miss_log, clamping_thres_min,
+  const auto context = [&](std::vector<octomap::OcTreeKey>& c, std::vector<TravOcTreeNode>* l,
+                           std::vector<uint64_t>* m) {
+    return BatchContext{heights,           c, l, m, prob_hit_log, prob_miss_log, clamping_thres_min,
                         clamping_thres_max};
   };
   bool created_root = false;
@@ -87,7 +91,7 @@ void TravOcTree::applyKeyUpdates(const KeyUpdate* first, const KeyUpdate* last,
   threads = std::max(
       1u, std::min<unsigned>(threads, static_cast<unsigned>(total / kMinUpdatesPerThread)));
   if (threads == 1) {
-    BatchContext ctx = context(changed, changed_leaves);
+    BatchContext ctx = context(changed, changed_leaves, clamped_misses);
     applyKeyUpdatesRecurs(root, created_root, 0, first, last, ctx);
     return;
   }
@@ -102,6 +106,7 @@ void TravOcTree::applyKeyUpdates(const KeyUpdate* first, const KeyUpdate* last,
   const std::size_t n_tasks = plan.tasks.size();
   std::vector<std::vector<octomap::OcTreeKey>> changed_of(n_tasks);
   std::vector<std::vector<TravOcTreeNode>> leaves_of(changed_leaves ? n_tasks : 0);
+  std::vector<std::vector<uint64_t>> clamped_of(clamped_misses ? n_tasks : 0);
   std::vector<std::unique_ptr<TravOcTree>> counters(threads);
   for (auto& c : counters) {
     c = std::make_unique<TravOcTree>(resolution);
@@ -115,7 +120,8 @@ void TravOcTree::applyKeyUpdates(const KeyUpdate* first, const KeyUpdate* last,
     TravOcTree& counter = *counters[next_slot.fetch_add(1, std::memory_order_relaxed)];
     for (std::size_t i; (i = next_task.fetch_add(1, std::memory_order_relaxed)) < n_tasks;) {
       const BatchPlan::Task& t = plan.tasks[i];
-      BatchContext ctx = context(changed_of[i], changed_leaves ? &leaves_of[i] : nullptr);
+      BatchContext ctx = context(changed_of[i], changed_leaves ? &leaves_of[i] : nullptr,
+                                 clamped_misses ? &clamped_of[i] : nullptr);
       counter.applyKeyUpdatesRecurs(t.node, t.created, t.depth, t.begin, t.end, ctx);
     }
   });
@@ -129,6 +135,9 @@ void TravOcTree::applyKeyUpdates(const KeyUpdate* first, const KeyUpdate* last,
     changed.insert(changed.end(), changed_of[i].begin(), changed_of[i].end());
     if (changed_leaves) {
       changed_leaves->insert(changed_leaves->end(), leaves_of[i].begin(), leaves_of[i].end());
+    }
+    if (clamped_misses) {
+      clamped_misses->insert(clamped_misses->end(), clamped_of[i].begin(), clamped_of[i].end());
     }
   }
 }
@@ -212,6 +221,8 @@ void TravOcTree::applyKeyUpdatesRecurs(TravOcTreeNode* node, bool just_created, 
       if (was_occupied && !isNodeOccupied(leaf)) {
         ctx.changed.push_back(u.key);
         if (ctx.leaves) ctx.leaves->push_back(*leaf);
+      } else if (ctx.clamped && leaf->getLogOdds() == ctx.clamp_min) {
+        ctx.clamped->push_back(u.morton);
       }
     }
   };

@@ -118,8 +118,14 @@ Status TraversabilityMap::save(const std::string& path) const {
   return tree_->writeFileAtomic(path);
 }
 
+TravOcTree& TraversabilityMap::mutableTree() {
+  scratch_->clamped_free.clear();
+  return *tree_;
+}
+
 void TraversabilityMap::clear() {
   tree_->clear();
+  scratch_->clamped_free.clear();
   index_.clear();
   memo_->clear();
   forgetFootprints();
@@ -183,6 +189,7 @@ IndexedVoxel* TraversabilityMap::updateSurfaceBit(const octomap::OcTreeKey& key)
 }
 
 void TraversabilityMap::rebuildIndex() {
+  scratch_->clamped_free.clear();  // a tree the batches did not make
   index_.clear();
   memo_->clear();
   forgetFootprints();
@@ -694,6 +701,9 @@ void TraversabilityMap::indexChanges(const std::vector<octomap::OcTreeKey>& keys
         const bool was_scored = leaf->scoreQuantized() != TravOcTreeNode::kNoScore;
         leaf->clearTraversability();
         leaf->clearHeightStats();
+        // With its payload gone the leaf's parent may merge, which a miss into any of its
+        // leaves would do: none of them may be left out of a batch.
+        scratch_->clamped_free.unsetSiblings(mortonOf(k));
         if (was_scored) last_changed_.push_back(k);
       }
     } else {
@@ -929,6 +939,8 @@ void TraversabilityMap::insertRaysExact(const octomap::Pointcloud& cloud,
   // this, rays grazing the ground on their way to farther points wear away the ground voxels
   // they pass through (the surface lies inside the voxel, the ray above it).
   octomap::KeySet free_cells, occupied_cells;
+  // OctoMap's updateNode writes leaves and prunes on its own: no promise of the mask holds.
+  scratch_->clamped_free.clear();
   // Each hit's height samples, in cloud order, for its leaf right after its update (below).
   std::unordered_map<octomap::OcTreeKey, std::vector<float>, octomap::OcTreeKey::KeyHash> samples;
   octomap::KeyRay ray;
@@ -1141,9 +1153,17 @@ void TraversabilityMap::insertRaysFast(const ScanPoints& scan, ScanInsertStats& 
   // One sorted batch, the misses merged in as they are collected: a voxel hit in this scan is
   // not freed by it (occupied wins).
   s.changed_leaves.clear();
+  s.clamped.clear();
+  // Misses into leaves an earlier batch left clamped free would change nothing: about 70% of
+  // the voxels a scan frees on the two_storey scans.
+  // A voxel hit now is not left clamped free by this batch (and is not freed by it).
+  for (const KeyUpdate& h : hit_updates) s.clamped_free.unset(h.morton);
+  st.misses_left_out = caster.dropMarked(s.clamped_free);
   const std::size_t n = caster.collectInto(hit_updates, s.batch, threads_);
+  st.voxels_freed = n - hit_updates.size() + st.misses_left_out;
   tree_->applyKeyUpdates(s.batch.data(), s.batch.data() + n, heights, changed, threads_,
-                         &s.changed_leaves);
+                         &s.changed_leaves, &s.clamped);
+  for (const uint64_t code : s.clamped) s.clamped_free.set(code);
 }
 
 Result<TouchStats> TraversabilityMap::applyTouches(const std::vector<TouchObservation>& contacts) {
@@ -1174,6 +1194,7 @@ Result<TouchStats> TraversabilityMap::applyTouches(const std::vector<TouchObserv
     if (best) {
       const octomap::OcTreeKey bk = best->key();
       if (!tree_->touch(bk, c.stamp_s)) continue;
+      scratch_->clamped_free.unsetSiblings(mortonOf(bk));
       ++st.touched;
       changed.push_back(bk);
       continue;
@@ -1182,10 +1203,13 @@ Result<TouchStats> TraversabilityMap::applyTouches(const std::vector<TouchObserv
     if (existing && tree_->isNodeOccupied(existing)) {
       // Occupied but not a surface (something directly on it): touch it all the same.
       tree_->touch(key, c.stamp_s);
+      scratch_->clamped_free.unsetSiblings(mortonOf(key));
       ++st.touched;
       changed.push_back(key);
       continue;
     }
+    // A leaf made occupied (and maybe expanded out of a pruned node) outside a batch.
+    scratch_->clamped_free.unsetSiblings(mortonOf(key));
     TravOcTreeNode* node = tree_->setNodeValue(key, tree_->getClampingThresMaxLog());
     if (!node) {
       ++st.refused;

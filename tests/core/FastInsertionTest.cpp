@@ -485,5 +485,78 @@ TEST(ExactInsertion, VoxelsFirstHitTogetherKeepTheirOwnLeaves) {
   }
 }
 
+// Misses into leaves an earlier batch left clamped free are left out of the batch: twin maps on
+// the same scans, one of which forgets those leaves before every scan (mutableTree()), hold the
+// same bytes after every scan (nodes, pruning, payload) and report the same changes. The scene
+// has a box that moves (its old voxels freed and their payload cleared, which lets their
+// parents merge), touches that fill ground never seen, a few scans inserted exactly (OctoMap's
+// own updates in between), and the sensor all over it. Also with a sensor model where one miss
+// takes a voxel hit once straight to the clamp: a voxel that stops being occupied is then
+// clamped free at once, and its payload, cleared after the batch, was what kept its parent from
+// merging.
+TEST(FastInsertion, MissesLeftOutOfTheBatchChangeNothing) {
+  struct Run {
+    double res;
+    unsigned threads;
+    bool one_miss_clamps;
+  };
+  for (const Run run : {Run{0.1, 1, false}, Run{0.1, 2, false}, Run{0.05, 1, false},
+                        Run{0.05, 2, false}, Run{0.1, 2, true}}) {
+    const double res = run.res;
+    const unsigned threads = run.threads;
+    RobotParams p = test::testParams(res);
+    p.max_range_m = 8.0;
+    if (run.one_miss_clamps) {
+      p.prob_hit = 0.55;   // +0.20 a hit
+      p.prob_miss = 0.4;   // -0.41 a miss
+      p.clamp_min = 0.45;  // -0.20: a voxel hit once is clamped free by one miss
+    }
+    TraversabilityMap kept(p), forgot(p);
+    for (TraversabilityMap* m : {&kept, &forgot}) m->setThreads(threads);
+    std::vector<test::Box> boxes = {{1.0, 1.6, -0.5, 0.5, 0, 0.6},
+                                    {-2.0, -1.0, 1.0, 2.5, 0, 0.12},
+                                    {-1.0, 1.0, -3.0, -2.6, 0.25, 0.35}};
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-3.0, 3.0);
+    std::size_t left_out = 0, freed = 0;
+    const int scans = res > 0.07 ? 30 : 16;
+    for (int scan = 0; scan < scans; ++scan) {
+      const InsertionMode mode =
+          scan == 9 || scan == 10 ? InsertionMode::kExact : InsertionMode::kFast;
+      for (TraversabilityMap* m : {&kept, &forgot}) m->setInsertionMode(mode);
+      if (scan % 5 == 4) {  // the box moves on: its voxels are freed by the next scans
+        boxes[0].x0 += 0.5;
+        boxes[0].x1 += 0.5;
+      }
+      const octomap::point3d o(static_cast<float>(u(rng)), static_cast<float>(u(rng)),
+                               0.5f + 0.1f * static_cast<float>(scan % 3));
+      std::mt19937 rng_scan(static_cast<unsigned>(scan));
+      const octomap::Pointcloud pc = test::castScan(o, boxes, rng_scan, p.max_range_m);
+      auto a = kept.insertScanWorld(pc, o);
+      forgot.mutableTree();
+      auto b = forgot.insertScanWorld(pc, o);
+      ASSERT_TRUE(a.isOk() && b.isOk());
+      EXPECT_EQ(a->voxels_changed, b->voxels_changed) << "scan " << scan;
+      EXPECT_EQ(a->voxels_recomputed, b->voxels_recomputed) << "scan " << scan;
+      EXPECT_EQ(a->voxels_freed, b->voxels_freed) << "scan " << scan;
+      EXPECT_EQ(b->misses_left_out, 0u);
+      left_out += a->misses_left_out;
+      freed += a->voxels_freed;
+      if (scan % 10 == 7) {
+        std::vector<TouchObservation> touches;
+        for (double x = -0.5; x <= 0.5; x += 0.05) touches.push_back({x, 0.3, 0.01, 1.0});
+        touches.push_back({4.5, 4.5, 0.0, 1.0});  // where no ground was seen: filled in
+        touches.push_back({u(rng), u(rng), 0.0, 1.0});
+        for (TraversabilityMap* m : {&kept, &forgot}) ASSERT_TRUE(m->applyTouches(touches).isOk());
+      }
+      ASSERT_TRUE(kept.tree().serialize() == forgot.tree().serialize())
+          << "res " << res << ", " << threads << " thread(s), scan " << scan;
+    }
+    // The sensor frees again what it has freed before (each voxel takes several misses to
+    // reach the clamp, at random places all the more).
+    EXPECT_GT(left_out, freed / 30) << "res " << res;
+  }
+}
+
 }  // namespace
 }  // namespace octotrav

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "octree_trav/ClampedFreeMask.h"
 #include "octree_trav/FreeSpaceCaster.h"
 #include "octree_trav/KeyUpdate.h"
 #include "octree_trav/TravOcTreeNode.h"
@@ -39,6 +40,11 @@ struct FastInsertScratch {
   std::vector<KeyUpdate> batch;  // written over each scan: only collectInto's count is this scan's
   std::vector<float> heights;
   std::vector<TravOcTreeNode> changed_leaves;  // the batch's changed leaves, as it left them
+  /// The leaves that misses left at the clamping minimum, kept from scan to scan: a later
+  /// scan's misses there are left out of its batch. Cleared by every write to the tree that is
+  /// not a batch (see ClampedFreeMask).
+  ClampedFreeMask clamped_free;
+  std::vector<uint64_t> clamped;  // this batch's leaves left at the minimum
 };
 
 }  // namespace octotrav

@@ -14,6 +14,7 @@
 #include <functional>
 #include <limits>
 
+#include "octree_trav/ClampedFreeMask.h"
 #include "octree_trav/KeyUpdate.h"
 #include "octree_trav/MortonKey.h"
 
@@ -60,6 +61,11 @@ class FreeSpaceCaster {
 
   /// ORs the voxels `other` freed into this one's; both were begun on the same box.
   void mergeFrom(const FreeSpaceCaster& other);
+
+  /// Unfrees the voxels `known` marks (a miss would leave their leaves as they are); returns
+  /// how many. Does nothing when the box's blocks are not the mask's (a box so large that its
+  /// blocks grew past 8^3).
+  std::size_t dropMarked(const ClampedFreeMask& known);
 
   /// Appends every freed voxel as a miss, in Morton order.
   void collect(std::vector<KeyUpdate>& out) const;

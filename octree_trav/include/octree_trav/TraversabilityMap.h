@@ -39,6 +39,10 @@ struct ScanInsertStats {
   std::size_t voxels_changed = 0;        ///< occupied voxels created, removed or re-measured
   std::size_t voxels_unchanged = 0;      ///< of those, re-measured but the same to the estimator
   std::size_t voxels_recomputed = 0;     ///< voxels whose traversability was recomputed
+  /// Fast insertion: voxels the rays freed (hits excluded), and of those the ones left out of
+  /// the tree's update because an earlier scan's misses had clamped their leaves free already.
+  std::size_t voxels_freed = 0;
+  std::size_t misses_left_out = 0;
   /// Of those, surface voxels whose support stayed at the footprint radius, and those whose
   /// support grew past it (each reads up to the largest support disc); the rest are not
   /// surface voxels (a look at the voxel above).
@@ -188,7 +192,10 @@ class TraversabilityMap {
   TravState state(float t, float sigma2) const { return estimator_.state(t, sigma2); }
 
   const TravOcTree& tree() const { return *tree_; }
-  TravOcTree& mutableTree() { return *tree_; }
+  /// The tree to write directly (tests, benchmarks): forgets which leaves the fast insertion
+  /// knows to be clamped free, so writes through it before the next insertion are safe. (A
+  /// reference kept across insertions must be asked for again before writing.)
+  TravOcTree& mutableTree();
   const VoxelIndex& index() const { return index_; }
   const RobotParams& params() const { return params_; }
   const TraversabilityEstimator& estimator() const { return estimator_; }
