@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 
+#include "octree_trav/ClampedFreeMask.h"
 #include "octree_trav/ParallelFor.h"
 
 namespace octotrav {

@@ -37,9 +37,6 @@ class ClampedFreeMask {
   void unsetSiblings(uint64_t morton) { andNot(morton, uint64_t{0xFF} << (morton & 56)); }
   void clear();
   std::size_t blocks() const { return blocks_.size(); }
-  std::size_t memoryBytes() const {
-    return slots_.capacity() * sizeof(Slot) + blocks_.capacity() * sizeof(Block);
-  }
 
  private:
   struct Slot {

@@ -14,11 +14,12 @@
 #include <functional>
 #include <limits>
 
-#include "octree_trav/ClampedFreeMask.h"
 #include "octree_trav/KeyUpdate.h"
 #include "octree_trav/MortonKey.h"
 
 namespace octotrav {
+
+class ClampedFreeMask;
 
 /// A voxel holding a measured surface, and the surface's height [m].
 struct SurfaceVoxel {
