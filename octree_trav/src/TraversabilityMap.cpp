@@ -1154,9 +1154,9 @@ void TraversabilityMap::insertRaysFast(const ScanPoints& scan, ScanInsertStats& 
   // not freed by it (occupied wins).
   s.changed_leaves.clear();
   s.clamped.clear();
-  // Misses into leaves an earlier batch left clamped free would change nothing: about 70% of
-  // the voxels a scan frees on the two_storey scans.
-  // A voxel hit now is not left clamped free by this batch (and is not freed by it).
+  // Misses into leaves an earlier batch left clamped free would change nothing (68-78% of the
+  // voxels a scan frees on the two_storey scans): left out. A voxel hit now is unmarked first
+  // (it is not freed by this batch, and will not be clamped free after it).
   for (const KeyUpdate& h : hit_updates) s.clamped_free.unset(h.morton);
   st.misses_left_out = caster.dropMarked(s.clamped_free);
   const std::size_t n = caster.collectInto(hit_updates, s.batch, threads_);
