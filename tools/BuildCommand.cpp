@@ -29,9 +29,10 @@ constexpr const char* kBuildHelp =
                       --out MAP.ot INPUT...
 
 Builds a traversability map from scans and writes it to MAP.ot (atomically).
-INPUT is a scan sequence folder (poses.csv + PCD files in the sensor frame), an OctoMap .graph
-scan graph, or PCD/PLY files in the sensor frame placed by --pose (one --pose for all files, or
-one per file in order).
+INPUT is a scan sequence folder (poses.csv + PCD, PLY or KITTI .bin files in the sensor frame),
+an OctoMap .graph scan graph, or PCD/PLY/.bin files in the sensor frame placed by --pose (one
+--pose for all files, or one per file in order). A .bin file is KITTI's Velodyne format:
+float32 x, y, z, remission per point, little endian, no header.
 
   --robot CONFIG       robot YAML (default: the shipped tracked_rescue.yaml)
   --resolution M       voxel edge [m] (default: the robot config's)
@@ -184,12 +185,12 @@ Result<InputKind> classify(const std::string& input) {
   if (S_ISDIR(st.st_mode)) return InputKind::kSequence;
   if (endsWith(input, ".graph")) return InputKind::kGraph;
   if (endsWith(input, ".pcd") || endsWith(input, ".ply") || endsWith(input, ".PCD") ||
-      endsWith(input, ".PLY")) {
+      endsWith(input, ".PLY") || isKittiScan(input)) {
     return InputKind::kCloud;
   }
   return Status::invalid("input '" + input +
                          "' is neither a scan sequence folder, a .graph scan graph nor a "
-                         ".pcd/.ply file");
+                         ".pcd/.ply/.bin file");
 }
 
 // Tactile and flipper records of a sequence folder, when the tactile layer is in this build.

@@ -11,6 +11,8 @@
 #include <sys/stat.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -113,6 +115,40 @@ Status checkPlyHeader(const std::string& path, std::size_t file_size) {
   return Status::badFile("'" + path + "': PLY header has no end_header");
 }
 
+// KITTI's Velodyne format (DESIGN section 7): float32 x, y, z, remission per point, little
+// endian, no header. The reflectance is not used.
+constexpr std::size_t kKittiPointBytes = 16;
+
+Status readKittiBin(const std::string& path, std::size_t file_size,
+                    pcl::PointCloud<pcl::PointXYZ>& cloud) {
+  static_assert(sizeof(float) == 4, "KITTI points are float32");
+  if (file_size % kKittiPointBytes != 0) {
+    return Status::badFile("'" + path + "' is not a KITTI .bin scan: its size " +
+                           std::to_string(file_size) + " bytes is not a multiple of " +
+                           std::to_string(kKittiPointBytes) + " (float32 x, y, z, remission)");
+  }
+  std::ifstream in(path, std::ios::binary);
+  std::vector<char> bytes(file_size);
+  if (!in || !in.read(bytes.data(), static_cast<std::streamsize>(file_size))) {
+    return Status::badFile("'" + path + "' cannot be read");
+  }
+  const std::size_t n = file_size / kKittiPointBytes;
+  cloud.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    float xyz[3];
+    for (int c = 0; c < 3; ++c) {
+      uint32_t u = 0;
+      const auto* b = reinterpret_cast<const unsigned char*>(bytes.data() + i * kKittiPointBytes +
+                                                             4 * static_cast<std::size_t>(c));
+      u = static_cast<uint32_t>(b[0]) | static_cast<uint32_t>(b[1]) << 8 |
+          static_cast<uint32_t>(b[2]) << 16 | static_cast<uint32_t>(b[3]) << 24;
+      std::memcpy(&xyz[c], &u, sizeof(float));
+    }
+    cloud[i] = pcl::PointXYZ(xyz[0], xyz[1], xyz[2]);
+  }
+  return Status::ok();
+}
+
 Status checkXyzFields(const pcl::PCLPointCloud2& blob, const std::string& path) {
   for (const char* name : {"x", "y", "z"}) {
     bool found = false;
@@ -133,42 +169,8 @@ Status checkXyzFields(const pcl::PCLPointCloud2& blob, const std::string& path) 
   return Status::ok();
 }
 
-}  // namespace
-
-Result<LoadedCloud> readPointCloud(const std::string& path, double voxel_m) {
-  struct stat st {};
-  if (::stat(path.c_str(), &st) != 0)
-    return Status::notFound("point cloud '" + path + "' not found");
-  if (!S_ISREG(st.st_mode)) return Status::badFile("point cloud '" + path + "' is not a file");
-  const std::size_t file_size = static_cast<std::size_t>(st.st_size);
-  const bool is_ply = endsWith(path, ".ply") || endsWith(path, ".PLY");
-
-  Status header = is_ply ? checkPlyHeader(path, file_size) : checkPcdHeader(path, file_size);
-  if (!header.isOk()) return header;
-
-  pcl::PCLPointCloud2 blob;
-  Eigen::Vector4f origin;
-  Eigen::Quaternionf orientation;
-  int version = 0;
-  int rc = -1;
-  try {
-    if (is_ply) {
-      pcl::PLYReader reader;
-      rc = reader.read(path, blob, origin, orientation, version);
-    } else {
-      pcl::PCDReader reader;
-      rc = reader.read(path, blob, origin, orientation, version);
-    }
-  } catch (const std::exception& e) {
-    return Status::badFile("'" + path + "' cannot be read: " + e.what());
-  }
-  if (rc < 0) return Status::badFile("'" + path + "' cannot be read as a point cloud");
-  Status fields = checkXyzFields(blob, path);
-  if (!fields.isOk()) return fields;
-
-  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
-  pcl::fromPCLPointCloud2(blob, *cloud);
-
+// Drops or downsamples as readPointCloud() promises and hands the points over.
+Result<LoadedCloud> finish(pcl::PointCloud<pcl::PointXYZ>::Ptr cloud, double voxel_m) {
   LoadedCloud out;
   out.points_in_file = cloud->size();
   if (voxel_m > 0) {
@@ -195,6 +197,53 @@ Result<LoadedCloud> readPointCloud(const std::string& path, double voxel_m) {
   out.points.reserve(cloud->size());
   for (const pcl::PointXYZ& p : cloud->points) out.points.push_back(p.x, p.y, p.z);
   return out;
+}
+
+}  // namespace
+
+Result<LoadedCloud> readPointCloud(const std::string& path, double voxel_m) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0)
+    return Status::notFound("point cloud '" + path + "' not found");
+  if (!S_ISREG(st.st_mode)) return Status::badFile("point cloud '" + path + "' is not a file");
+  const std::size_t file_size = static_cast<std::size_t>(st.st_size);
+  const bool is_ply = endsWith(path, ".ply") || endsWith(path, ".PLY");
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+  if (isKittiScan(path)) {
+    Status read = readKittiBin(path, file_size, *cloud);
+    if (!read.isOk()) return read;
+    return finish(cloud, voxel_m);
+  }
+
+  Status header = is_ply ? checkPlyHeader(path, file_size) : checkPcdHeader(path, file_size);
+  if (!header.isOk()) return header;
+
+  pcl::PCLPointCloud2 blob;
+  Eigen::Vector4f origin;
+  Eigen::Quaternionf orientation;
+  int version = 0;
+  int rc = -1;
+  try {
+    if (is_ply) {
+      pcl::PLYReader reader;
+      rc = reader.read(path, blob, origin, orientation, version);
+    } else {
+      pcl::PCDReader reader;
+      rc = reader.read(path, blob, origin, orientation, version);
+    }
+  } catch (const std::exception& e) {
+    return Status::badFile("'" + path + "' cannot be read: " + e.what());
+  }
+  if (rc < 0) return Status::badFile("'" + path + "' cannot be read as a point cloud");
+  Status fields = checkXyzFields(blob, path);
+  if (!fields.isOk()) return fields;
+
+  pcl::fromPCLPointCloud2(blob, *cloud);
+  return finish(cloud, voxel_m);
+}
+
+bool isKittiScan(const std::string& path) {
+  return endsWith(path, ".bin") || endsWith(path, ".BIN");
 }
 
 }  // namespace octotrav::cli

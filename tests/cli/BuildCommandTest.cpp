@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 #include <octomap/ScanGraph.h>
 
+#include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <random>
 
@@ -74,6 +76,53 @@ TEST(BuildCommand, CompressedPcdGivesTheSameMapAsBinary) {
       runOctotrav({"build", "--pose", kScenePose, "--out", dir.file("x.ot"), dir.file("cut.pcd")});
   EXPECT_EQ(cut.exit_code, 2) << cut.err;
   EXPECT_NE(cut.err.find("cut.pcd"), std::string::npos) << cut.err;
+}
+
+// KITTI's Velodyne format: float32 x, y, z, remission, little endian, no header.
+std::string kittiBytes(const std::vector<Point>& points) {
+  std::string bytes;
+  for (const Point& p : points) {
+    const float rec[4] = {p[0], p[1], p[2], 0.25f};
+    for (float f : rec) {
+      uint32_t u = 0;
+      std::memcpy(&u, &f, 4);
+      for (int b = 0; b < 4; ++b) bytes.push_back(static_cast<char>((u >> (8 * b)) & 0xFF));
+    }
+  }
+  return bytes;
+}
+
+TEST(BuildCommand, KittiBinGivesTheSameMapAsPcd) {
+  TempDir dir;
+  writeText(dir.file("000000.bin"), kittiBytes(floorAndWallScene()));
+  writePcd(dir.file("scene.pcd"), floorAndWallScene(), PcdData::kBinary, true);
+  const RunResult k = runOctotrav({"build", "--resolution", "0.1", "--pose", kScenePose, "--out",
+                                   dir.file("k.ot"), dir.file("000000.bin")});
+  ASSERT_EQ(k.exit_code, 0) << k.err;
+  EXPECT_EQ(number(k.err, "points_read"), floorAndWallScene().size());
+  const RunResult p = runOctotrav({"build", "--resolution", "0.1", "--pose", kScenePose, "--out",
+                                   dir.file("p.ot"), dir.file("scene.pcd")});
+  ASSERT_EQ(p.exit_code, 0) << p.err;
+  EXPECT_EQ(readText(dir.file("k.ot")), readText(dir.file("p.ot")));
+
+  // In a scan sequence folder, named by poses.csv beside a PCD file.
+  writeText(dir.file("poses.csv"),
+            "file,stamp,x,y,z,qw,qx,qy,qz\n000000.bin,0.0,0,0,1,1,0,0,0\n"
+            "scene.pcd,0.1,0,0,1,1,0,0,0\n");
+  const RunResult seq =
+      runOctotrav({"build", "--resolution", "0.1", "--out", dir.file("s.ot"), dir.path()});
+  ASSERT_EQ(seq.exit_code, 0) << seq.err;
+  EXPECT_EQ(number(seq.err, "scans"), 2u);
+  EXPECT_EQ(number(seq.err, "points_read"), 2 * floorAndWallScene().size());
+
+  // A size that is not a whole number of 16-byte points is refused, naming the file.
+  writeText(dir.file("cut.bin"), kittiBytes(floorAndWallScene()).substr(0, 16 * 100 + 7));
+  const RunResult cut =
+      runOctotrav({"build", "--pose", kScenePose, "--out", dir.file("x.ot"), dir.file("cut.bin")});
+  EXPECT_EQ(cut.exit_code, 2) << cut.err;
+  EXPECT_NE(cut.err.find("cut.bin"), std::string::npos) << cut.err;
+  EXPECT_NE(cut.err.find("16"), std::string::npos) << cut.err;
+  EXPECT_FALSE(fileExists(dir.file("x.ot")));
 }
 
 TEST(BuildCommand, BundledSequenceCountsNoReturnPoints) {
