@@ -11,6 +11,7 @@ namespace octotrav {
 
 struct TravOcTree::BatchContext {
   const std::vector<float>& heights;
+  float sensor_z;  // a height sample above it was seen from below
   std::vector<octomap::OcTreeKey>& changed;
   std::vector<TravOcTreeNode>* leaves;  // null: not asked for
   std::vector<uint64_t>* clamped;       // null: not asked for
@@ -62,24 +63,25 @@ unsigned runsOf(const KeyUpdate* begin, const KeyUpdate* end, unsigned depth, un
 }  // namespace
 
 void TravOcTree::applyKeyUpdates(const std::vector<KeyUpdate>& updates,
-                                 const std::vector<float>& heights,
+                                 const std::vector<float>& heights, float sensor_z,
                                  std::vector<octomap::OcTreeKey>& changed, unsigned threads,
                                  std::vector<TravOcTreeNode>* changed_leaves,
                                  std::vector<uint64_t>* clamped_misses) {
-  applyKeyUpdates(updates.data(), updates.data() + updates.size(), heights, changed, threads,
-                  changed_leaves, clamped_misses);
+  applyKeyUpdates(updates.data(), updates.data() + updates.size(), heights, sensor_z, changed,
+                  threads, changed_leaves, clamped_misses);
 }
 
 void TravOcTree::applyKeyUpdates(const KeyUpdate* first, const KeyUpdate* last,
-                                 const std::vector<float>& heights,
+                                 const std::vector<float>& heights, float sensor_z,
                                  std::vector<octomap::OcTreeKey>& changed, unsigned threads,
                                  std::vector<TravOcTreeNode>* changed_leaves,
                                  std::vector<uint64_t>* clamped_misses) {
   if (first == last) return;
   const auto context = [&](std::vector<octomap::OcTreeKey>& c, std::vector<TravOcTreeNode>* l,
                            std::vector<uint64_t>* m) {
-    return BatchContext{heights,           c, l, m, prob_hit_log, prob_miss_log, clamping_thres_min,
-                        clamping_thres_max};
+    return BatchContext{
+        heights,           sensor_z, c, l, m, prob_hit_log, prob_miss_log, clamping_thres_min,
+        clamping_thres_max};
   };
   bool created_root = false;
   if (root == nullptr) {
@@ -212,7 +214,8 @@ void TravOcTree::applyKeyUpdatesRecurs(TravOcTreeNode* node, bool just_created, 
     if (u.hit) {
       addLogOdds(leaf, ctx.hit_log);
       for (uint32_t i = 0; i < u.sample_count; ++i) {
-        leaf->addHeightSample(ctx.heights[u.sample_begin + i]);
+        const float z = ctx.heights[u.sample_begin + i];
+        leaf->addHeightSample(z, z > ctx.sensor_z);
       }
       ctx.changed.push_back(u.key);
       if (ctx.leaves) ctx.leaves->push_back(*leaf);

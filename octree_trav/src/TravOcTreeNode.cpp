@@ -16,7 +16,9 @@ constexpr uint32_t kSigmaMinBits = (127u - 24u) << 23;  // 2^-24
 constexpr unsigned kSigmaShift = 12;
 constexpr uint16_t kSigmaMaxCode = 0xFFFE;
 
-constexpr int32_t kZMaxQ = (1 << 27) - 1;
+constexpr int32_t kZMaxQ = (1 << 26) - 1;
+static_assert(kZMaxQ * TravOcTreeNode::kZUnit >= TravOcTreeNode::kZLimit - TravOcTreeNode::kZUnit,
+              "kZLimit is what the height's bits hold");
 // Offsets of the running mean from the used height fit an int8 (kZCommitTolerance is 40 units).
 constexpr int kZRunMaxQ = 127;
 constexpr int kZCommitQ = 40;
@@ -131,7 +133,15 @@ const char* TravOcTreeNode::readFrom(const char* p, uint32_t& last_touch_s) {
   return p;
 }
 
-void TravOcTreeNode::addHeightSample(float z) {
+void TravOcTreeNode::addHeightSample(float z, bool from_below) {
+  // A voxel that holds a top face keeps the heights of the endpoints seen from above: in a thin
+  // slab the underside's endpoints share its voxels, and would pull the top down.
+  if (from_below) {
+    if (n_points_ > 0 && !isSeenFromBelow()) return;
+    setFlags(flags() | kFlagSeenFromBelow);
+  } else if (isSeenFromBelow()) {
+    clearHeightStats();
+  }
   // Running mean; once the count saturates new samples still move it with 1/65535.
   const double n_new = std::min(65535.0, static_cast<double>(n_points_) + 1.0);
   const double run_old =

@@ -993,7 +993,7 @@ void TraversabilityMap::insertRaysExact(const octomap::Pointcloud& cloud,
     // take the samples.
     TravOcTreeNode* node = tree_->search(key);
     if (node && node != tree_->search(key, above_leaves)) {
-      for (const float z : samples[key]) node->addHeightSample(z);
+      for (const float z : samples[key]) node->addHeightSample(z, z > origin.z());
     }
     changed.push_back(key);
   }
@@ -1161,8 +1161,9 @@ void TraversabilityMap::insertRaysFast(const ScanPoints& scan, ScanInsertStats& 
   st.misses_left_out = caster.dropMarked(s.clamped_free);
   const std::size_t n = caster.collectInto(hit_updates, s.batch, threads_);
   st.voxels_freed = n - hit_updates.size() + st.misses_left_out;
-  tree_->applyKeyUpdates(s.batch.data(), s.batch.data() + n, heights, changed, threads_,
-                         &s.changed_leaves, &s.clamped);
+  tree_->applyKeyUpdates(s.batch.data(), s.batch.data() + n, heights,
+                         static_cast<float>(origin.z()), changed, threads_, &s.changed_leaves,
+                         &s.clamped);
   for (const uint64_t code : s.clamped) s.clamped_free.set(code);
 }
 

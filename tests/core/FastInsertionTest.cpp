@@ -386,7 +386,8 @@ TEST_P(TravOcTreeBatch, EqualsUpdatingOneKeyAtATime) {
               [](const KeyUpdate& a, const KeyUpdate& b) { return a.morton < b.morton; });
     std::vector<octomap::OcTreeKey> changed;
     std::vector<TravOcTreeNode> leaves;
-    batch_tree.applyKeyUpdates(ups, heights, changed, threads, &leaves);
+    // A sensor above every sample: all seen from above, as the sequential tree takes them.
+    batch_tree.applyKeyUpdates(ups, heights, 1e6f, changed, threads, &leaves);
     for (const KeyUpdate& up : ups) {
       seq_tree.updateNode(up.key, up.hit);
       if (up.hit) seq_tree.search(up.key)->addHeightSample(heights[up.sample_begin]);

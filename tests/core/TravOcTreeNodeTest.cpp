@@ -90,8 +90,40 @@ TEST(TravOcTreeNode, Sigma2IsKeptToARelativeQuantum) {
   }
 }
 
+TEST(TravOcTreeNode, SeenFromBelowOnlyUntilAHitFromAboveOrATouch) {
+  TravOcTreeNode n;
+  n.addHeightSample(2.7f, /*from_below=*/true);
+  EXPECT_TRUE(n.isSeenFromBelow());
+  n.addHeightSample(2.71f, true);
+  EXPECT_TRUE(n.isSeenFromBelow());
+  EXPECT_EQ(n.pointCount(), 2);
+  n.addHeightSample(2.74f, false);  // seen from above: a top face after all, at its own height
+  EXPECT_FALSE(n.isSeenFromBelow());
+  EXPECT_EQ(n.pointCount(), 1);
+  EXPECT_NEAR(n.zMean(), 2.74f, 1e-4);
+  n.addHeightSample(2.7f, true);  // and stays one; the underside's endpoint is not its height
+  EXPECT_FALSE(n.isSeenFromBelow());
+  EXPECT_EQ(n.pointCount(), 1);
+  EXPECT_NEAR(n.zMean(), 2.74f, 1e-4);
+  // A voxel first seen from above is never marked.
+  TravOcTreeNode top;
+  top.addHeightSample(3.0f, false);
+  top.addHeightSample(3.0f, true);
+  EXPECT_FALSE(top.isSeenFromBelow());
+  // A touch is a contact from above; cleared statistics forget the direction.
+  TravOcTreeNode touched;
+  touched.addHeightSample(1.0f, true);
+  touched.addTouch();
+  EXPECT_FALSE(touched.isSeenFromBelow());
+  TravOcTreeNode cleared;
+  cleared.addHeightSample(1.0f, true);
+  cleared.clearHeightStats();
+  EXPECT_FALSE(cleared.isSeenFromBelow());
+  EXPECT_FALSE(cleared.hasPayload());
+}
+
 TEST(TravOcTreeNode, HeightsAreKeptToATenthOfAMillimetre) {
-  for (float z : {-3.14159f, -0.00004f, 0.f, 0.05f, 1.23456f, 42.4242f, 9000.1f}) {
+  for (float z : {-3.14159f, -0.00004f, 0.f, 0.05f, 1.23456f, 42.4242f, 6000.1f}) {
     TravOcTreeNode n;
     n.setHeightStats(z, 1);
     EXPECT_NEAR(n.zMean(), z, 0.5e-4 + 1e-6 * std::abs(z)) << z;
@@ -105,11 +137,11 @@ TEST(TravOcTreeNode, HeightsAreKeptToATenthOfAMillimetre) {
   // Flags share the word with the height and do not disturb it.
   TravOcTreeNode n;
   n.setHeightStats(-1.5f, 2);
-  n.setFlags(kFlagSurface | kFlagFilled | kFlagInferred);
+  n.setFlags(kFlagSurface | kFlagFilled | kFlagInferred | kFlagSeenFromBelow);
   EXPECT_FLOAT_EQ(n.zMean(), -1.5f);
-  EXPECT_EQ(n.flags(), kFlagSurface | kFlagFilled | kFlagInferred);
+  EXPECT_EQ(n.flags(), kFlagSurface | kFlagFilled | kFlagInferred | kFlagSeenFromBelow);
   n.setHeightStats(2.5f, 2);
-  EXPECT_EQ(n.flags(), kFlagSurface | kFlagFilled | kFlagInferred);
+  EXPECT_EQ(n.flags(), kFlagSurface | kFlagFilled | kFlagInferred | kFlagSeenFromBelow);
 }
 
 TEST(TravOcTreeNodeHeight, RunningMeanOfManySamplesStaysNearTheTrueMean) {

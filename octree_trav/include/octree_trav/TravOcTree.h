@@ -45,7 +45,8 @@ class TravOcTree : public octomap::OccupancyOcTreeBase<TravOcTreeNode> {
   bool isNodeCollapsible(const TravOcTreeNode* node) const override;
 
   /// Applies a scan's leaf updates in one descent: `updates` sorted by Morton code, each key
-  /// once; a hit adds prob_hit and its endpoint heights (`heights`), a miss prob_miss. The
+  /// once; a hit adds prob_hit and its endpoint heights (`heights`; those above `sensor_z`, the
+  /// scan's sensor height, were seen from below), a miss prob_miss. The
   /// leaves end as OctoMap's updateNode would leave them one key at a time (same clamping,
   /// same pruning), but each inner node on the way is visited, pruned and refreshed once.
   /// Appends to `changed` the hits and the misses that turned an occupied voxel free, in batch
@@ -57,13 +58,14 @@ class TravOcTree : public octomap::OccupancyOcTreeBase<TravOcTreeNode> {
   /// With `clamped_misses`, also appends the Morton code of each leaf a miss left at the
   /// clamping minimum (a ClampedFreeMask's bits), in no particular order.
   void applyKeyUpdates(const std::vector<KeyUpdate>& updates, const std::vector<float>& heights,
-                       std::vector<octomap::OcTreeKey>& changed, unsigned threads = 1,
-                       std::vector<TravOcTreeNode>* changed_leaves = nullptr,
+                       float sensor_z, std::vector<octomap::OcTreeKey>& changed,
+                       unsigned threads = 1, std::vector<TravOcTreeNode>* changed_leaves = nullptr,
                        std::vector<uint64_t>* clamped_misses = nullptr);
   /// The same for the updates [begin, end).
   void applyKeyUpdates(const KeyUpdate* begin, const KeyUpdate* end,
-                       const std::vector<float>& heights, std::vector<octomap::OcTreeKey>& changed,
-                       unsigned threads = 1, std::vector<TravOcTreeNode>* changed_leaves = nullptr,
+                       const std::vector<float>& heights, float sensor_z,
+                       std::vector<octomap::OcTreeKey>& changed, unsigned threads = 1,
+                       std::vector<TravOcTreeNode>* changed_leaves = nullptr,
                        std::vector<uint64_t>* clamped_misses = nullptr);
 
   /// Reads the node data after the header, refusing what OctoMap's reader silently accepts:

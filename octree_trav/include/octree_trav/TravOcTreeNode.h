@@ -20,6 +20,10 @@ enum VoxelFlag : uint8_t {
   kFlagSurface = 0x02,   ///< occupied with the voxel above not occupied (cached by the estimator)
   kFlagFilled = 0x04,    ///< created by tactile fill where the LiDAR never saw the ground
   kFlagInferred = 0x08,  ///< answers only: predicted for a column with no voxel (between rings)
+  /// Every LiDAR endpoint in the voxel came from a sensor below it: a face seen only from below
+  /// (the underside of a deck or a table, a ceiling), never ground. A hit from above or a touch
+  /// clears it.
+  kFlagSeenFromBelow = 0x10,
 };
 
 /// An OctoMap occupancy node that also carries the height of the LiDAR endpoints, the
@@ -38,16 +42,16 @@ class TravOcTreeNode : public octomap::OcTreeNode {
   static constexpr uint16_t kNoScore = 0xFFFF;
   /// Quantum of the stored heights, the used one and the running mean's offset [m].
   static constexpr double kZUnit = 1e-4;
-  /// Heights are kept within +-kZLimit [m] (28 signed bits of kZUnit).
-  static constexpr double kZLimit = 13421.7727;
+  /// Heights are kept within +-kZLimit [m] (27 signed bits of kZUnit).
+  static constexpr double kZLimit = 6710.8863;
   /// The height the geometry uses follows the running mean of the endpoints while the voxel
   /// has few of them, then only when the mean has moved more than this [m]: a well-measured
   /// voxel re-measured by every scan stays the same to the estimator (no recomputation), and
   /// what it uses is never farther than this from the mean.
   static constexpr float kZCommitTolerance = 0.004f;
   static constexpr uint16_t kZFollowPoints = 3;
-  /// The flags a node keeps (the four VoxelFlag bits).
-  static constexpr uint8_t kStoredFlags = 0x0F;
+  /// The flags a node keeps (the five stored VoxelFlag bits).
+  static constexpr uint8_t kStoredFlags = 0x1F;
   /// A node's own use of the bit answers give kFlagInferred (no node is inferred): the stored
   /// score's support stayed at the footprint radius, so no change farther away can alter it. A
   /// loaded map reads it back as the voxel's reach (docs/traversability.md); answers never carry
@@ -110,14 +114,20 @@ class TravOcTreeNode : public octomap::OcTreeNode {
   }
   bool hasHeight() const { return n_points_ > 0 || (flags() & kFlagFilled); }
   /// Adds one endpoint height z [m] to the running mean (and maybe to the height used).
-  void addHeightSample(float z);
+  /// `from_below`: the endpoint's sensor was below it. A voxel whose endpoints all came from
+  /// below is kFlagSeenFromBelow; the first endpoint from above clears the flag and replaces
+  /// their heights, and later endpoints from below are not counted (the voxel holds a top face,
+  /// whose height they are not).
+  void addHeightSample(float z, bool from_below = false);
   /// Sets the height statistics directly (tactile fill, tests).
   void setHeightStats(float z_mean, uint16_t n);
   void clearHeightStats() {
     setZQuantized(0);
     n_points_ = 0;
     z_run_q_ = 0;
+    setFlags(static_cast<uint8_t>(flags() & ~kFlagSeenFromBelow));
   }
+  bool isSeenFromBelow() const { return flags() & kFlagSeenFromBelow; }
 
   // --- traversability -----------------------------------------------------------------------
   /// Score t in [0, 1], NaN when the voxel is not a scored surface voxel.
@@ -155,13 +165,14 @@ class TravOcTreeNode : public octomap::OcTreeNode {
   uint8_t touchCount() const { return touch_count_; }
   /// Counts one touch (saturating at 255) and sets kFlagTouched; the time goes to the tree's
   /// side table (TravOcTree::touch).
+  /// A touch is a contact from above: the voxel is a top face (kFlagSeenFromBelow cleared).
   void addTouch() {
     if (touch_count_ < 255) ++touch_count_;
-    setFlags(flags() | kFlagTouched);
+    setFlags(static_cast<uint8_t>((flags() | kFlagTouched) & ~kFlagSeenFromBelow));
   }
   void setTouchCount(uint8_t count) {
     touch_count_ = count;
-    if (count > 0) setFlags(flags() | kFlagTouched);
+    if (count > 0) setFlags(static_cast<uint8_t>((flags() | kFlagTouched) & ~kFlagSeenFromBelow));
   }
 
   /// True when the node carries nothing but occupancy: the only nodes the pruning rule merges.
@@ -170,10 +181,11 @@ class TravOcTreeNode : public octomap::OcTreeNode {
   }
 
  private:
-  // The height used, in kZUnit, as a 28-bit signed number above the 4 flag bits.
-  int32_t zQuantized() const { return static_cast<int32_t>(z_flags_) >> 4; }
+  // The height used, in kZUnit, as a 27-bit signed number above the 5 flag bits.
+  static constexpr int kFlagBits = 5;
+  int32_t zQuantized() const { return static_cast<int32_t>(z_flags_) >> kFlagBits; }
   void setZQuantized(int32_t q) {
-    z_flags_ = (static_cast<uint32_t>(q) << 4) | (z_flags_ & kStoredFlags);
+    z_flags_ = (static_cast<uint32_t>(q) << kFlagBits) | (z_flags_ & kStoredFlags);
   }
   static int32_t quantiseZ(double z);
 

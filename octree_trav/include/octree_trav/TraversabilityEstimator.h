@@ -75,8 +75,11 @@ class TraversabilityEstimator {
   /// estimateFolding(), through ChangedVoxels::findColumnFaces().
   void columnFaces(const VoxelIndex& index, int kx, int ky, std::vector<ColumnFace>& out) const;
 
-  /// Surface test on the index: no occupied voxel directly above.
+  /// Surface test on the index: the voxel faces up (not seen from below only) and no occupied
+  /// voxel lies directly above it.
   static bool isSurface(const VoxelIndex& index, const octomap::OcTreeKey& k) {
+    const IndexedVoxel* v = index.find(k);
+    if (v && (v->flags & kFlagSeenFromBelow)) return false;
     if (k[2] == 65535) return true;
     return !index.contains(octomap::OcTreeKey(k[0], k[1], static_cast<uint16_t>(k[2] + 1)));
   }
