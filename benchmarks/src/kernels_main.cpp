@@ -35,6 +35,15 @@ namespace {
 double g_site_m = 50.0;
 double g_res = 0.05;
 
+// Google Benchmark prints a kernel's SkipWithError and goes on with exit 0: every failure goes
+// through fail(), and main() exits 1 when there was one, so that a caller (ctest, benchmarks/run)
+// sees it.
+int g_failures = 0;
+void fail(benchmark::State& state, const std::string& why) {
+  ++g_failures;
+  state.SkipWithError(why.c_str());
+}
+
 octotrav::RobotParams params() {
   auto robot = octotrav::robot::loadRobotConfig(octotrav::robot::defaultRobotConfigPath());
   octotrav::RobotParams p = robot ? *robot : octotrav::RobotParams{};
@@ -204,7 +213,7 @@ void BM_OtWrite(benchmark::State& state) {
   double bytes = 0;
   for (auto _ : state) {
     auto st = map.save(path);
-    if (!st) state.SkipWithError(st.message().c_str());
+    if (!st) fail(state, st.message());
     std::ifstream f(path, std::ios::binary | std::ios::ate);
     bytes = double(f.tellg());
   }
@@ -218,12 +227,12 @@ BENCHMARK(BM_OtWrite)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_OtRead(benchmark::State& state) {
   auto& map = site();
   const std::string path = tempMapPath();
-  if (auto st = map.save(path); !st) state.SkipWithError(st.message().c_str());
+  if (auto st = map.save(path); !st) fail(state, st.message());
   std::ifstream f(path, std::ios::binary | std::ios::ate);
   const double bytes = double(f.tellg());
   for (auto _ : state) {
     auto tree = octotrav::TravOcTree::readFile(path);
-    if (!tree) state.SkipWithError(tree.status().message().c_str());
+    if (!tree) fail(state, tree.status().message());
     benchmark::DoNotOptimize(tree);
   }
   std::remove(path.c_str());
@@ -236,10 +245,10 @@ BENCHMARK(BM_OtRead)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_MapLoad(benchmark::State& state) {
   auto& map = site();
   const std::string path = tempMapPath();
-  if (auto st = map.save(path); !st) state.SkipWithError(st.message().c_str());
+  if (auto st = map.save(path); !st) fail(state, st.message());
   for (auto _ : state) {
     auto loaded = octotrav::TraversabilityMap::load(path, params());
-    if (!loaded) state.SkipWithError(loaded.status().message().c_str());
+    if (!loaded) fail(state, loaded.status().message());
     benchmark::DoNotOptimize(loaded);
   }
   std::remove(path.c_str());
@@ -267,7 +276,7 @@ void BM_MapQueries10kBatch(benchmark::State& state, bool memo) {
     return loaded ? std::move(*loaded) : nullptr;
   }();
   if (!map) {
-    state.SkipWithError(("cannot load " + g_map_path).c_str());
+    fail(state, ("cannot load " + g_map_path));
     return;
   }
   // As octotrav_bench_dds draws them (mt19937 seeded 3, x then y).
@@ -334,5 +343,9 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(n, rest.data())) return 2;
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
+  if (g_failures > 0) {
+    std::fprintf(stderr, "octotrav_bench_kernels: %d failed kernel run(s)\n", g_failures);
+    return 1;
+  }
   return 0;
 }
