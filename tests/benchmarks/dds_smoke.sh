@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # Runs octotrav_bench_dds once against a real octotrav-server on a tiny map (loopback, its own
 # domain): the DDS benchmark cannot rot. Usage: dds_smoke.sh BIN_DIR CONFIG_DIR SCANS WORK_DIR
+# Exits 1 when a check fails (ctest's benchmarks.dds needs exit 0 and the JSON line).
 set -euo pipefail
 bin="$1" config="$2" scans="$3" work="$4"
 export CYCLONEDDS_URI="file://$config/cyclonedds-loopback.xml"
 mkdir -p "$work"
+rm -f "$work/dds_smoke_out.ot"
 "$bin/octotrav_bench_ingest" --engine ours --resolution 0.1 --scans "$scans" \
   --save "$work/dds_smoke.ot" >/dev/null
 "$bin/octotrav-server" --map "$work/dds_smoke.ot" --save-to "$work/dds_smoke_out.ot" \
@@ -26,3 +28,15 @@ for line in "$out" "$idle"; do
     { echo "dds_smoke: not JSON: $line" >&2; exit 1; }
 done
 echo "$idle" | grep -q '"streaming_p99_ms":null' || { echo "dds_smoke: streaming p99 without scans" >&2; exit 1; }
+# The server stops on SIGINT with exit 0, having saved the map it kept up to date.
+trap - EXIT
+kill -INT "$server"
+status=0
+wait "$server" || status=$?
+if [[ $status -ne 0 ]]; then
+  echo "dds_smoke: octotrav-server exited $status on SIGINT" >&2
+  cat "$work/dds_smoke_server.log" >&2
+  exit 1
+fi
+[[ -s "$work/dds_smoke_out.ot" ]] ||
+  { echo "dds_smoke: octotrav-server saved no map on SIGINT" >&2; exit 1; }
