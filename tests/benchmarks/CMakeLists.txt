@@ -6,14 +6,17 @@
 # expected (0, or 2 for a refusal of bad input) AND its output shows what is expected. ctest's
 # PASS_REGULAR_EXPRESSION alone ignores the exit status, so a program whose own checks fail
 # after printing the expected line would pass.
-#   octotrav_bench_test(NAME [EXIT N] [MATCH ERE...] [REJECT ERE...] COMMAND ARGS...)
+#   octotrav_bench_test(NAME [EXIT N] [SKIP N] [MATCH ERE...] [REJECT ERE...] COMMAND ARGS...)
 # adds the test with the label "benchmarks"; other properties are set after it.
 set(_expect ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh)
 function(octotrav_bench_test name)
-  cmake_parse_arguments(T "" "EXIT" "MATCH;REJECT;COMMAND" ${ARGN})
+  cmake_parse_arguments(T "" "EXIT;SKIP" "MATCH;REJECT;COMMAND" ${ARGN})
   set(args)
   if(DEFINED T_EXIT)
     list(APPEND args --exit ${T_EXIT})
+  endif()
+  if(DEFINED T_SKIP)
+    list(APPEND args --skip ${T_SKIP})
   endif()
   foreach(re IN LISTS T_MATCH)
     list(APPEND args --match "${re}")
@@ -99,4 +102,23 @@ if(TARGET octotrav_bench_dds AND TARGET octotrav-server AND TARGET octotrav_benc
                               ${_scans} ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(benchmarks.dds PROPERTIES LABELS "benchmarks;dds"
                        FIXTURES_REQUIRED bench_scans TIMEOUT 120)
+endif()
+if(TARGET octotrav-cli)
+  # The labelled LiDAR benchmark (benchmarks/kitti_labels.py) on three simulated labelled scans
+  # at 0.1 m: it reads the SemanticKITTI layout, builds and asks the map, prints its tables and
+  # writes the failing places and the picture. Its figures are not checked here: real data is
+  # scored with the data's folder as an argument (benchmarks/README.md). Skipped when Debian's
+  # python3 lacks numpy, scipy, matplotlib or yaml.
+  octotrav_bench_test(benchmarks.kitti_labels SKIP 77
+                      MATCH "^\\| pooled +\\| footprint unsafe +\\| [0-9.]+% " "^By range"
+                            "^By class" "^\\| all labelled ground +\\| 10-30 "
+                      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kitti_labels_smoke.sh
+                              $<TARGET_FILE:octotrav-cli> ${PROJECT_SOURCE_DIR}
+                              ${CMAKE_CURRENT_BINARY_DIR}/kitti_labels)
+  set_tests_properties(benchmarks.kitti_labels PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  # A folder without sequences is refused (exit 2, the folder named).
+  octotrav_bench_test(benchmarks.kitti_labels_refuses_empty_folder EXIT 2
+                      MATCH "no sequence folder"
+                      COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/benchmarks/kitti_labels.py
+                              --octotrav $<TARGET_FILE:octotrav-cli> ${CMAKE_CURRENT_SOURCE_DIR})
 endif()
