@@ -659,7 +659,7 @@ def main():
             if grid:
                 pooled_g[k] += grid[k]
     ok = measure_rows(table, "pooled", pooled_o, None if a.no_grid else pooled_g)
-    print("Measures (ours: answered traversable; unknown: share answered unknown)")
+    print("Measures (ours: answered traversable; unknown: share answered unknown)\n")
     table.show()
 
     # Diagnostics: range and class breakdowns, pooled over the sequences.
@@ -685,7 +685,7 @@ def main():
             state_row(rt, (label, f"{lo}-{hi}"), t,
                       (pct(inf[0] / inf[1]) if inf[1] else "-",
                        "-" if a.no_grid else pct(tg.share(0))))
-    print("By range from the sensor of the scan that saw the point (pooled)")
+    print("By range from the sensor of the scan that saw the point (pooled)\n")
     rt.show()
 
     ct = Table(["places", "class", "places n", "traversable", "non_traversable", "unknown",
@@ -721,7 +721,7 @@ def main():
                                f"{c} {STATIC_OBJECTS[c]}"), t,
                           ("-" if a.no_grid else pct(tg.share(0)),))
     print("By class (pooled): ground places by their class; unsafe places by the blocking "
-          "point's class; footprint band by the nearest blocking point's class")
+          "point's class;\nfootprint band by the nearest blocking point's class\n")
     ct.show()
     if a.dump:
         print(f"failing places: {os.path.join(a.dump, 'failing.csv')}, pictures: "
