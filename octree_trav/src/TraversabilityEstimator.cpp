@@ -50,6 +50,10 @@ TraversabilityEstimator::TraversabilityEstimator(const RobotParams& params, doub
   tan_slope_critical_ = std::tan(p_.slope_critical_rad);
   rmax_vox_ = std::max(p_.support_radius_max_m, p_.footprint_radius_m) / res_;
   band_k_ = static_cast<int>(std::ceil(p_.neighbour_band_m / res_)) + 1;
+  // Below the voxel an estimate reads as deep as it reads high: lower ground in the footprint,
+  // to the clearance, is a drop (an observed one, a hazard), not nothing.
+  down_k_ =
+      static_cast<int>(std::ceil(std::max(p_.neighbour_band_m, p_.clearance_height_m) / res_)) + 1;
   up_k_ = std::max(static_cast<int>(std::ceil(p_.clearance_height_m / res_)) + 1, band_k_ + 1);
   // The radii estimate() grows through: the footprint, doubled up to the largest support. The
   // kernel in 2^-16, for exact sums; a positive weight stays positive.
@@ -76,7 +80,7 @@ TraversabilityEstimator::TraversabilityEstimator(const RobotParams& params, doub
   // Footprints are kept where the face columns fit the state and the gather's masks hold the
   // band's levels.
   fold_ok_ = (2 * foot_r + 1) * (2 * foot_r + 1) <= 64 * FootprintState::kFaceWords &&
-             2 * band_k_ + 1 <= 64;
+             down_k_ + band_k_ + 1 <= 64;
   foot_table_.clear();
   for (int dy = -foot_r; dy <= foot_r; ++dy) {
     for (int dx = -foot_r; dx <= foot_r; ++dx) {
@@ -106,8 +110,9 @@ inline TraversabilityEstimator::DiscPart TraversabilityEstimator::discPart(const
                                                                            const FootRules& r) {
   DiscPart p;
   const double dz = static_cast<double>(u.z) - r.zs;
-  p.seen = dz >= -r.band && dz <= r.clearance;
-  if (u.surface() && std::abs(dz) <= r.band) {
+  p.seen = dz >= -r.drop && dz <= r.clearance;
+  p.ground = u.surface() && dz >= -r.drop && dz <= r.band;
+  if (p.ground && dz >= -r.band) {
     // Bayesian generalized kernel inference: each supporting voxel is a pseudo-observation of
     // weight k(d) * min(n, n_sat) / n_sat; the same weights fit the plane.
     p.n_eff = (u.flags & kFlagFilled) ? r.n_sat : std::min<int>(u.n, r.n_sat);
@@ -129,11 +134,15 @@ inline TraversabilityEstimator::FootPart TraversabilityEstimator::footPart(const
           dz <= r.band;
   p.seen = fc.sector >= 0 && d.seen;
   p.obstacle = dz > r.h_crit && dz <= r.clearance;
+  if (d.ground) {
+    // The geometric step: ground within the band, and lower ground (a drop) to the clearance.
+    p.ground = true;
+    p.h = std::abs(static_cast<double>(static_cast<float>(dz))) - fc.d * r.tan_s;
+  }
   if (d.n_eff > 0) {
     p.plane = true;
     p.w = fc.k0_q * d.n_eff;
     p.qz = d.qz;
-    p.h = std::abs(static_cast<double>(static_cast<float>(dz))) - fc.d * r.tan_s;
   }
   return p;
 }
@@ -156,6 +165,7 @@ TraversabilityEstimator::FootRules TraversabilityEstimator::rulesFor(const Index
   r.vkz = v.kz;
   r.kz_band_hi = static_cast<int>(v.kz) + band_k_;
   r.n_sat = std::max(1, p_.saturation_points);
+  r.drop = std::max(p_.neighbour_band_m, p_.clearance_height_m);
   return r;
 }
 
@@ -208,17 +218,17 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index, const I
   Scratch& scratch = scratchOfThisThread();
   std::vector<Neighbour>& nbrs = scratch.nbrs;
   // The footprint's columns as the first gather saw them, for the rising-face rule: which of
-  // the levels [kz - band, kz + band] are occupied, and the surface voxels above v's own.
+  // the levels [kz - down, kz + band] are occupied, and the surface voxels above v's own.
   FootprintColumns& foot = scratch.foot;
   const int foot_r = VoxelIndex::isqrt(VoxelIndex::discD2(radius_vox_));
   const int foot_w = 2 * foot_r + 1;
-  const int kz_lo = static_cast<int>(v.kz) - band_k_;
+  const int kz_lo = static_cast<int>(v.kz) - down_k_;
   const int kz_band_hi = static_cast<int>(v.kz) + band_k_;
   // Cleared in place (assign() is a loop, not a memset).
   foot.masks.resize(static_cast<std::size_t>(foot_w) * foot_w);
   std::fill(foot.masks.begin(), foot.masks.end(), uint64_t{0});
   foot.tops.clear();
-  const bool foot_masks = 2 * band_k_ + 1 <= 64;
+  const bool foot_masks = down_k_ + band_k_ + 1 <= 64;
   const FootRules rules = rulesFor(v);
 
   // The first gather reads the footprint (its columns' constants from foot_table_): the masks
@@ -240,7 +250,7 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index, const I
           const FootPart part = footPart(fc, u, rules);
           if (part.top) foot.tops.push_back(&u);
           addPart(st, fc, part, 1);
-          if (part.plane) st.h_geom = std::max(st.h_geom, part.h);
+          if (part.ground) st.h_geom = std::max(st.h_geom, part.h);
         }
         if (foot_masks) foot.masks[at] |= mask;
       });
@@ -401,7 +411,7 @@ VoxelEstimate TraversabilityEstimator::estimateFolding(const VoxelIndex& index,
   const int foot_r = VoxelIndex::isqrt(VoxelIndex::discD2(radius_vox_));
   const int foot_w = 2 * foot_r + 1;
   const int foot_d2 = disc_d2_[0];
-  const int kz_lo = static_cast<int>(v.kz) - band_k_;
+  const int kz_lo = static_cast<int>(v.kz) - down_k_;
   const int kz_hi = static_cast<int>(v.kz) + up_k_;
   // The grown discs are folded in place (an estimate made anew fills them again).
   std::vector<FootprintState::Level> levels = std::move(st.grown);
@@ -453,7 +463,7 @@ VoxelEstimate TraversabilityEstimator::estimateFolding(const VoxelIndex& index,
       if (c.had_before) {
         const FootPart p = footPart(fc, c.before, rules);
         // The step is a maximum: a voxel that attained it cannot be taken out of it.
-        if (p.plane && st.h_geom > 0.0 && p.h >= st.h_geom) {
+        if (p.ground && st.h_geom > 0.0 && p.h >= st.h_geom) {
           again = true;
           return;
         }
@@ -462,7 +472,7 @@ VoxelEstimate TraversabilityEstimator::estimateFolding(const VoxelIndex& index,
       if (c.has_after) {
         const FootPart p = footPart(fc, c.after, rules);
         addPart(s, fc, p, 1);
-        if (p.plane) s.h_geom = std::max(s.h_geom, p.h);
+        if (p.ground) s.h_geom = std::max(s.h_geom, p.h);
       }
     }
     if (n_levels == 0) return;
@@ -553,7 +563,7 @@ double TraversabilityEstimator::faceStep(double rise, double slope) const {
 
 TraversabilityEstimator::FaceRise TraversabilityEstimator::faceRiseOfTops(
     const IndexedVoxel& v, const FootprintColumns& foot, FootprintState* st) const {
-  const int kz_lo = static_cast<int>(v.kz) - band_k_;
+  const int kz_lo = static_cast<int>(v.kz) - down_k_;
   const int foot_r = VoxelIndex::isqrt(VoxelIndex::discD2(radius_vox_));
   const int foot_w = 2 * foot_r + 1;
   FaceRise best;
@@ -584,7 +594,7 @@ double TraversabilityEstimator::columnRise(const VoxelIndex& index, const Indexe
   const int foot_w = 2 * foot_r + 1;
   const IndexedVoxel *first, *last;
   index.columnVoxels(v.kx + at % foot_w - foot_r, v.ky + at / foot_w - foot_r,
-                     static_cast<int>(v.kz) - band_k_, static_cast<int>(v.kz) + band_k_, first,
+                     static_cast<int>(v.kz) - down_k_, static_cast<int>(v.kz) + band_k_, first,
                      last);
   double best = kNoFace;
   for (const IndexedVoxel* p = first; p != last; ++p) {

@@ -324,7 +324,7 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
   dirty_.clear();
   for (const auto& kv : changed_cells) {
     const int cx = static_cast<int>(kv.first >> 16), cy = static_cast<int>(kv.first & 0xFFFF);
-    const int lo = kv.second.lo - estimator_.upKeys(), hi = kv.second.hi + estimator_.bandKeys();
+    const int lo = kv.second.lo - estimator_.upKeys(), hi = kv.second.hi + estimator_.downKeys();
     for (int dy = -reach; dy <= reach; ++dy) {
       for (int dx = -reach; dx <= reach; ++dx) {
         dirty_.add(cx + dx, cy + dy, lo, hi,

@@ -234,6 +234,30 @@ TEST(TraversabilityEstimator, SlabSeenFromAboveAndBelowIsNoStep) {
   }
 }
 
+TEST(TraversabilityEstimator, LowerGroundInTheFootprintIsAnObservedDrop) {
+  // A platform whose top stands 0.4 m over the floor around it (deeper than the neighbour
+  // band, within the clearance): near its edges the footprint holds the floor below, a drop
+  // the robot would fall down, known with a low variance; its middle is traversable.
+  for (double res : {0.05, 0.1}) {
+    TraversabilityMap map(testParams(res));
+    std::vector<octomap::point3d> pts =
+        sampleSurface(-2, 4, -2, 2, res / 2, [](double x, double y) {
+          return (x >= 0.0 && x <= 2.0 && std::abs(y) <= 1.0) ? 0.4 + kZ0 : kZ0;
+        });
+    addEndpoints(map, pts);
+    for (double x : {0.1, 1.9}) {
+      const VoxelAnswer edge = map.query(x, 0.0, 0.4);
+      ASSERT_TRUE(edge.found) << res << " " << x;
+      EXPECT_EQ(edge.state, TravState::kNonTraversable) << res << " " << x;
+      EXPECT_LT(edge.sigma2, map.params().sigma2_threshold) << res << " " << x;
+      EXPECT_GE(map.explain(edge.key).step_m, map.params().step_critical_m);
+    }
+    const VoxelAnswer middle = map.query(1.0, 0.0, 0.4);
+    ASSERT_TRUE(middle.found);
+    EXPECT_EQ(middle.state, TravState::kTraversable) << res;
+  }
+}
+
 TEST(TraversabilityEstimator, RampVoxelsStackedAcrossALayerAreNoStep) {
   TraversabilityMap map(testParams());
   // A 25 deg ramp: where its surface crosses a voxel boundary inside a column, two voxels of

@@ -41,7 +41,7 @@ struct VoxelEstimate {
 /// inference with the sparse kernel, and the tactile observations fused in.
 ///
 /// The estimate of voxel v reads only index voxels with column distance <= readRadiusVoxels()
-/// and kz in [v.kz - bandKeys(), v.kz + upKeys()]: the incremental update relies on this.
+/// and kz in [v.kz - downKeys(), v.kz + upKeys()]: the incremental update relies on this.
 class TraversabilityEstimator {
  public:
   /// @throws std::invalid_argument when params do not validate
@@ -92,7 +92,7 @@ class TraversabilityEstimator {
   /// The squared column distance [voxel edges^2] an estimate whose support stayed at the
   /// footprint reads to: columns with dx^2 + dy^2 <= footprintDiscD2().
   int footprintDiscD2() const { return disc_d2_.front(); }
-  int bandKeys() const { return band_k_; }
+  int downKeys() const { return down_k_; }
   int upKeys() const { return up_k_; }
   const RobotParams& params() const { return p_; }
 
@@ -156,14 +156,16 @@ class TraversabilityEstimator {
   /// The first gather's constants for one voxel v.
   struct FootRules {
     double zs, band, clearance, h_crit, tan_s, inv_q;
+    double drop;  // depth below the voxel to which lower ground is read (a drop) [m]
     int vkz, kz_band_hi, n_sat;
   };
   /// How one voxel of a footprint column weighs in v's footprint.
   struct FootPart {
     bool top = false, seen = false, obstacle = false, plane = false;
-    int64_t w = 0;   // plane weight: k0 in 2^-16 times the endpoint count
-    int64_t qz = 0;  // height above v [res / 16]
-    double h = 0.0;  // |dz| - d tan(s*), for the geometric step
+    bool ground = false;  // a surface voxel within the band or lower, to the drop depth
+    int64_t w = 0;        // plane weight: k0 in 2^-16 times the endpoint count
+    int64_t qz = 0;       // height above v [res / 16]
+    double h = 0.0;       // |dz| - d tan(s*), for the geometric step
   };
   /// The support an estimate ended with.
   struct Support {
@@ -179,8 +181,9 @@ class TraversabilityEstimator {
   /// voxel it is (count 0: none).
   struct DiscPart {
     bool seen = false;
-    int n_eff = 0;   // endpoint count, saturated (0: no plane voxel)
-    int64_t qz = 0;  // height above v [res / 16]
+    bool ground = false;  // a surface voxel within the band or lower, to the drop depth
+    int n_eff = 0;        // endpoint count, saturated (0: no plane voxel)
+    int64_t qz = 0;       // height above v [res / 16]
   };
   static DiscPart discPart(const IndexedVoxel& u, const FootRules& r);
   static int missingSectors(const FootprintState& s);
@@ -202,7 +205,8 @@ class TraversabilityEstimator {
   double r_first_ = 0;        // the same [m]
   double weight_unit_ = 0;    // a plane weight of 1 in the exact sums: 2^-16 / n_sat
   bool fold_ok_ = false;  // footprints can be kept (the square fits face_columns, the band a mask)
-  int band_k_;            // keys below a voxel that can hold neighbours
+  int band_k_;            // keys above or below a voxel that can hold neighbours
+  int down_k_;            // keys below a voxel that are read (neighbours, and drops)
   int up_k_;              // keys above a voxel that are read (band, clearance, surface bits)
 };
 
