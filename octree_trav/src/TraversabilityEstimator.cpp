@@ -18,6 +18,9 @@ namespace octotrav {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kWellConditioned = 0.04;  // middle/largest eigenvalue: area, not a LiDAR ring
+// Heights within this of the voxel's own are its level: above the range noise of the voxels'
+// endpoint means, below a kerb.
+constexpr double kLevelTolerance = 0.03;
 
 struct Neighbour {
   int16_t ix, iy;  // offset [voxel edges]
@@ -47,7 +50,9 @@ TraversabilityEstimator::TraversabilityEstimator(const RobotParams& params, doub
   if (!st) throw std::invalid_argument(st.message());
   if (!(resolution > 0.0)) throw std::invalid_argument("TraversabilityEstimator: resolution <= 0");
   radius_vox_ = p_.footprint_radius_m / res_;
-  tan_slope_critical_ = std::tan(p_.slope_critical_rad);
+  for (int k = 0; k < FootprintState::kStepAllowances; ++k) {
+    tan_allowance_[k] = std::tan(p_.slope_critical_rad * k / (FootprintState::kStepAllowances - 1));
+  }
   rmax_vox_ = std::max(p_.support_radius_max_m, p_.footprint_radius_m) / res_;
   band_k_ = static_cast<int>(std::ceil(p_.neighbour_band_m / res_)) + 1;
   // Below the voxel an estimate reads as deep as it reads high: lower ground in the footprint,
@@ -137,12 +142,13 @@ inline TraversabilityEstimator::FootPart TraversabilityEstimator::footPart(const
   if (d.ground) {
     // The geometric step: ground within the band, and lower ground (a drop) to the clearance.
     p.ground = true;
-    p.h = std::abs(static_cast<double>(static_cast<float>(dz))) - fc.d * r.tan_s;
+    p.adz = std::abs(static_cast<double>(static_cast<float>(dz)));
   }
   if (d.n_eff > 0) {
     p.plane = true;
     p.w = fc.k0_q * d.n_eff;
     p.qz = d.qz;
+    p.side = dz > kLevelTolerance ? 1 : (dz < -kLevelTolerance ? -1 : 0);
   }
   return p;
 }
@@ -151,7 +157,11 @@ inline void TraversabilityEstimator::addPart(FootprintState& s, const FootColumn
                                              const FootPart& p, int sign) {
   if (p.seen) s.seen[fc.sector] += sign;
   s.obstacles += p.obstacle ? sign : 0;
-  if (p.plane && p.w > 0) s.plane.add(p.w, fc.ix, fc.iy, p.qz, sign);
+  if (p.plane && p.w > 0) {
+    s.plane.add(p.w, fc.ix, fc.iy, p.qz, sign);
+    if (p.side > 0) s.above.add(p.w, fc.ix, fc.iy, p.qz, sign);
+    if (p.side < 0) s.below.add(p.w, fc.ix, fc.iy, p.qz, sign);
+  }
 }
 
 TraversabilityEstimator::FootRules TraversabilityEstimator::rulesFor(const IndexedVoxel& v) const {
@@ -160,7 +170,6 @@ TraversabilityEstimator::FootRules TraversabilityEstimator::rulesFor(const Index
   r.band = p_.neighbour_band_m;
   r.clearance = p_.clearance_height_m;
   r.h_crit = p_.step_critical_m;
-  r.tan_s = tan_slope_critical_;
   r.inv_q = 16.0 / res_;
   r.vkz = v.kz;
   r.kz_band_hi = static_cast<int>(v.kz) + band_k_;
@@ -175,9 +184,28 @@ bool TraversabilityEstimator::endsAt(std::size_t level, int missing, const Plane
   const double r_vox = radii_[level] / res_;
   ok = false;
   if (!last && missing > 1 && m.count < 0.25 * kPi * r_vox * r_vox) return false;
-  const PlaneFitAccumulator acc = accumulatorOf(m);
-  ok = m.count >= p_.min_support_voxels && acc.solve(fit) && fit.wellConditioned(kWellConditioned);
+  ok = fits(m, fit);
   return ok || last;
+}
+
+bool TraversabilityEstimator::fits(const PlaneMoments& m, PlaneFit& fit) const {
+  return m.count >= p_.min_support_voxels && accumulatorOf(m).solve(fit) &&
+         fit.wellConditioned(kWellConditioned);
+}
+
+PlaneFit TraversabilityEstimator::levelPlane(const FootprintState& st, const PlaneFit& full) const {
+  // One plane within the level's tolerance is the ground's: a ramp's voxels, whose heights
+  // zigzag about its plane by a voxel's rounding, are not cut into halves (which would flatten
+  // it by the selection).
+  if ((st.above.count == 0 && st.below.count == 0) || full.roughness() <= 0.5 * kLevelTolerance)
+    return full;
+  PlaneFit low, high;
+  const bool low_ok =
+      st.above.count == 0 ? (low = full, true) : fits(st.plane.without(st.above), low);
+  const bool high_ok =
+      st.below.count == 0 ? (high = full, true) : fits(st.plane.without(st.below), high);
+  if (low_ok && (!high_ok || low.slope() <= high.slope())) return low;
+  return high_ok ? high : full;
 }
 
 int TraversabilityEstimator::missingSectors(const FootprintState& s) {
@@ -250,9 +278,10 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index, const I
           const FootPart part = footPart(fc, u, rules);
           if (part.top) foot.tops.push_back(&u);
           addPart(st, fc, part, 1);
-          if (part.ground) st.h_geom = std::max(st.h_geom, part.h);
+          if (part.ground) raiseSteps(st, part.adz, fc.d);
         }
         if (foot_masks) foot.masks[at] |= mask;
+        if (seenThrough(rules, first, last)) setSeenThrough(st, at, true);
       });
   // The rising-face rule: the footprint's faces, from the tops the gather found (or, with more
   // levels than the masks hold, from the index).
@@ -328,9 +357,12 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index, const I
   return finishAt(v, fit, ok, level, levels.back().plane, missing, st);
 }
 
-VoxelEstimate TraversabilityEstimator::finishAt(const IndexedVoxel& v, const PlaneFit& fit, bool ok,
-                                                std::size_t level, const PlaneMoments& m,
+VoxelEstimate TraversabilityEstimator::finishAt(const IndexedVoxel& v, const PlaneFit& support,
+                                                bool ok, std::size_t level, const PlaneMoments& m,
                                                 int missing, const FootprintState& st) const {
+  // A support that stayed at the footprint scores the slope and roughness of v's own level; one
+  // that grew over sparse rings, the plane it grew to.
+  const PlaneFit fit = ok && level == 0 ? levelPlane(st, support) : support;
   // A pseudo-observation stands for the area of one voxel, so that the variance of a fully seen
   // floor does not depend on the resolution: measurement_variance is per 0.1 m x 0.1 m.
   Support s;
@@ -338,7 +370,8 @@ VoxelEstimate TraversabilityEstimator::finishAt(const IndexedVoxel& v, const Pla
   s.voxels = m.count;
   s.weight = static_cast<double>(m.s0) * weight_unit_ * (res_ * res_ / 0.01);
   s.missing = missing;
-  return finishWith(v, fit, ok, s, st.obstacles > 0, st.h_geom, st.face_rise);
+  return finishWith(v, fit, ok, s, st.obstacles > 0 || st.seen_through_count > 0,
+                    ok ? stepOnSlope(st, fit.slope()) : 0.0, st.face_rise);
 }
 
 VoxelEstimate TraversabilityEstimator::finishWith(const IndexedVoxel& v, const PlaneFit& fit,
@@ -395,6 +428,56 @@ VoxelEstimate TraversabilityEstimator::finishWith(const IndexedVoxel& v, const P
   return e;
 }
 
+void TraversabilityEstimator::raiseSteps(FootprintState& st, double adz, double d) const {
+  for (int k = 0; k < FootprintState::kStepAllowances; ++k) {
+    st.h_geom[k] = std::max(st.h_geom[k], adz - d * tan_allowance_[k]);
+  }
+}
+
+bool TraversabilityEstimator::attainsStep(const FootprintState& st, double adz, double d) const {
+  for (int k = 0; k < FootprintState::kStepAllowances; ++k) {
+    if (st.h_geom[k] > 0.0 && adz - d * tan_allowance_[k] >= st.h_geom[k]) return true;
+  }
+  return false;
+}
+
+double TraversabilityEstimator::stepOnSlope(const FootprintState& st, double slope) const {
+  // The step as a function of the allowance's tangent is a maximum of lines, convex: between
+  // two allowance slopes the chord lies on or above it, so a step is never understated.
+  const double tan_s = std::tan(std::clamp(slope, 0.0, p_.slope_critical_rad));
+  std::size_t k = 0;
+  while (k + 2 < tan_allowance_.size() && tan_allowance_[k + 1] <= tan_s) ++k;
+  const double f = std::clamp(
+      (tan_s - tan_allowance_[k]) / (tan_allowance_[k + 1] - tan_allowance_[k]), 0.0, 1.0);
+  const double h = st.h_geom[k] + f * (st.h_geom[k + 1] - st.h_geom[k]);
+  // Less the rise the ground's own slope gives across one column: a ramp's surface voxels
+  // zigzag about its plane by up to that, where its surface crosses voxel layers.
+  return std::max(0.0, h - res_ * tan_s);
+}
+
+bool TraversabilityEstimator::seenThrough(const FootRules& r, const IndexedVoxel* first,
+                                          const IndexedVoxel* last) {
+  bool ground_below = false;  // the voxel before p is ground a step or more below v
+  for (const IndexedVoxel* p = first; p != last; ++p) {
+    const double dz = static_cast<double>(p->z) - r.zs;
+    if (ground_below) {
+      // p is the voxel right above the ground's gap (a surface voxel has none on it).
+      if (dz <= r.h_crit && !(p->flags & kFlagSeenFromBelow)) return true;
+      ground_below = false;
+    }
+    ground_below = p->surface() && dz < -r.h_crit && dz >= -r.drop;
+  }
+  return false;
+}
+
+void TraversabilityEstimator::setSeenThrough(FootprintState& s, std::size_t at, bool on) {
+  const uint64_t bit = uint64_t{1} << (at & 63);
+  uint64_t& w = s.seen_through[at >> 6];
+  if (((w & bit) != 0) == on) return;
+  w ^= bit;
+  s.seen_through_count += on ? 1 : -1;
+}
+
 void TraversabilityEstimator::setFaceColumn(FootprintState& s, std::size_t at, bool on) {
   const uint64_t bit = uint64_t{1} << (at & 63);
   uint64_t& w = s.face_columns[at >> 6];
@@ -420,7 +503,8 @@ VoxelEstimate TraversabilityEstimator::estimateFolding(const VoxelIndex& index,
   FootprintState s = st;
   bool again = false;        // a change the sums cannot take: gather anew
   bool faces_again = false;  // the column of the largest face changed: read the face columns
-  uint64_t read[FootprintState::kFaceWords] = {};  // columns whose faces were read
+  uint64_t read[FootprintState::kFaceWords] = {};    // columns whose faces were read
+  uint64_t looked[FootprintState::kFaceWords] = {};  // columns looked through again
   const auto foldChange = [&](const ChangedVoxels::Key& k, const VoxelChange& c) {
     const int dx = static_cast<int>(k.kx) - v.kx, dy = static_cast<int>(k.ky) - v.ky;
     const int d2 = dx * dx + dy * dy;
@@ -438,6 +522,14 @@ VoxelEstimate TraversabilityEstimator::estimateFolding(const VoxelIndex& index,
       const std::size_t at = static_cast<std::size_t>(dy + foot_r) * foot_w + (dx + foot_r);
       const FootColumn& fc = foot_table_[at];
       const uint64_t bit = uint64_t{1} << (at & 63);
+      if (!(looked[at >> 6] & bit)) {
+        // Whether the column is seen through depends on its voxels together: read it, as it is
+        // now, once.
+        looked[at >> 6] |= bit;
+        const IndexedVoxel *first, *last;
+        index.columnVoxels(k.kx, k.ky, kz_lo, kz_hi, first, last);
+        setSeenThrough(s, at, seenThrough(rules, first, last));
+      }
       // Faces are read from the band's floor to its top; a change above reaches them only
       // through the surface bit of the voxel below it, a change of its own.
       if (fc.sector >= 0 && k.kz <= rules.kz_band_hi && !(read[at >> 6] & bit)) {
@@ -463,7 +555,7 @@ VoxelEstimate TraversabilityEstimator::estimateFolding(const VoxelIndex& index,
       if (c.had_before) {
         const FootPart p = footPart(fc, c.before, rules);
         // The step is a maximum: a voxel that attained it cannot be taken out of it.
-        if (p.ground && st.h_geom > 0.0 && p.h >= st.h_geom) {
+        if (p.ground && attainsStep(st, p.adz, fc.d)) {
           again = true;
           return;
         }
@@ -472,7 +564,7 @@ VoxelEstimate TraversabilityEstimator::estimateFolding(const VoxelIndex& index,
       if (c.has_after) {
         const FootPart p = footPart(fc, c.after, rules);
         addPart(s, fc, p, 1);
-        if (p.ground) s.h_geom = std::max(s.h_geom, p.h);
+        if (p.ground) raiseSteps(s, p.adz, fc.d);
       }
     }
     if (n_levels == 0) return;

@@ -81,12 +81,21 @@ TEST(TraversabilityEstimator, StepHeightIsTheJumpLessTheSlopeAllowance) {
   const double H = 0.12;
   addEndpoints(map, sampleSurface(-2, 2, -2, 2, 0.025,
                                   [&](double x, double) { return x < 0 ? kZ0 : kZ0 + H; }));
-  // The voxel right below the edge sees the upper level one voxel away.
-  const VoxelEstimate e = explainAt(map, -0.025, 0.0, kZ0);
-  const double expected = H - 0.05 * std::tan(map.params().slope_critical_rad);
-  EXPECT_NEAR(e.step_m, expected, 0.005);
+  // Next to the edge and 0.2 m from it, the flat ground allows nothing: the step is the jump,
+  // and the slope is the level ground's, not a plane's leaning across the edge.
+  for (double x : {-0.025, -0.225}) {
+    const VoxelEstimate e = explainAt(map, x, 0.0, kZ0);
+    EXPECT_NEAR(e.step_m, H, 0.01) << x;
+    EXPECT_LT(e.slope_rad, 1 * kDeg) << x;
+  }
   // Far from the edge the step is out of the footprint.
   EXPECT_NEAR(explainAt(map, -1.0, 0.0, kZ0).step_m, 0.0, 0.005);
+  // On a 20 degree ramp a neighbour at distance d lies d tan(20 deg) higher: no step.
+  TraversabilityMap ramp(testParams());
+  const double g = std::tan(20 * kDeg);
+  addEndpoints(ramp,
+               sampleSurface(-2, 2, -2, 2, 0.02, [&](double x, double) { return kZ0 + g * x; }));
+  EXPECT_LT(explainAt(ramp, 0.0, 0.0, kZ0).step_m, 0.01);
 }
 
 TEST(TraversabilityEstimator, RoughnessIsTheRmsResidualOfThePlane) {
@@ -256,6 +265,64 @@ TEST(TraversabilityEstimator, LowerGroundInTheFootprintIsAnObservedDrop) {
     ASSERT_TRUE(middle.found);
     EXPECT_EQ(middle.state, TravState::kTraversable) << res;
   }
+}
+
+TEST(TraversabilityEstimator, AKerbIsAStepOfLevelGroundNotASlope) {
+  // A 0.15 m kerb (under the 0.2 m step limit): a plane fitted across it leans some 25 degrees.
+  // Both sides are level ground: near the kerb, on either side, the slope is the level's, the
+  // step is the kerb, and the robot may climb it.
+  for (double res : {0.05, 0.1}) {
+    TraversabilityMap map(testParams(res));
+    const double H = 0.15;
+    addEndpoints(map, sampleSurface(-2, 2, -2, 2, res / 2,
+                                    [&](double x, double) { return x < 0 ? kZ0 : kZ0 + H; }));
+    for (double x : {-0.2, -0.5 * res, 0.5 * res, 0.2}) {
+      const double z = x < 0 ? kZ0 : kZ0 + H;
+      const VoxelAnswer a = map.query(x, 0.3, z);
+      ASSERT_TRUE(a.found) << res << " " << x;
+      const VoxelEstimate e = map.explain(a.key);
+      EXPECT_LT(e.slope_rad, 3 * kDeg) << res << " " << x;
+      EXPECT_NEAR(e.step_m, H, 0.03) << res << " " << x;
+      EXPECT_EQ(a.state, TravState::kTraversable) << res << " " << x << " t " << a.t;
+    }
+  }
+}
+
+TEST(TraversabilityEstimator, GroundSeenThroughWhatLiesAtTheVoxelsLevelIsNoFooting) {
+  // A tilted (10 degree) top 0.3 m over the floor, with the floor seen beneath it, between its
+  // voxels, in columns 0.15 m and more from v: no slope puts ground under ground, so what v
+  // stands on is seen through (leaves, a mesh), not solid, whatever the slope's allowance.
+  TraversabilityMap map(testParams());
+  const double g = std::tan(10 * kDeg);
+  std::vector<octomap::point3d> pts =
+      sampleSurface(-1, 1, -1, 1, 0.025, [&](double x, double) { return 0.3 + kZ0 + g * x; });
+  std::vector<octomap::point3d> ground;
+  for (double y = -1.0; y <= 1.0; y += 0.2) {
+    for (double x = -1.0; x <= 1.0; x += 0.2) {
+      if (std::hypot(x, y) < 0.15) continue;
+      ground.emplace_back(static_cast<float>(x), static_cast<float>(y),
+                          static_cast<float>(0.3 + kZ0 + g * x - 0.22));
+    }
+  }
+  TraversabilityMap solid(testParams());
+  addEndpoints(solid, pts);
+  pts.insert(pts.end(), ground.begin(), ground.end());
+  addEndpoints(map, pts);
+  const VoxelAnswer top = solid.query(0.0, 0.0, 0.3);
+  ASSERT_TRUE(top.found);
+  EXPECT_EQ(top.state, TravState::kTraversable);
+  const VoxelAnswer seen = map.query(0.0, 0.0, 0.3);
+  ASSERT_TRUE(seen.found);
+  EXPECT_NEAR(seen.z, top.z, 1e-9);
+  EXPECT_EQ(seen.state, TravState::kNonTraversable);
+  EXPECT_TRUE(map.explain(seen.key).blocked);
+  // Below the step limit (0.12 m under the top: grass blades over the ground) it is footing.
+  TraversabilityMap grass(testParams());
+  std::vector<octomap::point3d> low =
+      sampleSurface(-1, 1, -1, 1, 0.025, [&](double x, double) { return 0.3 + kZ0 + g * x; });
+  for (const auto& p : ground) low.emplace_back(p.x(), p.y(), p.z() + 0.1f);
+  addEndpoints(grass, low);
+  EXPECT_FALSE(grass.explain(grass.query(0.0, 0.0, 0.3).key).blocked);
 }
 
 TEST(TraversabilityEstimator, RampVoxelsStackedAcrossALayerAreNoStep) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -23,9 +24,15 @@ struct FootprintState {
 
   /// The surface voxels of the footprint within the band.
   PlaneMoments plane;
-  /// The geometric step, max(0, max |dz| - d tan(s*)) over those voxels: a maximum, so taking
-  /// away a voxel that attains it cannot be folded in (the estimate is made anew).
-  double h_geom = 0.0;
+  /// Of those, the ones more than the level tolerance above the voxel, and below it: the ground
+  /// at and below the voxel's level is plane less above, at and above it plane less below.
+  PlaneMoments above, below;
+  /// The geometric step for each allowance slope a_k (kStepAllowances of them, 0 to s* in
+  /// TraversabilityEstimator::kAllowanceStep): max(0, max |dz| - d tan(a_k)) over the footprint's
+  /// ground (the band, and lower ground to the drop depth). Maxima, so taking away a voxel that
+  /// attains one cannot be folded in (the estimate is made anew).
+  static constexpr int kStepAllowances = 10;
+  std::array<double, kStepAllowances> h_geom{};
   int32_t seen[8] = {};   ///< per sector, voxels within [-band, clearance] of the voxel
   int32_t obstacles = 0;  ///< voxels within (step, clearance] above it, any column
   /// Footprint columns (by offset, row major over the square around the voxel) holding a
@@ -37,6 +44,11 @@ struct FootprintState {
   /// elsewhere is compared with it and only a change of that column reads the others again.
   double face_rise = -std::numeric_limits<double>::infinity();
   int32_t face_at = -1;
+  /// Footprint columns (the same offsets) seen through: ground more than a step below the
+  /// voxel, down to the drop depth, under something at the voxel's level seen from above
+  /// (TraversabilityEstimator::seenThrough), and how many there are.
+  uint64_t seen_through[kFaceWords] = {};
+  int32_t seen_through_count = 0;
   bool valid = false;  ///< holds the gathers of the index as it is
   /// The discs the support grew through, smallest first; it ended at the last one (empty: it
   /// stayed at the footprint).

@@ -29,6 +29,22 @@ struct PlaneMoments {
     szz += w * z * z;
     count += sign;
   }
+  /// The moments of these points less those of `part`, a subset of them.
+  PlaneMoments without(const PlaneMoments& part) const {
+    PlaneMoments m = *this;
+    m.s0 -= part.s0;
+    m.sx -= part.sx;
+    m.sy -= part.sy;
+    m.sz -= part.sz;
+    m.sxx -= part.sxx;
+    m.sxy -= part.sxy;
+    m.sxz -= part.sxz;
+    m.syy -= part.syy;
+    m.syz -= part.syz;
+    m.szz -= part.szz;
+    m.count -= part.count;
+    return m;
+  }
 };
 
 }  // namespace octotrav

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include <cmath>
@@ -142,7 +143,8 @@ class TraversabilityEstimator {
   std::vector<double> radii_;
   std::vector<int> disc_d2_;
   std::vector<std::vector<int64_t>> kernel_q_;
-  double tan_slope_critical_ = 0;
+  /// tan of the allowance slopes of FootprintState::h_geom: s* k / (kStepAllowances - 1).
+  std::array<double, FootprintState::kStepAllowances> tan_allowance_{};
   /// A footprint column's constants for the first gather, by offset (row major, the square of
   /// half side isqrt(discD2(radius_vox_))).
   struct FootColumn {
@@ -155,7 +157,7 @@ class TraversabilityEstimator {
   };
   /// The first gather's constants for one voxel v.
   struct FootRules {
-    double zs, band, clearance, h_crit, tan_s, inv_q;
+    double zs, band, clearance, h_crit, inv_q;
     double drop;  // depth below the voxel to which lower ground is read (a drop) [m]
     int vkz, kz_band_hi, n_sat;
   };
@@ -163,9 +165,10 @@ class TraversabilityEstimator {
   struct FootPart {
     bool top = false, seen = false, obstacle = false, plane = false;
     bool ground = false;  // a surface voxel within the band or lower, to the drop depth
+    int side = 0;         // a plane voxel more than the level tolerance above (1) or below (-1) v
     int64_t w = 0;        // plane weight: k0 in 2^-16 times the endpoint count
     int64_t qz = 0;       // height above v [res / 16]
-    double h = 0.0;       // |dz| - d tan(s*), for the geometric step
+    double adz = 0.0;     // |dz|, for the geometric step
   };
   /// The support an estimate ended with.
   struct Support {
@@ -199,7 +202,28 @@ class TraversabilityEstimator {
                          const PlaneMoments& m, int missing, const FootprintState& st) const;
   VoxelEstimate finishWith(const IndexedVoxel& v, const PlaneFit& fit, bool ok, const Support& s,
                            bool blocked, double h_geom, double face_rise) const;
+  /// The footprint's geometric steps (FootprintState::h_geom) with one more ground voxel |dz|
+  /// above or below v at distance d [m]; whether taking it away again would lower one.
+  void raiseSteps(FootprintState& st, double adz, double d) const;
+  bool attainsStep(const FootprintState& st, double adz, double d) const;
+  /// The geometric step on ground of the given slope: the jump less what that slope (at most
+  /// s*) allows over the distance, from the two allowance slopes around it.
+  double stepOnSlope(const FootprintState& st, double slope) const;
+  /// The plane of the ground at v's own level in its footprint: of the planes of the footprint's
+  /// ground at and below v's level and at and above it, the less steep one that fits (either,
+  /// or `full` when neither does). A kerb or a step in the footprint is the step's to score, not
+  /// the slope's: fitted across one, a plane leans 20-35 degrees.
+  PlaneFit levelPlane(const FootprintState& st, const PlaneFit& full) const;
+  bool fits(const PlaneMoments& m, PlaneFit& fit) const;
   static void setFaceColumn(FootprintState& s, std::size_t at, bool on);
+  /// Whether a footprint column's voxels [first, last) (bottom up, within the read range) show
+  /// the LiDAR seeing through what lies at v's level: a surface voxel more than the step limit
+  /// below v (to the drop depth) under an occupied voxel, right above its gap, that was seen from
+  /// above and lies no higher than the step limit over v. Vegetation, a mesh, a heap of loose
+  /// branches: what v stands on is not solid ground. An overhang's lowest voxel (a table's
+  /// underside) is seen from below, and a deck's ground lies deeper than the drop depth.
+  static bool seenThrough(const FootRules& r, const IndexedVoxel* first, const IndexedVoxel* last);
+  static void setSeenThrough(FootprintState& s, std::size_t at, bool on);
   std::vector<FootColumn> foot_table_;
   double foot_disc_vox_ = 0;  // radius of the first gather [voxel edges]
   double r_first_ = 0;        // the same [m]
