@@ -102,7 +102,13 @@ bool SolidBvh::castRay(const Eigen::Vector3d& o, const Eigen::Vector3d& d, doubl
 }
 
 std::vector<Eigen::Vector2d> SolidBvh::columnIntervals(double x, double y) const {
-  std::vector<Eigen::Vector2d> iv;
+  std::vector<Eigen::Vector2d> out;
+  for (const ColumnSpan& s : columnSpans(x, y)) out.emplace_back(s.lo, s.hi);
+  return out;
+}
+
+std::vector<ColumnSpan> SolidBvh::columnSpans(double x, double y) const {
+  std::vector<ColumnSpan> iv;
   if (nodes_.empty()) return iv;
   int stack[128];
   int top = 0;
@@ -113,18 +119,27 @@ std::vector<Eigen::Vector2d> SolidBvh::columnIntervals(double x, double y) const
     if (n.left < 0) {
       for (int i = n.first; i < n.first + n.count; ++i) {
         double lo, hi;
-        if (solids_[order_[i]]->columnInterval(x, y, lo, hi)) iv.emplace_back(lo, hi);
+        if (solids_[order_[i]]->columnInterval(x, y, lo, hi)) iv.push_back({lo, hi, order_[i]});
       }
     } else {
       stack[top++] = n.left;
       stack[top++] = n.right;
     }
   }
-  std::sort(iv.begin(), iv.end(), [](const auto& a, const auto& b) { return a.x() < b.x(); });
-  std::vector<Eigen::Vector2d> merged;
-  for (const auto& v : iv) {
-    if (!merged.empty() && v.x() <= merged.back().y() + kTouch) {
-      merged.back().y() = std::max(merged.back().y(), v.y());
+  // Sorted by bottom, ties by solid index, so that the result does not depend on the tree.
+  std::sort(iv.begin(), iv.end(), [](const ColumnSpan& a, const ColumnSpan& b) {
+    return a.lo != b.lo ? a.lo < b.lo : a.top_solid < b.top_solid;
+  });
+  std::vector<ColumnSpan> merged;
+  for (const ColumnSpan& v : iv) {
+    if (!merged.empty() && v.lo <= merged.back().hi + kTouch) {
+      ColumnSpan& m = merged.back();
+      if (v.hi > m.hi + kTouch) {
+        m.top_solid = v.top_solid;
+      } else if (v.hi >= m.hi - kTouch && v.top_solid < m.top_solid) {
+        m.top_solid = v.top_solid;  // two tops at one height: the first solid names it
+      }
+      m.hi = std::max(m.hi, v.hi);
     } else {
       merged.push_back(v);
     }

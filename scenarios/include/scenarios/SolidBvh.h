@@ -9,6 +9,13 @@
 
 namespace octotrav::scenarios {
 
+/// One interval of the union of the solids along a vertical line, and which solid its top
+/// belongs to (an index into the list the hierarchy was built from).
+struct ColumnSpan {
+  double lo = 0, hi = 0;
+  int top_solid = -1;
+};
+
 /// A bounding volume hierarchy over a scene's solids (median split on the longest axis), so
 /// that a 28,800-ray scan against a rubble field takes milliseconds, and vertical column
 /// queries for the ground truth touch only the solids above a point.
@@ -22,6 +29,9 @@ class SolidBvh {
   /// The union of all solids along the vertical line through (x, y), as sorted disjoint
   /// intervals [lo, hi] (touching ones merged).
   std::vector<Eigen::Vector2d> columnIntervals(double x, double y) const;
+  /// The same intervals, each with the solid whose top is the interval's top (the first in
+  /// build order where several end at the same height).
+  std::vector<ColumnSpan> columnSpans(double x, double y) const;
 
   const Aabb& bounds() const { return nodes_.empty() ? empty_ : nodes_[0].box; }
   std::size_t solidCount() const { return solids_.size(); }
