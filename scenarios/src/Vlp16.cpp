@@ -23,7 +23,8 @@ Vlp16::Vlp16(const Vlp16Config& config)
   }
 }
 
-Vlp16Scan Vlp16::scan(const SolidBvh& scene, const PoseAt& pose_at, double stamp_s) {
+Vlp16Scan Vlp16::scan(const SolidBvh& scene, const PoseAt& pose_at, double stamp_s,
+                      const RaySink* sink) {
   Vlp16Scan out;
   out.stamp_s = stamp_s;
   out.T_W_S = pose_at(stamp_s);
@@ -42,7 +43,11 @@ Vlp16Scan Vlp16::scan(const SolidBvh& scene, const PoseAt& pose_at, double stamp
       const Eigen::Vector3d d = R * d_S;
       ++out.rays;
       double t;
-      if (!scene.castRay(o, d, config_.max_range_m, t)) continue;
+      if (!scene.castRay(o, d, config_.max_range_m, t)) {
+        if (sink) (*sink)(o, d, -1.0);
+        continue;
+      }
+      if (sink) (*sink)(o, d, t);
       const double range = t + std::clamp(noise_(rng_), -bound, bound);
       if (!(range > 0.0)) continue;
       ++out.returns;

@@ -29,11 +29,16 @@ class Vlp16 {
  public:
   /// Sensor pose in the map frame at a time [s].
   using PoseAt = std::function<Eigen::Isometry3d(double time_s)>;
+  /// Told of every ray fired: origin, unit direction (map frame) and the exact distance to the
+  /// surface it meets, negative when none within range (the ground truth's observations).
+  using RaySink =
+      std::function<void(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t_hit)>;
 
   explicit Vlp16(const Vlp16Config& config);
 
-  /// One revolution starting at stamp_s.
-  Vlp16Scan scan(const SolidBvh& scene, const PoseAt& pose_at, double stamp_s);
+  /// One revolution starting at stamp_s; each ray is also handed to `sink` when there is one.
+  Vlp16Scan scan(const SolidBvh& scene, const PoseAt& pose_at, double stamp_s,
+                 const RaySink* sink = nullptr);
 
   const Vlp16Config& config() const { return config_; }
   /// Unit ray directions in the sensor frame, firing order (azimuth-major).
