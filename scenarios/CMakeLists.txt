@@ -11,6 +11,7 @@ octotrav_library(octotrav_scenarios SHARED SOURCES
   src/Expectations.cpp
   src/SceneLoader.cpp
   src/SceneFiles.cpp
+  src/SurfaceKind.cpp
   src/GroundTruth.cpp
   src/ScenarioScores.cpp
   src/ScenarioRunner.cpp

@@ -16,7 +16,7 @@ path:
 solids:
   - slab: {x: [-8.0, 15.0], y: [-8.0, 8.0], top: 0.0, thickness: 0.2}
   # table, 1.2 x 0.8 m, 1.3 m to the side of the path
-  - slab: {x: [2.5, 3.7], y: [1.0, 1.8], top: 0.40, thickness: 0.05}
+  - slab: {x: [2.5, 3.7], y: [1.0, 1.8], top: 0.40, thickness: 0.05, surface: other}
   - cylinder: {centre: [2.55, 1.05], radius: 0.03, z: [0.0, 0.35]}
   - cylinder: {centre: [3.65, 1.05], radius: 0.03, z: [0.0, 0.35]}
   - cylinder: {centre: [2.55, 1.75], radius: 0.03, z: [0.0, 0.35]}

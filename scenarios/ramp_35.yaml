@@ -16,4 +16,4 @@ path:
 solids:
   - slab: {x: [-8.0, 14.0], y: [-8.0, 8.0], top: 0.0, thickness: 0.2}
   - ramp: {foot: [3.5, 0.0, 0.0], length: 1.9994, width: 3.0, angle_deg: 35, yaw_deg: 0}
-  - box: {min: [5.4994, -1.5, 0.0], max: [8.4994, 1.5, 1.4]}
+  - box: {min: [5.4994, -1.5, 0.0], max: [8.4994, 1.5, 1.4], surface: floor}

@@ -21,7 +21,7 @@ path:
 solids:
   - slab: {x: [-8.0, 20.0], y: [-9.0, 9.0], top: 0.0, thickness: 0.2}
   - ramp: {foot: [0.0, 0.0, 0.0], length: 8.2424, width: 2.0, angle_deg: 20, yaw_deg: 0}
-  - slab: {x: [8.2424, 15.0], y: [-1.5, 4.0], top: 3.0, thickness: 0.2}
+  - slab: {x: [8.2424, 15.0], y: [-1.5, 4.0], top: 3.0, thickness: 0.2, surface: deck}
   - cylinder: {centre: [9.0, 3.5], radius: 0.15, z: [0.0, 2.8]}
   - cylinder: {centre: [14.5, 3.5], radius: 0.15, z: [0.0, 2.8]}
   - cylinder: {centre: [9.0, -1.0], radius: 0.15, z: [0.0, 2.8]}

@@ -114,12 +114,73 @@ void readBox(const Reader& r, const YAML::Node& n, std::vector<std::unique_ptr<S
       ConvexSolid::box(c, size, r.number(n, "yaw_deg", 0.0) * kDegToRad)));
 }
 
+// A slab, optionally with rectangular holes through it: cut into the boxes of the grid the
+// slab's and the holes' edges make, less those inside a hole, each row's runs joined.
 void readSlab(const Reader& r, const YAML::Node& n, std::vector<std::unique_ptr<Solid>>& out) {
   const Eigen::Vector2d x = r.vec(n, "x", 2), y = r.vec(n, "y", 2);
   const double top = r.number(n["top"], "slab.top");
   const double thick = r.positive(n, "thickness");
   if (x[1] <= x[0] || y[1] <= y[0]) r.fail("slab.x/y", "must be [low, high] ranges");
+  std::vector<Eigen::Vector4d> holes;  // x0, x1, y0, y1
+  if (const YAML::Node hn = n["holes"]) {
+    if (!hn.IsSequence()) r.fail("slab.holes", "must be a list of {x: [x0, x1], y: [y0, y1]}");
+    for (const auto& h : hn) {
+      const Eigen::Vector2d hx = r.vec(h, "x", 2), hy = r.vec(h, "y", 2);
+      if (hx[1] <= hx[0] || hy[1] <= hy[0]) r.fail("slab.holes.x/y", "must be [low, high] ranges");
+      if (hx[0] <= x[0] || hx[1] >= x[1] || hy[0] <= y[0] || hy[1] >= y[1]) {
+        r.fail("slab.holes", "must lie inside the slab (a hole at the edge is a smaller slab)");
+      }
+      holes.emplace_back(hx[0], hx[1], hy[0], hy[1]);
+    }
+  }
+  std::vector<double> xs = {x[0], x[1]}, ys = {y[0], y[1]};
+  for (const auto& h : holes) {
+    xs.insert(xs.end(), {h[0], h[1]});
+    ys.insert(ys.end(), {h[2], h[3]});
+  }
+  std::sort(xs.begin(), xs.end());
+  std::sort(ys.begin(), ys.end());
+  xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+  ys.erase(std::unique(ys.begin(), ys.end()), ys.end());
+  auto in_hole = [&](double cx, double cy) {
+    for (const auto& h : holes) {
+      if (cx > h[0] && cx < h[1] && cy > h[2] && cy < h[3]) return true;
+    }
+    return false;
+  };
+  for (std::size_t j = 0; j + 1 < ys.size(); ++j) {
+    const double cy = 0.5 * (ys[j] + ys[j + 1]);
+    std::size_t i = 0;
+    while (i + 1 < xs.size()) {
+      if (in_hole(0.5 * (xs[i] + xs[i + 1]), cy)) {
+        ++i;
+        continue;
+      }
+      std::size_t k = i + 1;
+      while (k + 1 < xs.size() && !in_hole(0.5 * (xs[k] + xs[k + 1]), cy)) ++k;
+      addBox(out, Eigen::Vector3d(xs[i], ys[j], top - thick),
+             Eigen::Vector3d(xs[k], ys[j + 1], top));
+      i = k;
+    }
+  }
+}
+
+// A table: a top slab on four square legs standing on `base`.
+void readTable(const Reader& r, const YAML::Node& n, std::vector<std::unique_ptr<Solid>>& out) {
+  const Eigen::Vector2d x = r.vec(n, "x", 2), y = r.vec(n, "y", 2);
+  const double top = r.number(n["top"], "table.top");
+  const double thick = r.positive(n, "thickness");
+  const double base = r.number(n, "base", 0.0);
+  const double leg = r.positive(n, "leg", 0.1);
+  if (x[1] - x[0] < 2 * leg || y[1] - y[0] < 2 * leg) {
+    r.fail("table.x/y", "must be [low, high] ranges wider than two legs");
+  }
+  if (!(top - thick > base)) r.fail("table.top", "must be above base + thickness");
   addBox(out, Eigen::Vector3d(x[0], y[0], top - thick), Eigen::Vector3d(x[1], y[1], top));
+  for (int c = 0; c < 4; ++c) {
+    const double lx = (c & 1) ? x[1] - leg : x[0], ly = (c & 2) ? y[1] - leg : y[0];
+    addBox(out, Eigen::Vector3d(lx, ly, base), Eigen::Vector3d(lx + leg, ly + leg, top - thick));
+  }
 }
 
 void readRamp(const Reader& r, const YAML::Node& n, std::vector<std::unique_ptr<Solid>>& out) {
@@ -372,10 +433,13 @@ Scene parse(const YAML::Node& root, const std::string& where, const std::string&
     if (!item.IsMap() || item.size() != 1) r.fail("solids", "items are one-key maps (box: {...})");
     const std::string type = item.begin()->first.Scalar();
     const YAML::Node n = item.begin()->second;
+    const std::size_t first = out.size();
     if (type == "box") {
       readBox(r, n, out);
     } else if (type == "slab") {
       readSlab(r, n, out);
+    } else if (type == "table") {
+      readTable(r, n, out);
     } else if (type == "ramp") {
       readRamp(r, n, out);
     } else if (type == "stairs") {
@@ -388,9 +452,24 @@ Scene parse(const YAML::Node& root, const std::string& where, const std::string&
       readHeightfield(r, n, out);
     } else {
       r.fail("solids." + type,
-             "is not a solid (box, slab, ramp, stairs, cylinder, rubble, heightfield)");
+             "is not a solid (box, slab, table, ramp, stairs, cylinder, rubble, heightfield)");
     }
     if (static_cast<long>(out.size()) > kMaxSolids) r.fail("solids", "are too many");
+    // What the solid's top is: the file's `surface`, else the primitive's usual one.
+    SurfaceKind surface = type == "ramp"                              ? SurfaceKind::kRamp
+                          : type == "stairs"                          ? SurfaceKind::kStairs
+                          : (type == "slab" || type == "heightfield") ? SurfaceKind::kFloor
+                                                                      : SurfaceKind::kOther;
+    if (n.IsMap() && n["surface"]) {
+      auto k = surfaceKindFromString(r.text(n, "surface", ""));
+      if (!k) r.fail(type + ".surface", k.status().message());
+      surface = *k;
+    }
+    s.surfaces.resize(out.size(), surface);
+    // A table's legs are never ground, whatever its top is tagged.
+    if (type == "table") {
+      for (std::size_t i = first + 1; i < out.size(); ++i) s.surfaces[i] = SurfaceKind::kOther;
+    }
   }
   s.solids = std::make_shared<const SolidBvh>(std::move(out));
   return s;

@@ -9,6 +9,7 @@
 #include "scenarios/Expectations.h"
 #include "scenarios/RobotPath.h"
 #include "scenarios/SolidBvh.h"
+#include "scenarios/SurfaceKind.h"
 #include "scenarios/TactileSpec.h"
 #include "scenarios/Vlp16Config.h"
 
@@ -48,6 +49,8 @@ struct Scene {
   TactileSpec tactile;            ///< simulated tactile pads (off by default)
 
   std::shared_ptr<const SolidBvh> solids;
+  /// What each solid's top is, by the solid's index in the hierarchy's build order.
+  std::vector<SurfaceKind> surfaces;
 };
 
 }  // namespace octotrav::scenarios
