@@ -9,10 +9,12 @@ octotrav_library(octotrav_scenarios SHARED SOURCES
   src/RobotPath.cpp
   src/RobotPoser.cpp
   src/Expectations.cpp
+  src/KnownMisses.cpp
   src/SceneLoader.cpp
   src/SceneFiles.cpp
   src/SurfaceKind.cpp
   src/GroundTruth.cpp
+  src/TruthObserver.cpp
   src/ScenarioScores.cpp
   src/ScenarioRunner.cpp
   src/ScenarioReport.cpp

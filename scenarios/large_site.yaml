@@ -1,12 +1,13 @@
 # A large site: 50 x 50 m of rolling ground (a seeded heightfield with 2 m of height change, 0.5
 # m grid) with containers and pillars on it. The robot drives a 160 m loop at 1.5 m/s; ctest
 # runs the first 300 scans only (test_scans). Resolution 0.1 m and a 20 m max range keep the run
-# short.
+# short. Scored within 4.5 m of the path: the loop runs 5 m inside the site's edge, a drop.
 description: 50 x 50 m site with 2 m of height change, containers and pillars
 kind: site
 resolution_m: 0.1
 max_range_m: 20.0
 test_scans: 300
+score_radius_m: 4.5
 sensor: {range_noise_m: 0.03, seed: 91}
 path:
   - {x: 5.0, y: 5.0, speed: 1.5}

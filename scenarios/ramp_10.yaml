@@ -1,8 +1,8 @@
 # A 10 deg ramp (below the 30 deg slope limit) leading onto a terrace 0.7053 m high; the robot
-# drives up it. Ramp and terrace are 10 m wide and the terrace reaches the end of the floor, so
-# the ground within 5 m of the path can be seen from it (ground in the shadow of a narrow
-# platform is unknown to any map and would measure the scene, not the map). Resolution 0.1 m
-# to keep the ctest run short.
+# drives up it. Ramp and terrace are 12 m wide (their sides, drops, lie 1 m beyond the 5 m score
+# band) and the terrace reaches the end of the floor, so the ground within 5 m of the path can
+# be seen from it (ground in the shadow of a narrow platform is unknown to any map and would
+# measure the scene, not the map). Resolution 0.1 m to keep the ctest run short.
 description: 10 deg ramp, driven up onto its terrace
 kind: traversable
 resolution_m: 0.1
@@ -18,5 +18,5 @@ path:
   - {x: 9.0, y: 0.0, z: 0.7053}
 solids:
   - slab: {x: [-8.0, 16.0], y: [-8.0, 8.0], top: 0.0, thickness: 0.2}
-  - ramp: {foot: [3.0, 0.0, 0.0], length: 4.0, width: 10.0, angle_deg: 10, yaw_deg: 0}
-  - box: {min: [7.0, -5.0, 0.0], max: [16.0, 5.0, 0.7053]}
+  - ramp: {foot: [3.0, 0.0, 0.0], length: 4.0, width: 12.0, angle_deg: 10, yaw_deg: 0}
+  - box: {min: [7.0, -6.0, 0.0], max: [16.0, 6.0, 0.7053], surface: floor}

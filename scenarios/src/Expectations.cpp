@@ -17,22 +17,28 @@ const char* toString(SceneKind kind) {
       return "multi_level";
     case SceneKind::kSite:
       return "site";
+    case SceneKind::kGenerated:
+      return "generated";
   }
   return "?";
 }
 
 Result<SceneKind> sceneKindFromString(const std::string& s) {
   for (SceneKind k : {SceneKind::kTraversable, SceneKind::kBlocked, SceneKind::kRough,
-                      SceneKind::kMultiLevel, SceneKind::kSite}) {
+                      SceneKind::kMultiLevel, SceneKind::kSite, SceneKind::kGenerated}) {
     if (s == toString(k)) return k;
   }
-  return Status::invalid("scene kind '" + s +
-                         "' is not one of traversable, blocked, rough, multi_level, site");
+  return Status::invalid(
+      "scene kind '" + s +
+      "' is not one of traversable, blocked, rough, multi_level, site, generated");
 }
 
 Expectations Expectations::forKind(SceneKind kind) {
   Expectations e;
   e.unsafe_rate_max = 0.005;  // every scene
+  // Every scene: a hazard is answered non_traversable, not left unknown or called traversable.
+  e.unsafe_share_max = 0.005;
+  e.hazard_recall_min = 0.90;
   switch (kind) {
     case SceneKind::kTraversable:
       e.f1_min = 0.95;
@@ -52,6 +58,12 @@ Expectations Expectations::forKind(SceneKind kind) {
       break;
     case SceneKind::kSite:
       e.f1_min = 0.90;
+      break;
+    case SceneKind::kGenerated:
+      e.kind_f1_min[static_cast<int>(SurfaceKind::kFloor)] = 0.95;
+      e.kind_f1_min[static_cast<int>(SurfaceKind::kDeck)] = 0.95;
+      e.kind_f1_min[static_cast<int>(SurfaceKind::kRamp)] = 0.90;
+      e.kind_f1_min[static_cast<int>(SurfaceKind::kStairs)] = 0.90;
       break;
   }
   return e;
@@ -101,6 +113,18 @@ Result<Expectations> Expectations::tightened(const Expectations& fixed, const Ex
   if (!(st = tightenMin(fixed.level_f1_min, file.level_f1_min, e.level_f1_min, "level_f1_min",
                         where)))
     return st;
+  if (!(st = tightenMax(fixed.unsafe_share_max, file.unsafe_share_max, e.unsafe_share_max,
+                        "unsafe_share_max", where)))
+    return st;
+  if (!(st = tightenMin(fixed.hazard_recall_min, file.hazard_recall_min, e.hazard_recall_min,
+                        "hazard_recall_min", where)))
+    return st;
+  for (SurfaceKind k : kAllSurfaceKinds) {
+    const int i = static_cast<int>(k);
+    if (!(st = tightenMin(fixed.kind_f1_min[i], file.kind_f1_min[i], e.kind_f1_min[i],
+                          std::string(toString(k)) + "_f1_min", where)))
+      return st;
+  }
   if (file.unsafe_cells_max >= 0) {
     if (fixed.unsafe_cells_max >= 0 && file.unsafe_cells_max > fixed.unsafe_cells_max) {
       return Status::invalid(
@@ -123,6 +147,11 @@ std::string Expectations::print() const {
   if (unsafe_cells_max >= 0) s << "unsafe_cells_max: " << unsafe_cells_max << "\n";
   put("mixup_max", mixup_max);
   put("level_f1_min", level_f1_min);
+  put("unsafe_share_max", unsafe_share_max);
+  put("hazard_recall_min", hazard_recall_min);
+  for (SurfaceKind k : kAllSurfaceKinds) {
+    put((std::string(toString(k)) + "_f1_min").c_str(), kind_f1_min[static_cast<int>(k)]);
+  }
   return s.str();
 }
 

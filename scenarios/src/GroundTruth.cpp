@@ -1,18 +1,43 @@
 #include "scenarios/GroundTruth.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
-
-#include "octree_trav/PlaneFit.h"
-#include "octree_trav/SparseKernel.h"
+#include <limits>
 
 namespace octotrav::scenarios {
 
 namespace {
-constexpr double kWellConditioned = 0.04;  // the estimator's: an area, not a line
-constexpr double kMinSupport = 0.5;        // share of the footprint that must be ground
+// A plane needs an area of ground under it, not a line: the middle eigenvalue of the samples'
+// covariance at least this share of the largest (a strip one column wide has about 0).
+constexpr double kAreaNotLine = 0.01;
 const std::vector<float> kNoTops;
+
+struct PlaneOfGround {
+  bool ok = false;
+  double slope = 0, roughness = 0;
+};
+
+// Least-squares plane through height samples (x, y, z): the normal is the eigenvector of the
+// smallest eigenvalue of their covariance, the roughness the RMS distance to the plane.
+PlaneOfGround fitPlane(const std::vector<Eigen::Vector3d>& pts) {
+  PlaneOfGround out;
+  if (pts.size() < 3) return out;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const auto& p : pts) mean += p;
+  mean /= static_cast<double>(pts.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const auto& p : pts) cov += (p - mean) * (p - mean).transpose();
+  cov /= static_cast<double>(pts.size());
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  const Eigen::Vector3d ev = eig.eigenvalues();  // ascending
+  if (!(ev[1] > kAreaNotLine * ev[2])) return out;
+  const Eigen::Vector3d n = eig.eigenvectors().col(0);
+  out.ok = true;
+  out.slope = std::acos(std::min(1.0, std::abs(n.z())));
+  out.roughness = std::sqrt(std::max(0.0, ev[0]));
+  return out;
+}
 }  // namespace
 
 GroundTruth::GroundTruth(const Scene& scene, const RobotParams& robot, double resolution,
@@ -34,14 +59,12 @@ GroundTruth::GroundTruth(const Scene& scene, const RobotParams& robot, double re
   }
 
   // Which columns are needed: those in scope, and their footprints and neighbours.
-  std::vector<uint8_t> scoped(static_cast<std::size_t>(nx_) * ny_, 0);
-  std::vector<uint8_t> needed(scoped.size(), 0);
-  for (int j = 0; j < ny_; ++j) {
-    for (int i = 0; i < nx_; ++i) {
-      const double x = (ix0_ + i + 0.5) * res_, y = (iy0_ + j + 0.5) * res_;
-      if (i < margin || j < margin || i >= nx_ - margin || j >= ny_ - margin) continue;
-      if (!in_scope(x, y)) continue;
-      scoped[columnIndex(ix0_ + i, iy0_ + j)] = 1;
+  const std::size_t n_columns = static_cast<std::size_t>(nx_) * ny_;
+  std::vector<uint8_t> scoped(n_columns, 0), needed(n_columns, 0);
+  for (int j = margin; j < ny_ - margin; ++j) {
+    for (int i = margin; i < nx_ - margin; ++i) {
+      if (!in_scope((ix0_ + i + 0.5) * res_, (iy0_ + j + 0.5) * res_)) continue;
+      scoped[static_cast<std::size_t>(j) * nx_ + i] = 1;
       for (int dy = -rr - 1; dy <= rr + 1; ++dy) {
         for (int dx = -rr - 1; dx <= rr + 1; ++dx) {
           needed[static_cast<std::size_t>(j + dy) * nx_ + (i + dx)] = 1;
@@ -49,51 +72,91 @@ GroundTruth::GroundTruth(const Scene& scene, const RobotParams& robot, double re
       }
     }
   }
-  columns_.resize(scoped.size());
-  tops_.resize(scoped.size());
-  for (int j = 0; j < ny_; ++j) {
-    for (int i = 0; i < nx_; ++i) {
-      const std::size_t k = static_cast<std::size_t>(j) * nx_ + i;
-      if (!needed[k]) continue;
-      const double x = (ix0_ + i + 0.5) * res_, y = (iy0_ + j + 0.5) * res_;
-      for (const auto& iv : scene.solids->columnIntervals(x, y)) {
-        columns_[k].emplace_back(static_cast<float>(iv.x()), static_cast<float>(iv.y()));
-        tops_[k].push_back(static_cast<float>(iv.y()));
-      }
+  columns_.resize(n_columns);
+  tops_.resize(n_columns);
+  std::vector<std::vector<SurfaceKind>> top_surface(n_columns);
+  for (std::size_t k = 0; k < n_columns; ++k) {
+    if (!needed[k]) continue;
+    const int i = static_cast<int>(k % nx_), j = static_cast<int>(k / nx_);
+    const double x = (ix0_ + i + 0.5) * res_, y = (iy0_ + j + 0.5) * res_;
+    for (const ColumnSpan& s : scene.solids->columnSpans(x, y)) {
+      columns_[k].emplace_back(static_cast<float>(s.lo), static_cast<float>(s.hi));
+      tops_[k].push_back(static_cast<float>(s.hi));
+      const std::size_t solid = static_cast<std::size_t>(s.top_solid);
+      top_surface[k].push_back(solid < scene.surfaces.size() ? scene.surfaces[solid]
+                                                             : SurfaceKind::kFloor);
     }
   }
 
-  // The cells: every top of every scoped column.
-  std::unordered_map<uint64_t, std::size_t> by_top;  // (column, top index) -> cell
-  for (int j = 0; j < ny_; ++j) {
-    for (int i = 0; i < nx_; ++i) {
-      const std::size_t k = static_cast<std::size_t>(j) * nx_ + i;
-      if (!scoped[k]) continue;
-      for (std::size_t q = 0; q < tops_[k].size(); ++q) {
-        TruthCell c;
-        c.ix = ix0_ + i;
-        c.iy = iy0_ + j;
-        c.x = (c.ix + 0.5) * res_;
-        c.y = (c.iy + 0.5) * res_;
-        c.z = tops_[k][q];
-        c.tops_in_column = static_cast<int>(tops_[k].size());
-        for (std::size_t l = 0; l < scene.levels.size(); ++l) {
-          if (c.z >= scene.levels[l].z_min && c.z < scene.levels[l].z_max) {
-            c.level = static_cast<int>(l);
-            break;
-          }
+  // The cells: every top of every scoped column, column by column.
+  cell_begin_.assign(n_columns + 1, 0);
+  drop_begin_.push_back(0);
+  std::vector<int> drops;
+  for (std::size_t k = 0; k < n_columns; ++k) {
+    cell_begin_[k] = cells_.size();
+    if (!scoped[k]) continue;
+    const int i = static_cast<int>(k % nx_), j = static_cast<int>(k / nx_);
+    for (std::size_t q = 0; q < tops_[k].size(); ++q) {
+      TruthCell c;
+      c.ix = ix0_ + i;
+      c.iy = iy0_ + j;
+      c.x = (c.ix + 0.5) * res_;
+      c.y = (c.iy + 0.5) * res_;
+      c.z = tops_[k][q];
+      c.tops_in_column = static_cast<int>(tops_[k].size());
+      c.surface = c.kind = top_surface[k][q];
+      for (std::size_t l = 0; l < scene.levels.size(); ++l) {
+        if (c.z >= scene.levels[l].z_min && c.z < scene.levels[l].z_max) {
+          c.level = static_cast<int>(l);
+          break;
         }
-        c.t = static_cast<float>(evaluate(c));
-        c.state = c.t < p_.t_threshold ? TravState::kTraversable : TravState::kNonTraversable;
-        by_top[(static_cast<uint64_t>(k) << 8) | q] = cells_.size();
-        cells_.push_back(c);
       }
+      drops.clear();
+      evaluate(c, drops);
+      if (c.drop_only) drop_columns_.insert(drop_columns_.end(), drops.begin(), drops.end());
+      drop_begin_.push_back(static_cast<uint32_t>(drop_columns_.size()));
+      cells_.push_back(c);
     }
   }
+  cell_begin_[n_columns] = cells_.size();
 
-  // Borders: a neighbour column with a different truth, or with no ground within the band (the
-  // surface ends there). Neighbours outside the scope count as unknown, not as borders.
-  const double band = p_.neighbour_band_m;
+  // The cell of column k whose ground is nearest to z within `within`, or -1.
+  auto nearest = [&](int k, double z, double within) -> long {
+    long best = -1;
+    double best_d = within;
+    for (std::size_t q = cell_begin_[k]; q < cell_begin_[k + 1]; ++q) {
+      const double d = std::abs(cells_[q].z - z);
+      if (d <= best_d) {
+        best_d = d;
+        best = static_cast<long>(q);
+      }
+    }
+    return best;
+  };
+
+  // Floor and deck cells within the footprint radius of a hazard on their level are scored as
+  // next to a hazard: there the map must find the edge of what it may answer traversable.
+  std::vector<uint8_t> near(cells_.size(), 0);
+  for (std::size_t q = 0; q < cells_.size(); ++q) {
+    const TruthCell& c = cells_[q];
+    if (c.kind != SurfaceKind::kFloor && c.kind != SurfaceKind::kDeck) continue;
+    for (const Eigen::Vector2i& off : footprint_) {
+      const int k = columnIndex(c.ix + off.x(), c.iy + off.y());
+      if (k < 0) continue;
+      for (std::size_t o = cell_begin_[k]; o < cell_begin_[k + 1] && !near[q]; ++o) {
+        if (cells_[o].hazard() && std::abs(cells_[o].z - c.z) <= p_.clearance_height_m) {
+          near[q] = 1;
+        }
+      }
+      if (near[q]) break;
+    }
+  }
+  for (std::size_t q = 0; q < cells_.size(); ++q) {
+    if (near[q]) cells_[q].kind = SurfaceKind::kNearHazard;
+  }
+
+  // Borders: a neighbour column with no ground within the step limit (the surface ends) or
+  // with a different truth. Neighbours outside the scope count as unknown, not as borders.
   for (TruthCell& c : cells_) {
     for (int dy = -1; dy <= 1 && !c.border; ++dy) {
       for (int dx = -1; dx <= 1 && !c.border; ++dx) {
@@ -101,21 +164,15 @@ GroundTruth::GroundTruth(const Scene& scene, const RobotParams& robot, double re
         const int k = columnIndex(c.ix + dx, c.iy + dy);
         if (k < 0) continue;
         const auto& tops = tops_[k];
-        int best = -1;
-        double best_d = band;
-        for (std::size_t q = 0; q < tops.size(); ++q) {
-          const double d = std::abs(tops[q] - c.z);
-          if (d <= best_d) {
-            best_d = d;
-            best = static_cast<int>(q);
-          }
-        }
-        if (best < 0) {
+        const bool ground = std::any_of(tops.begin(), tops.end(), [&](float t) {
+          return std::abs(t - c.z) <= p_.step_critical_m;
+        });
+        if (!ground) {
           c.border = true;
           continue;
         }
-        auto it = by_top.find((static_cast<uint64_t>(k) << 8) | static_cast<uint64_t>(best));
-        if (it != by_top.end() && cells_[it->second].state != c.state) c.border = true;
+        const long o = nearest(k, c.z, p_.step_critical_m);
+        if (o >= 0 && cells_[static_cast<std::size_t>(o)].state != c.state) c.border = true;
       }
     }
   }
@@ -132,57 +189,98 @@ const std::vector<float>& GroundTruth::tops(int ix, int iy) const {
   return k < 0 ? kNoTops : tops_[k];
 }
 
+const int* GroundTruth::dropColumnsBegin(std::size_t cell) const {
+  return drop_columns_.data() + drop_begin_[cell];
+}
+const int* GroundTruth::dropColumnsEnd(std::size_t cell) const {
+  return drop_columns_.data() + drop_begin_[cell + 1];
+}
+
 std::size_t GroundTruth::borderCells() const {
   return static_cast<std::size_t>(
       std::count_if(cells_.begin(), cells_.end(), [](const TruthCell& c) { return c.border; }));
 }
 
-double GroundTruth::evaluate(TruthCell& c) const {
+void GroundTruth::evaluate(TruthCell& c, std::vector<int>& drop_columns) const {
   const double z0 = c.z;
-  const double band = p_.neighbour_band_m;
   const double h_crit = p_.step_critical_m;
   const double clearance = p_.clearance_height_m;
-  const double r = p_.footprint_radius_m;
-  const double tan_s = std::tan(p_.slope_critical_rad);
-  PlaneFitAccumulator acc;
-  double h = 0.0;
-  int supported = 0;
+  // Between two neighbouring columns a rise steeper than the critical slope is a face.
+  const double face_min = res_ * std::tan(p_.slope_critical_rad);
+  constexpr float kNone = std::numeric_limits<float>::quiet_NaN();
+
+  // The ground of each footprint column: its top nearest to the cell's height among those
+  // within the step limit of it. None there is a drop (or a rise) the robot cannot take.
+  // Scratch kept between cells: a cell's footprint is a few hundred columns.
+  thread_local std::vector<float> ground, grid;
+  thread_local std::vector<Eigen::Vector3d> samples;
+  ground.assign(footprint_.size(), kNone);
+  samples.clear();
   bool blocked = false;
-  for (const Eigen::Vector2i& off : footprint_) {
+  for (std::size_t f = 0; f < footprint_.size(); ++f) {
+    const Eigen::Vector2i& off = footprint_[f];
     const int k = columnIndex(c.ix + off.x(), c.iy + off.y());
-    if (k < 0) continue;
-    const double dx = off.x() * res_, dy = off.y() * res_;
-    const double d = std::sqrt(dx * dx + dy * dy);
-    bool ground = false;
+    double best_d = h_crit;
     for (const Eigen::Vector2f& iv : columns_[k]) {
-      const double dz = iv.y() - z0;
-      if (std::abs(dz) <= band) {
-        ground = true;
-        acc.add(Eigen::Vector3d(dx, dy, dz), sparseKernel(d, r + 0.5 * res_));
-        h = std::max(h, std::abs(dz) - d * tan_s);
+      const double d = std::abs(iv.y() - z0);
+      if (d <= best_d) {
+        best_d = d;
+        ground[f] = iv.y();
       }
-      // Solid between the step limit and the clearance height above the point.
+      // A solid between the step limit and the clearance height above the cell.
       if (iv.y() > z0 + h_crit + 1e-6 && iv.x() <= z0 + clearance) blocked = true;
     }
-    if (ground) ++supported;
+    if (std::isnan(ground[f])) {
+      drop_columns.push_back(k);
+    } else {
+      samples.emplace_back(off.x() * res_, off.y() * res_, ground[f] - z0);
+    }
   }
+
+  // Step: the tallest face between neighbouring footprint columns that both have ground.
+  const int rr = static_cast<int>(std::ceil(p_.footprint_radius_m / res_));
+  const int side = 2 * rr + 1;
+  grid.assign(static_cast<std::size_t>(side) * side, kNone);
+  for (std::size_t f = 0; f < footprint_.size(); ++f) {
+    grid[static_cast<std::size_t>(footprint_[f].y() + rr) * side + (footprint_[f].x() + rr)] =
+        ground[f];
+  }
+  double h = 0.0;
+  for (int j = 0; j < side; ++j) {
+    for (int i = 0; i < side; ++i) {
+      const float a = grid[static_cast<std::size_t>(j) * side + i];
+      if (std::isnan(a)) continue;
+      for (const auto& [di, dj] : {std::pair<int, int>{1, 0}, std::pair<int, int>{0, 1}}) {
+        if (i + di >= side || j + dj >= side) continue;
+        const float b = grid[static_cast<std::size_t>(j + dj) * side + (i + di)];
+        if (std::isnan(b)) continue;
+        const double rise = std::abs(static_cast<double>(a) - b);
+        if (rise > face_min + 1e-9) h = std::max(h, rise);
+      }
+    }
+  }
+
+  const PlaneOfGround plane = fitPlane(samples);
   c.blocked = blocked;
-  c.support = static_cast<float>(supported) / static_cast<float>(footprint_.size());
-  PlaneFit fit;
-  const bool ok = acc.count() >= p_.min_support_voxels && acc.solve(fit) &&
-                  fit.wellConditioned(kWellConditioned);
-  if (!ok) return 1.0;
+  c.drop = !drop_columns.empty();
+  c.support = static_cast<float>(samples.size()) / static_cast<float>(footprint_.size());
   c.step_m = static_cast<float>(h);
-  c.slope_rad = static_cast<float>(fit.slope());
-  c.roughness_m = static_cast<float>(fit.roughness());
-  if (blocked || c.support < kMinSupport || h >= h_crit || fit.slope() >= p_.slope_critical_rad ||
-      fit.roughness() >= p_.roughness_critical_m) {
-    return 1.0;
+  c.slope_rad = static_cast<float>(plane.slope);
+  c.roughness_m = static_cast<float>(plane.roughness);
+  // Equation (1) on the ground the footprint has; no plane (a strip, a post's top) is not
+  // ground to stand on.
+  double t_ground = 1.0;
+  if (plane.ok && h < h_crit && plane.slope < p_.slope_critical_rad &&
+      plane.roughness < p_.roughness_critical_m) {
+    t_ground = std::clamp(p_.weight_step * h / h_crit +
+                              p_.weight_slope * plane.slope / p_.slope_critical_rad +
+                              p_.weight_roughness * plane.roughness / p_.roughness_critical_m,
+                          0.0, 1.0);
   }
-  const double t = p_.weight_step * h / h_crit +
-                   p_.weight_slope * fit.slope() / p_.slope_critical_rad +
-                   p_.weight_roughness * fit.roughness() / p_.roughness_critical_m;
-  return std::clamp(t, 0.0, 1.0);
+  const double t = (c.drop || blocked) ? 1.0 : t_ground;
+  c.t = static_cast<float>(t);
+  c.state = t < p_.t_threshold ? TravState::kTraversable : TravState::kNonTraversable;
+  c.drop_only = c.drop && !blocked && t_ground < p_.t_threshold;
 }
 
 }  // namespace octotrav::scenarios

@@ -20,8 +20,9 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: octotrav scenario run FILE.yaml [--report DIR] [--robot CONFIG] [--max-scans N]\n"
-    "                             [--smoke] [--quiet]\n"
+    "                             [--smoke] [--quiet] [--json]\n"
     "       octotrav scenario run --all [--report DIR] [--robot CONFIG] [--smoke] [--quiet]\n"
+    "                             [--json]\n"
     "       octotrav scenario list\n"
     "\n"
     "Runs simulated scenarios: a VLP-16 is driven along each scene's path, its scans are\n"
@@ -35,6 +36,7 @@ constexpr const char* kUsage =
     "  --max-scans N    stop after N scans (scores the part of the path driven)\n"
     "  --smoke          each scene's short test run (its test_scans), as ctest runs it\n"
     "  --quiet          no progress line\n"
+    "  --json           the scores as JSON (a list, one object per scene) instead of the table\n"
     "\n"
     "Exit status: 0 all expectations met, 1 one was missed, 2 bad usage or bad input.\n";
 
@@ -54,7 +56,7 @@ bool parseCount(const std::string& s, int& out) {
 
 int runCommand(const std::vector<std::string>& args) {
   std::vector<std::string> files;
-  bool all = false, smoke = false, quiet = false;
+  bool all = false, smoke = false, quiet = false, json = false;
   std::string report, robot_file;
   int max_scans = 0;
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -73,6 +75,8 @@ int runCommand(const std::vector<std::string>& args) {
       smoke = true;
     } else if (a == "--quiet") {
       quiet = true;
+    } else if (a == "--json") {
+      json = true;
     } else if (a == "--report") {
       if (!value(report)) return usageError("--report needs a folder");
     } else if (a == "--robot") {
@@ -123,6 +127,7 @@ int runCommand(const std::vector<std::string>& args) {
   }
 
   std::vector<ScenarioResult> results;
+  std::vector<std::string> json_scores;
   RunOptions opt;
   opt.progress = !quiet && isatty(STDERR_FILENO);
   for (const Scene& scene : scenes) {
@@ -138,6 +143,7 @@ int runCommand(const std::vector<std::string>& args) {
         return 2;
       }
     }
+    if (json) json_scores.push_back(scoresJson(scene, *r));
     // Keep the scores, drop the map and truth: a suite run holds one map at a time.
     r->map.reset();
     r->truth.reset();
@@ -149,7 +155,15 @@ int runCommand(const std::vector<std::string>& args) {
     rows.push_back(&r);
     passed = passed && r.passed();
   }
-  std::cout << formatScoreTable(rows);
+  if (json) {
+    std::cout << "[\n";
+    for (std::size_t i = 0; i < json_scores.size(); ++i) {
+      std::cout << json_scores[i] << (i + 1 < json_scores.size() ? ",\n" : "");
+    }
+    std::cout << "]\n";
+  } else {
+    std::cout << formatScoreTable(rows);
+  }
   return passed ? 0 : 1;
 }
 

@@ -47,14 +47,20 @@ std::string jsonString(const std::string& s) {
 std::string jsonScores(const ScoreSet& s) {
   std::ostringstream o;
   o << "{\"name\": " << jsonString(s.name) << ", \"cells\": " << s.cells
-    << ", \"border_excluded\": " << s.border << ", \"truth_traversable\": " << s.truth_traversable
-    << ", \"true_pos\": " << s.true_pos << ", \"unsafe_cells\": " << s.false_pos
+    << ", \"border_excluded\": " << s.border << ", \"observed\": " << s.observed
+    << ", \"truth_traversable\": " << s.truth_traversable << ", \"true_pos\": " << s.true_pos
+    << ", \"unsafe_cells\": " << s.false_pos << ", \"unsafe_observed\": " << s.observed_false_pos
     << ", \"false_neg\": " << s.false_neg << ", \"map_non_traversable\": " << s.map_non_traversable
-    << ", \"map_unknown\": " << s.map_unknown << ", \"precision\": " << fixed(s.precision(), 6)
-    << ", \"recall\": " << fixed(s.recall(), 6) << ", \"f1\": " << fixed(s.f1(), 6)
+    << ", \"map_unknown\": " << s.map_unknown << ", \"hazards\": " << s.hazards
+    << ", \"hazards_observed\": " << s.hazards_observed
+    << ", \"hazards_found\": " << s.hazards_found << ", \"hazards_unknown\": " << s.hazards_unknown
+    << ", \"precision\": " << fixed(s.precision(), 6) << ", \"recall\": " << fixed(s.recall(), 6)
+    << ", \"f1\": " << fixed(s.f1(), 6) << ", \"hazard_f1\": " << fixed(s.hazardF1(), 6)
+    << ", \"hazard_recall\": " << fixed(s.hazardRecall(), 6)
     << ", \"unsafe_rate\": " << fixed(s.unsafeRate(), 6)
     << ", \"unsafe_share_of_hazards\": " << fixed(s.unsafeShareOfHazards(), 6)
     << ", \"coverage\": " << fixed(s.coverage(), 6)
+    << ", \"unknown_share\": " << fixed(s.unknownShare(), 6)
     << ", \"overlap_answers\": " << s.overlap_answers << ", \"mixups\": " << s.mixups
     << ", \"mixup_rate\": " << fixed(s.mixupRate(), 6) << "}";
   return o.str();
@@ -119,15 +125,16 @@ Status writeErrorsPng(const LevelGrid& lg, const std::string& path) {
   const uint32_t px = std::max<uint32_t>(1, std::min<uint32_t>(8, 800 / std::max(t.width, t.rows)));
   image::RgbaImage img(t.width * px, t.rows * px, image::Rgba{255, 255, 255, 255});
   // Correct traversable: pale green; correct hazard: pale red; unsafe: magenta; missed
-  // traversable: orange; hazard left unknown: grey; border band: light blue.
-  const image::Rgba colours[7] = {{255, 255, 255, 255}, {190, 230, 190, 255}, {235, 190, 190, 255},
+  // traversable: orange; hazard left unknown: grey; border band: light blue; not observed by
+  // any ray: pale yellow.
+  const image::Rgba colours[8] = {{255, 255, 255, 255}, {190, 230, 190, 255}, {235, 190, 190, 255},
                                   {230, 0, 230, 255},   {255, 150, 0, 255},   {170, 170, 170, 255},
-                                  {170, 210, 255, 255}};
+                                  {170, 210, 255, 255}, {250, 245, 200, 255}};
   for (uint32_t j = 0; j < t.rows; ++j) {
     for (uint32_t i = 0; i < t.width; ++i) {
       const int v = lg.verdict[static_cast<std::size_t>(j) * t.width + i];
       img.fillRect(static_cast<int>(i * px), static_cast<int>((t.rows - 1 - j) * px),
-                   static_cast<int>(px), static_cast<int>(px), colours[std::clamp(v, 0, 6)]);
+                   static_cast<int>(px), static_cast<int>(px), colours[std::clamp(v, 0, 7)]);
     }
   }
   return image::writePng(img, path);
@@ -147,7 +154,8 @@ std::string formatScoreTable(const std::vector<const ScenarioResult*>& results) 
   std::ostringstream o;
   o << pad("scenario", 22, true) << pad("kind", 12, true) << pad("res", 5) << pad("scans", 6)
     << pad("cells", 8) << pad("border", 7) << pad("F1", 7) << pad("prec", 7) << pad("recall", 7)
-    << pad("unsafe", 7) << pad("unsafe%", 8) << pad("cover", 7) << pad("mixup%", 7) << "  result\n";
+    << pad("unsafe", 7) << pad("unsafe%", 8) << pad("cover", 7) << pad("mixup%", 7)
+    << pad("hazards", 8) << pad("haz_rec", 8) << pad("uns/haz%", 9) << "  result\n";
   for (const ScenarioResult* r : results) {
     for (std::size_t i = 0; i < r->scores.size(); ++i) {
       // Levels get their own rows only where there are several.
@@ -161,9 +169,30 @@ std::string formatScoreTable(const std::vector<const ScenarioResult*>& results) 
         << pad(fixed(s.precision(), 3), 7) << pad(fixed(s.recall(), 3), 7)
         << pad(std::to_string(s.false_pos), 7) << pad(fixed(100 * s.unsafeRate(), 2), 8)
         << pad(fixed(100 * s.coverage(), 1), 7)
-        << pad(s.overlap_answers ? fixed(100 * s.mixupRate(), 2) : "-", 7);
+        << pad(s.overlap_answers ? fixed(100 * s.mixupRate(), 2) : "-", 7)
+        << pad(std::to_string(s.hazards), 8)
+        << pad(s.hazards_observed ? fixed(s.hazardRecall(), 3) : "-", 8)
+        << pad(s.hazards ? fixed(100 * s.unsafeShareOfHazards(), 2) : "-", 9);
       if (i == 0) o << "  " << (r->passed() ? "pass" : "FAIL");
       o << "\n";
+    }
+  }
+  // Per kind of surface: the observed cells, the F1 the kind is judged by (of non_traversable
+  // on stairs), the hazards and how they were answered, the unknown share.
+  o << pad("per kind of surface", 34, true) << pad("cells", 8) << pad("observed", 9) << pad("F1", 7)
+    << pad("hazards", 8) << pad("observed", 9) << pad("haz_rec", 8) << pad("unknown", 8)
+    << pad("unsafe", 7) << pad("uns/haz%", 9) << pad("unknown%", 9) << "\n";
+  for (const ScenarioResult* r : results) {
+    for (SurfaceKind k : kAllSurfaceKinds) {
+      const ScoreSet& s = r->kinds[static_cast<int>(k)];
+      if (s.cells == 0) continue;
+      o << pad(r->name + "/" + toString(k), 34, true) << pad(std::to_string(s.cells), 8)
+        << pad(std::to_string(s.observed), 9) << pad(s.observed ? fixed(kindF1(s, k), 3) : "-", 7)
+        << pad(std::to_string(s.hazards), 8) << pad(std::to_string(s.hazards_observed), 9)
+        << pad(s.hazards_observed ? fixed(s.hazardRecall(), 3) : "-", 8)
+        << pad(std::to_string(s.hazards_unknown), 8) << pad(std::to_string(s.false_pos), 7)
+        << pad(s.hazards ? fixed(100 * s.unsafeShareOfHazards(), 2) : "-", 9)
+        << pad(s.observed ? fixed(100 * s.unknownShare(), 2) : "-", 9) << "\n";
     }
   }
   // The simulated pads, for the scenes that have them: frames sent, contacts above the
@@ -210,6 +239,13 @@ std::string scoresJson(const Scene& scene, const ScenarioResult& r) {
   o << ",\n  \"scores\": [";
   for (std::size_t i = 0; i < r.scores.size(); ++i) {
     o << (i ? ",\n    " : "\n    ") << jsonScores(r.scores[i]);
+  }
+  o << "\n  ],\n  \"kinds\": [";
+  for (SurfaceKind k : kAllSurfaceKinds) {
+    const ScoreSet& s = r.kinds[static_cast<int>(k)];
+    std::string js = jsonScores(s);
+    js.insert(js.size() - 1, ", \"kind_f1\": " + fixed(kindF1(s, k), 6));
+    o << (k == SurfaceKind::kFloor ? "\n    " : ",\n    ") << js;
   }
   o << "\n  ],\n  \"passed\": " << (r.passed() ? "true" : "false") << ",\n  \"failures\": [";
   for (std::size_t i = 0; i < r.failures.size(); ++i) {

@@ -8,6 +8,7 @@
 #include "octree_trav/robot/RobotModel.h"
 #include "scenarios/RobotPoser.h"
 #include "scenarios/TactileSimulator.h"
+#include "scenarios/TruthObserver.h"
 #include "scenarios/Vlp16.h"
 #include "tactile_layer/FlipperBuffer.h"
 #include "tactile_layer/PoseBuffer.h"
@@ -39,40 +40,69 @@ Eigen::Isometry3d sensorMount(const Scene& scene, const RobotParams& robot) {
   return T_B_F->inverse() * (*T_B_S);
 }
 
-std::vector<std::string> checkExpectations(const Scene& scene, const std::vector<ScoreSet>& s) {
+std::vector<std::string> checkExpectations(const Scene& scene, const std::vector<ScoreSet>& s,
+                                           const std::array<ScoreSet, kSurfaceKinds>& kinds) {
   std::vector<std::string> miss;
   const Expectations& e = scene.expect;
   const ScoreSet& all = s.front();
-  std::ostringstream m;
-  if (all.cells == 0) miss.push_back("no cell was scored");
+  if (all.cells == 0) miss.push_back("cells: no cell was scored");
   if (!std::isnan(e.f1_min) && all.f1() < e.f1_min) {
-    miss.push_back("F1 " + percent(all.f1()) + " < " + percent(e.f1_min));
+    miss.push_back("f1: F1 " + percent(all.f1()) + " < " + percent(e.f1_min));
   }
   if (!std::isnan(e.coverage_min) && all.coverage() < e.coverage_min) {
-    miss.push_back("coverage " + percent(all.coverage()) + " < " + percent(e.coverage_min));
+    miss.push_back("coverage: coverage " + percent(all.coverage()) + " < " +
+                   percent(e.coverage_min));
   }
   if (!std::isnan(e.unsafe_rate_max) && all.unsafeRate() > e.unsafe_rate_max) {
-    miss.push_back("unsafe rate " + percent(all.unsafeRate()) + " > " + percent(e.unsafe_rate_max));
+    miss.push_back("unsafe_rate: unsafe rate " + percent(all.unsafeRate()) + " > " +
+                   percent(e.unsafe_rate_max));
   }
   if (e.unsafe_cells_max >= 0 && static_cast<long>(all.false_pos) > e.unsafe_cells_max) {
-    miss.push_back("unsafe cells " + std::to_string(all.false_pos) + " > " +
+    miss.push_back("unsafe_cells: unsafe cells " + std::to_string(all.false_pos) + " > " +
                    std::to_string(e.unsafe_cells_max));
   }
+  if (!std::isnan(e.unsafe_share_max) && all.unsafeShareOfHazards() > e.unsafe_share_max) {
+    miss.push_back("unsafe_share: unsafe " + std::to_string(all.false_pos) + " of " +
+                   std::to_string(all.hazards) + " hazard cells, " +
+                   percent(all.unsafeShareOfHazards()) + " > " + percent(e.unsafe_share_max));
+  }
+  if (!std::isnan(e.hazard_recall_min) && all.hazardRecall() < e.hazard_recall_min) {
+    miss.push_back("hazard_recall: hazard recall " + percent(all.hazardRecall()) + " < " +
+                   percent(e.hazard_recall_min) + " (" + std::to_string(all.hazards_found) +
+                   " of " + std::to_string(all.hazards_observed) +
+                   " observed hazards answered non_traversable, " +
+                   std::to_string(all.hazards_unknown) + " unknown)");
+  }
   if (!std::isnan(e.mixup_max) && all.mixupRate() > e.mixup_max) {
-    miss.push_back("floor mix-up " + percent(all.mixupRate()) + " > " + percent(e.mixup_max));
+    miss.push_back("mixup: floor mix-up " + percent(all.mixupRate()) + " > " +
+                   percent(e.mixup_max));
   }
   if (!std::isnan(e.level_f1_min)) {
     for (std::size_t i = 1; i < s.size(); ++i) {
       if (s[i].cells == 0) {
-        miss.push_back("level " + s[i].name + ": no cell was scored");
+        miss.push_back("level_f1:" + s[i].name + ": level " + s[i].name + ": no cell was scored");
       } else if (s[i].f1() < e.level_f1_min) {
-        miss.push_back("level " + s[i].name + ": F1 " + percent(s[i].f1()) + " < " +
-                       percent(e.level_f1_min));
+        miss.push_back("level_f1:" + s[i].name + ": level " + s[i].name + ": F1 " +
+                       percent(s[i].f1()) + " < " + percent(e.level_f1_min));
       }
+    }
+  }
+  for (SurfaceKind k : kAllSurfaceKinds) {
+    const double min = e.kind_f1_min[static_cast<int>(k)];
+    if (std::isnan(min)) continue;
+    const ScoreSet& ks = kinds[static_cast<int>(k)];
+    const std::string id = std::string("f1:") + toString(k);
+    if (ks.observed == 0) {
+      miss.push_back(id + ": no observed " + toString(k) + " cell was scored");
+    } else if (kindF1(ks, k) < min) {
+      miss.push_back(id + ": " + toString(k) + " F1 " + percent(kindF1(ks, k)) + " < " +
+                     percent(min));
     }
   }
   return miss;
 }
+
+std::string missedCheck(const std::string& miss) { return miss.substr(0, miss.find(": ")); }
 
 std::vector<std::string> checkTactile(const TactileScores& t) {
   std::vector<std::string> miss;
@@ -171,13 +201,24 @@ Result<ScenarioResult> runScenario(const Scene& scene, const RobotParams& robot,
     tactile = std::move(tp.value());
     r.tactile.enabled = true;
   }
+  // The truth around the whole path comes first, so that the rays can mark what they observe.
+  auto t0 = std::chrono::steady_clock::now();
+  const double radius = scene.score_radius_m;
+  r.truth = std::make_unique<GroundTruth>(
+      scene, params, r.map->resolution(),
+      [&](double x, double y) { return scene.path.distanceTo(x, y) <= radius; });
+  r.seconds_truth = secondsSince(t0);
+  TruthObserver observer(*r.truth, *scene.solids, params.max_range_m);
+  const Vlp16::RaySink sink = [&](const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                                  double t_hit) { observer.ray(o, d, t_hit); };
+
   const double tactile_period = 1.0 / scene.tactile.rate_hz;
   int tactile_frames = 0;
   double last_stamp = 0;
   for (int k = 0; k < scans; ++k) {
     const double stamp = k * period;
-    auto t0 = std::chrono::steady_clock::now();
-    Vlp16Scan scan = sensor.scan(*scene.solids, pose_at, stamp);
+    t0 = std::chrono::steady_clock::now();
+    Vlp16Scan scan = sensor.scan(*scene.solids, pose_at, stamp, &sink);
     r.seconds_sensor += secondsSince(t0);
     r.rays += scan.rays;
     r.returns += scan.returns;
@@ -214,18 +255,20 @@ Result<ScenarioResult> runScenario(const Scene& scene, const RobotParams& robot,
   }
   if (options.progress) std::fprintf(stderr, "\n");
 
-  // Score the band around the part of the path that was driven (all of it without a limit).
-  auto t0 = std::chrono::steady_clock::now();
-  const double until = scans < total ? last_stamp : scene.path.duration() + 1.0;
-  const double radius = scene.score_radius_m;
-  r.truth = std::make_unique<GroundTruth>(
-      scene, params, r.map->resolution(),
-      [&](double x, double y) { return scene.path.distanceTo(x, y, until) <= radius; });
-  r.seconds_truth = secondsSince(t0);
   t0 = std::chrono::steady_clock::now();
-  r.scores = scoreMap(*r.map, *r.truth, scene);
+  observer.finish();
+  r.seconds_truth += secondsSince(t0);
+
+  // Score the band around the part of the path that was driven (all of it without a limit).
+  t0 = std::chrono::steady_clock::now();
+  const double until = scans < total ? last_stamp : scene.path.duration() + 1.0;
+  ScoreSets sets = scoreMap(*r.map, *r.truth, scene, [&](double x, double y) {
+    return scene.path.distanceTo(x, y, until) <= radius;
+  });
+  r.scores = std::move(sets.levels);
+  r.kinds = sets.kinds;
   r.seconds_score = secondsSince(t0);
-  r.failures = checkExpectations(scene, r.scores);
+  r.failures = checkExpectations(scene, r.scores, r.kinds);
   if (tactile) {
     scoreTouchedVoxels(*r.map, *scene.solids, r.tactile);
     for (std::string& m : checkTactile(r.tactile)) r.failures.push_back(std::move(m));

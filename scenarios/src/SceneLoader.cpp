@@ -320,6 +320,14 @@ Expectations readExpectations(const Reader& r, const YAML::Node& n) {
       e.mixup_max = r.number(kv.second, k);
     } else if (k == "level_f1_min") {
       e.level_f1_min = r.number(kv.second, k);
+    } else if (k == "unsafe_share_max") {
+      e.unsafe_share_max = r.number(kv.second, k);
+    } else if (k == "hazard_recall_min") {
+      e.hazard_recall_min = r.number(kv.second, k);
+    } else if (k.size() > 7 && k.compare(k.size() - 7, 7, "_f1_min") == 0 &&
+               surfaceKindFromString(k.substr(0, k.size() - 7))) {
+      e.kind_f1_min[static_cast<int>(*surfaceKindFromString(k.substr(0, k.size() - 7)))] =
+          r.number(kv.second, k);
     } else {
       r.fail("expect." + k, "is not a known expectation");
     }

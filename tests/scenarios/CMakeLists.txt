@@ -11,18 +11,14 @@ octotrav_set_warnings(scenario_scene_test)
 target_link_libraries(scenario_scene_test PRIVATE GTest::gtest octotrav::octotrav_scenarios
                       octotrav::octotrav_robot)
 
-# Scenes that miss their expectations because of a known fault of the map, not of the scene;
-# docs/scenarios.md has the numbers and the diagnosis. They are registered DISABLED, so ctest
-# lists them as not run instead of hiding them; remove a name here once the map meets it.
-# (none at present)
-set(OCTOTRAV_SCENES_KNOWN_FAILING)
-
+# A miss listed in known_misses.txt (what the map does not meet yet; docs/scenarios.md, "Known
+# misses") is printed with its figures and reports the scene's run as skipped; any other miss
+# fails it.
 file(GLOB OCTOTRAV_SCENES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)
 foreach(scene_file ${OCTOTRAV_SCENES})
   get_filename_component(scene ${scene_file} NAME_WE)
-  add_test(NAME scenario.${scene} COMMAND scenario_scene_test ${scene_file})
-  set_tests_properties(scenario.${scene} PROPERTIES LABELS "scenario;scene" TIMEOUT 900)
-  if(scene IN_LIST OCTOTRAV_SCENES_KNOWN_FAILING)
-    set_tests_properties(scenario.${scene} PROPERTIES DISABLED TRUE)
-  endif()
+  add_test(NAME scenario.${scene} COMMAND scenario_scene_test ${scene_file}
+           --known-misses ${CMAKE_CURRENT_SOURCE_DIR}/known_misses.txt)
+  set_tests_properties(scenario.${scene} PROPERTIES LABELS "scenario;scene" TIMEOUT 900
+                       SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endforeach()

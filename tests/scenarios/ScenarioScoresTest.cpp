@@ -12,20 +12,32 @@ using namespace octotrav::scenarios;
 TEST(ScenarioScoresTest, RatesFromCounts) {
   ScoreSet s;
   s.cells = 1000;
+  s.observed = 900;
   s.truth_traversable = 800;
   s.true_pos = 720;
   s.false_neg = 80;
-  s.false_pos = 4;
-  s.map_unknown = 50;
-  EXPECT_NEAR(s.precision(), 720.0 / 724.0, 1e-12);
+  s.hazards = 200;
+  s.false_pos = 4;  // one of them on a cell no ray saw
+  s.observed_false_pos = 3;
+  s.map_unknown = 45;
+  s.hazards_observed = 100;
+  s.hazards_found = 90;
+  s.map_non_traversable = 95;
+  EXPECT_NEAR(s.precision(), 720.0 / 723.0, 1e-12);
   EXPECT_NEAR(s.recall(), 0.9, 1e-12);
   EXPECT_NEAR(s.f1(), 2 * s.precision() * 0.9 / (s.precision() + 0.9), 1e-12);
+  EXPECT_NEAR(s.hazardRecall(), 0.9, 1e-12);
+  const double hp = 90.0 / 95.0;
+  EXPECT_NEAR(s.hazardF1(), 2 * hp * 0.9 / (hp + 0.9), 1e-12);
   EXPECT_NEAR(s.unsafeRate(), 0.004, 1e-12);
   EXPECT_NEAR(s.unsafeShareOfHazards(), 0.02, 1e-12);
+  EXPECT_NEAR(s.unknownShare(), 0.05, 1e-12);
   EXPECT_NEAR(s.coverage(), 0.95, 1e-12);
   s.overlap_answers = 200;
   s.mixups = 2;
   EXPECT_NEAR(s.mixupRate(), 0.01, 1e-12);
+  EXPECT_DOUBLE_EQ(kindF1(s, SurfaceKind::kFloor), s.f1());
+  EXPECT_DOUBLE_EQ(kindF1(s, SurfaceKind::kStairs), s.hazardF1());
 }
 
 TEST(ScenarioScoresTest, ExpectationsNameWhatWasMissed) {
@@ -59,17 +71,33 @@ TEST(ScenarioScoresTest, AnEmptyMapAnswersNothingAndIsNeverUnsafe) {
   octotrav::RobotParams params;
   params.resolution_m = 0.1;
   const octotrav::TraversabilityMap map(params);
-  const GroundTruth truth(*scene, params, 0.1,
-                          [](double x, double y) { return std::abs(x) < 2 && std::abs(y) < 2; });
-  const auto sets = scoreMap(map, truth, *scene);
-  ASSERT_EQ(sets.size(), 2u);
-  const ScoreSet& all = sets[0];
+  GroundTruth truth(*scene, params, 0.1,
+                    [](double x, double y) { return std::abs(x) < 2 && std::abs(y) < 2; });
+  // Before any ray: every cell is scored, none observed, none unsafe.
+  ScoreSet all = scoreMap(map, truth, *scene).levels.at(0);
   EXPECT_EQ(all.cells + all.border, truth.cells().size());
+  EXPECT_EQ(all.observed, 0u);
   EXPECT_GT(all.border, 0u) << "the step's edge is a truth border";
+  // Every cell seen: the empty map answers each unknown.
+  for (std::size_t q = 0; q < truth.cells().size(); ++q) {
+    truth.markGroundSeen(q);
+    truth.markDropSeen(q);
+  }
+  const ScoreSets sets = scoreMap(map, truth, *scene);
+  ASSERT_EQ(sets.levels.size(), 2u);
+  all = sets.levels[0];
+  EXPECT_EQ(all.observed, all.cells);
   EXPECT_EQ(all.map_unknown, all.cells);
   EXPECT_EQ(all.false_pos, 0u);
   EXPECT_DOUBLE_EQ(all.coverage(), 0.0);
   EXPECT_DOUBLE_EQ(all.recall(), 0.0);
+  EXPECT_DOUBLE_EQ(all.hazardRecall(), 0.0) << "a hazard answered unknown is not found";
+  EXPECT_EQ(all.hazards_unknown, all.hazards);
   EXPECT_GT(all.truth_traversable, 0u);
   EXPECT_LT(all.truth_traversable, all.cells);
+  const ScoreSet& near = sets.kinds[static_cast<int>(SurfaceKind::kNearHazard)];
+  EXPECT_GT(near.cells, 0u) << "the floor before the step";
+  EXPECT_EQ(sets.kinds[static_cast<int>(SurfaceKind::kOther)].cells +
+                sets.kinds[static_cast<int>(SurfaceKind::kFloor)].cells + near.cells,
+            all.cells);
 }

@@ -96,3 +96,53 @@ TEST(SceneLoaderTest, EveryShippedSceneLoads) {
   EXPECT_FALSE(resolveSceneFile("flat_floor").empty());
   EXPECT_TRUE(resolveSceneFile("no_such_scene").empty());
 }
+
+TEST(SceneLoaderTest, SlabsWithHolesTablesAndSurfaceTags) {
+  auto s = parseScene(
+      "kind: generated\npath: [{x: 0, y: 0}, {x: 1, y: 0}]\n"
+      "expect: {hazard_recall_min: 0.95, deck_f1_min: 0.97}\n"
+      "solids:\n"
+      "  - slab: {x: [0, 4], y: [0, 4], top: 2.0, thickness: 0.05, surface: deck,\n"
+      "           holes: [{x: [1, 2], y: [1, 2]}]}\n"
+      "  - table: {x: [5, 6], y: [0, 1], top: 0.5, thickness: 0.04}\n"
+      "  - box: {min: [7, 0, 0], max: [8, 1, 0.1], surface: floor}\n",
+      "tagged.yaml");
+  ASSERT_TRUE(s.isOk()) << s.status().message();
+  EXPECT_EQ(s->expect.hazard_recall_min, 0.95);
+  EXPECT_EQ(s->expect.kind_f1_min[static_cast<int>(SurfaceKind::kDeck)], 0.97);
+  EXPECT_EQ(s->expect.kind_f1_min[static_cast<int>(SurfaceKind::kFloor)], 0.95)
+      << "the fixed targets of a generated world";
+  // The slab around its hole: nothing in the hole's column, the deck's top beside it.
+  EXPECT_TRUE(s->solids->columnSpans(1.5, 1.5).empty());
+  const auto beside = s->solids->columnSpans(0.5, 1.5);
+  ASSERT_EQ(beside.size(), 1u);
+  EXPECT_DOUBLE_EQ(beside[0].lo, 1.95);
+  EXPECT_EQ(s->surfaces.at(static_cast<std::size_t>(beside[0].top_solid)), SurfaceKind::kDeck);
+  // The table: a top on four legs, the legs never ground.
+  const auto leg = s->solids->columnSpans(5.05, 0.05);
+  ASSERT_EQ(leg.size(), 1u);
+  EXPECT_DOUBLE_EQ(leg[0].lo, 0.0);
+  EXPECT_DOUBLE_EQ(leg[0].hi, 0.5);
+  EXPECT_EQ(s->surfaces.at(static_cast<std::size_t>(leg[0].top_solid)), SurfaceKind::kOther);
+  EXPECT_TRUE(s->solids->columnSpans(5.5, 0.5).size() == 1u &&
+              s->solids->columnSpans(5.5, 0.5)[0].lo > 0.45)
+      << "free under the table top";
+  const auto kerb = s->solids->columnSpans(7.5, 0.5);
+  EXPECT_EQ(s->surfaces.at(static_cast<std::size_t>(kerb.at(0).top_solid)), SurfaceKind::kFloor);
+
+  for (const char* bad : {"  - slab: {x: [0, 4], y: [0, 4], top: 0, thickness: 0.1, "
+                          "holes: [{x: [3, 5], y: [1, 2]}]}\n",
+                          "  - box: {min: [0, 0, 0], max: [1, 1, 1], surface: near_hazard}\n",
+                          "  - table: {x: [0, 0.1], y: [0, 1], top: 0.5, thickness: 0.04}\n"}) {
+    auto r =
+        parseScene(std::string("kind: rough\npath: [{x: 0, y: 0}, {x: 1, y: 0}]\nsolids:\n") + bad,
+                   "bad.yaml");
+    EXPECT_FALSE(r.isOk()) << bad;
+  }
+  auto loose = parseScene(
+      "kind: generated\npath: [{x: 0, y: 0}, {x: 1, y: 0}]\nexpect: {ramp_f1_min: 0.5}\n"
+      "solids: [{box: {min: [0,0,0], max: [1,1,1]}}]\n",
+      "loose.yaml");
+  ASSERT_FALSE(loose.isOk());
+  EXPECT_NE(loose.status().message().find("ramp_f1_min"), std::string::npos);
+}

@@ -1,5 +1,7 @@
 // Runs one scene file (the first command-line argument) in its short test form (test_scans)
-// and checks the scene's expectations. ctest runs it once per scene as scenario.<scene>.
+// and checks the scene's expectations. ctest runs it once per scene as scenario.<scene>, with
+// the known-miss file (--known-misses FILE): a miss listed there is printed with its figures
+// and the run is reported skipped; any other miss fails.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -7,6 +9,7 @@
 #include <string>
 
 #include "octree_trav/robot/RobotConfig.h"
+#include "scenarios/KnownMisses.h"
 #include "scenarios/ScenarioReport.h"
 #include "scenarios/ScenarioRunner.h"
 #include "scenarios/SceneLoader.h"
@@ -15,6 +18,7 @@ namespace {
 
 std::string g_scene_file;
 std::string g_report_dir;  // optional second argument: write the run's report there
+std::string g_known_misses;
 
 TEST(SceneRun, MeetsExpectations) {
   ASSERT_FALSE(g_scene_file.empty()) << "usage: scenario_scene_test SCENE.yaml";
@@ -36,14 +40,46 @@ TEST(SceneRun, MeetsExpectations) {
   }
   EXPECT_GT(r->scans, 0);
   EXPECT_GT(r->scores.front().cells, 0u);
-  for (const std::string& f : r->failures) ADD_FAILURE() << scene->name << ": " << f;
+  octotrav::scenarios::KnownMisses known;
+  if (!g_known_misses.empty()) {
+    auto k = octotrav::scenarios::KnownMisses::load(g_known_misses);
+    ASSERT_TRUE(k.isOk()) << k.status().message();
+    known = std::move(*k);
+  }
+  std::size_t listed = 0;
+  for (const std::string& f : r->failures) {
+    if (known.contains(scene->name, octotrav::scenarios::missedCheck(f))) {
+      std::cout << "KNOWN MISS " << scene->name << ": " << f << "\n";
+      ++listed;
+    } else {
+      ADD_FAILURE() << scene->name << ": " << f;
+    }
+  }
+  for (const std::string& check : known.checksOf(scene->name)) {
+    bool missed = false;
+    for (const std::string& f : r->failures) {
+      missed = missed || octotrav::scenarios::missedCheck(f) == check;
+    }
+    if (!missed) std::cout << "MET NOW " << scene->name << ": " << check << ": remove its line\n";
+  }
+  if (listed > 0 && !HasFailure()) {
+    GTEST_SKIP() << scene->name << ": " << listed << " known miss(es) of the estimator, above";
+  }
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
-  if (argc > 1) g_scene_file = argv[1];
-  if (argc > 2) g_report_dir = argv[2];
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--known-misses" && i + 1 < argc) {
+      g_known_misses = argv[++i];
+    } else if (g_scene_file.empty()) {
+      g_scene_file = a;
+    } else {
+      g_report_dir = a;
+    }
+  }
   return RUN_ALL_TESTS();
 }

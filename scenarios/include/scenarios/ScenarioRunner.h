@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -32,9 +33,12 @@ struct ScenarioResult {
   int scans = 0;
   std::size_t rays = 0, returns = 0;
   double seconds_sensor = 0, seconds_insert = 0, seconds_truth = 0, seconds_score = 0;
-  std::vector<ScoreSet> scores;       ///< "all" first, then one per level
-  TactileScores tactile;              ///< the simulated pads (enabled when the scene has them)
-  std::vector<std::string> failures;  ///< missed expectations, each in words; empty: passed
+  std::vector<ScoreSet> scores;               ///< "all" first, then one per level
+  std::array<ScoreSet, kSurfaceKinds> kinds;  ///< per kind of surface, by SurfaceKind
+  TactileScores tactile;  ///< the simulated pads (enabled when the scene has them)
+  /// Missed expectations, each "<check>: <words>" (the check's name as checkExpectations gives
+  /// it: f1, unsafe_share, hazard_recall, f1:deck, ...); empty: passed.
+  std::vector<std::string> failures;
   std::unique_ptr<TraversabilityMap> map;
   std::unique_ptr<GroundTruth> truth;
   bool passed() const { return failures.empty(); }
@@ -45,13 +49,17 @@ struct ScenarioResult {
 /// own mount.
 Eigen::Isometry3d sensorMount(const Scene& scene, const RobotParams& robot);
 
-/// Drives the robot along the path, scanning at the sensor's rate, inserts each scan into a
-/// fresh map, computes the truth around the driven path and scores the map against it.
+/// Computes the truth around the path, drives the robot along it, scanning at the sensor's rate,
+/// inserts each scan into a fresh map while the rays mark what they observed of the truth, and
+/// scores the map against the truth around the part of the path driven.
 Result<ScenarioResult> runScenario(const Scene& scene, const RobotParams& robot,
                                    const RunOptions& options);
 
-/// The scene's expectations against its scores; returns the misses in words.
-std::vector<std::string> checkExpectations(const Scene& scene, const std::vector<ScoreSet>& s);
+/// The scene's expectations against its scores; returns the misses, each "<check>: <words>".
+std::vector<std::string> checkExpectations(const Scene& scene, const std::vector<ScoreSet>& s,
+                                           const std::array<ScoreSet, kSurfaceKinds>& kinds = {});
+/// The check a miss of checkExpectations names (the text before its first ": ").
+std::string missedCheck(const std::string& miss);
 /// The tactile expectations (scenes with simulated pads): something was touched, and every
 /// touched voxel lies on the true ground.
 std::vector<std::string> checkTactile(const TactileScores& t);
