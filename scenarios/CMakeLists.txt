@@ -11,6 +11,8 @@ octotrav_library(octotrav_scenarios SHARED SOURCES
   src/Expectations.cpp
   src/KnownMisses.cpp
   src/SceneLoader.cpp
+  src/SceneYamlWriter.cpp
+  src/WorldGenerator.cpp
   src/SceneFiles.cpp
   src/SurfaceKind.cpp
   src/GroundTruth.cpp

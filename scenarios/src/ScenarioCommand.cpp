@@ -4,15 +4,19 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <string>
 #include <vector>
 
+#include "octree_trav/image/AtomicFile.h"
 #include "octree_trav/robot/RobotConfig.h"
 #include "scenarios/ScenarioReport.h"
 #include "scenarios/ScenarioRunner.h"
 #include "scenarios/SceneFiles.h"
 #include "scenarios/SceneLoader.h"
+#include "scenarios/WorldGenerator.h"
 
 namespace octotrav::scenarios {
 
@@ -23,6 +27,7 @@ constexpr const char* kUsage =
     "                             [--smoke] [--quiet] [--json]\n"
     "       octotrav scenario run --all [--report DIR] [--robot CONFIG] [--smoke] [--quiet]\n"
     "                             [--json]\n"
+    "       octotrav scenario generate --seed N --out DIR\n"
     "       octotrav scenario list\n"
     "\n"
     "Runs simulated scenarios: a VLP-16 is driven along each scene's path, its scans are\n"
@@ -37,6 +42,11 @@ constexpr const char* kUsage =
     "  --smoke          each scene's short test run (its test_scans), as ctest runs it\n"
     "  --quiet          no progress line\n"
     "  --json           the scores as JSON (a list, one object per scene) instead of the table\n"
+    "\n"
+    "generate writes the scene files of the world drawn from seed N (0-4294967295) into DIR\n"
+    "(made if missing): world_N.yaml at the robot config's resolution and range, and\n"
+    "world_N_res010.yaml at 0.1 m; run each with 'octotrav scenario run DIR/FILE.yaml'. The\n"
+    "same seed writes the same files. Prints the files written.\n"
     "\n"
     "Exit status: 0 all expectations met, 1 one was missed, 2 bad usage or bad input.\n";
 
@@ -167,12 +177,82 @@ int runCommand(const std::vector<std::string>& args) {
   return passed ? 0 : 1;
 }
 
+// A seed: decimal digits only, within 32 bits.
+bool parseSeed(const std::string& s, uint32_t& out) {
+  if (s.empty() || s.size() > 10) return false;
+  uint64_t v = 0;
+  for (char c : s) {
+    if (c < '0' || c > '9') return false;
+    v = v * 10 + static_cast<uint64_t>(c - '0');
+  }
+  if (v > 0xffffffffull) return false;
+  out = static_cast<uint32_t>(v);
+  return true;
+}
+
+int generateCommand(const std::vector<std::string>& args) {
+  std::string seed_text, out;
+  bool have_seed = false;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--help" || a == "-h") {
+      std::cout << kUsage;
+      return 0;
+    } else if (a == "--seed") {
+      if (i + 1 >= args.size()) return usageError("--seed needs a number");
+      seed_text = args[++i];
+      have_seed = true;
+    } else if (a == "--out") {
+      if (i + 1 >= args.size()) return usageError("--out needs a folder");
+      out = args[++i];
+    } else {
+      return usageError("generate: unexpected argument '" + a + "'");
+    }
+  }
+  uint32_t seed = 0;
+  if (!have_seed) return usageError("generate: --seed N is missing");
+  if (!parseSeed(seed_text, seed)) {
+    return usageError("generate: bad seed '" + seed_text +
+                      "': a whole number from 0 to 4294967295");
+  }
+  if (out.empty()) return usageError("generate: --out DIR is missing");
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec || !fs::is_directory(out)) {
+    std::cerr << "octotrav scenario: generate: cannot make the folder '" << out
+              << "': " << (ec ? ec.message() : std::string("a file is in the way")) << "\n";
+    return 2;
+  }
+  for (const GeneratedSceneFile& f : generateWorld(seed)) {
+    // A world the loader refuses is a fault of the generator: never write it.
+    if (auto scene = parseScene(f.yaml, f.file_name); !scene) {
+      std::cerr << "octotrav scenario: generate: seed " << seed
+                << " drew a scene the loader refuses: " << scene.status().message() << "\n";
+      return 2;
+    }
+    const std::string path = (fs::path(out) / f.file_name).string();
+    const Status st = image::writeFileAtomically(path, "scene", [&](const std::string& tmp) {
+      std::ofstream o(tmp, std::ios::binary);
+      o << f.yaml;
+      o.close();
+      return o ? Status::ok() : Status::io("cannot write '" + tmp + "'");
+    });
+    if (!st) {
+      std::cerr << "octotrav scenario: generate: " << st.message() << "\n";
+      return 2;
+    }
+    std::cout << path << "\n";
+  }
+  return 0;
+}
+
 }  // namespace
 
 int scenarioCommandMain(int argc, char** argv) {
   std::vector<std::string> args;
   for (int i = 1; i < argc; ++i) args.emplace_back(argv[i]);
-  if (args.empty()) return usageError("missing subcommand (run, list)");
+  if (args.empty()) return usageError("missing subcommand (run, generate, list)");
   const std::string sub = args.front();
   args.erase(args.begin());
   if (sub == "--help" || sub == "-h" || sub == "help") {
@@ -192,6 +272,7 @@ int scenarioCommandMain(int argc, char** argv) {
     return 0;
   }
   if (sub == "run") return runCommand(args);
+  if (sub == "generate") return generateCommand(args);
   return usageError("unknown subcommand '" + sub + "'");
 }
 

@@ -70,3 +70,42 @@ TEST(ScenarioCommandTest, RunWritesTheReportAndExitsByTheVerdict) {
   EXPECT_NE(json.find("\"scans\": 4"), std::string::npos) << json;
   EXPECT_NE(json.find(rc == 0 ? "\"passed\": true" : "\"passed\": false"), std::string::npos);
 }
+
+TEST(ScenarioCommandTest, GenerateWritesOneWorldsSceneFiles) {
+  const fs::path dir = fs::path(testing::TempDir()) / "scenario_generate" / "new";
+  fs::remove_all(dir.parent_path());
+  ASSERT_EQ(run({"generate", "--seed", "12", "--out", dir.string()}), 0);
+  const std::string fine = readFile(dir / "world_12.yaml");
+  EXPECT_NE(fine.find("kind: generated"), std::string::npos);
+  EXPECT_EQ(fine.find("resolution_m"), std::string::npos) << "the robot config's resolution";
+  EXPECT_NE(readFile(dir / "world_12_res010.yaml").find("resolution_m: 0.1"), std::string::npos);
+  ASSERT_EQ(run({"generate", "--seed", "12", "--out", dir.string()}), 0);
+  EXPECT_EQ(readFile(dir / "world_12.yaml"), fine) << "the same seed writes the same bytes";
+  EXPECT_EQ(run({"generate", "--out", dir.string(), "--seed", "4294967295"}), 0);
+
+  EXPECT_EQ(run({"generate", "--help"}), 0);
+  EXPECT_EQ(run({"generate", "--out", dir.string()}), 2) << "no seed";
+  EXPECT_EQ(run({"generate", "--seed", "12"}), 2) << "no folder";
+  for (const char* bad : {"-1", "1.5", "abc", "", "4294967296", "+3"}) {
+    EXPECT_EQ(run({"generate", "--seed", bad, "--out", dir.string()}), 2) << bad;
+  }
+  const std::string file = writeFile("not_a_folder", "x");
+  EXPECT_EQ(run({"generate", "--seed", "1", "--out", file}), 2);
+  EXPECT_EQ(run({"generate", "--seed", "1", "--out", file + "/below"}), 2);
+}
+
+TEST(ScenarioCommandTest, RunPrintsTheScoresAsJson) {
+  const fs::path dir = fs::path(testing::TempDir()) / "scenario_generate_json";
+  fs::remove_all(dir);
+  ASSERT_EQ(run({"generate", "--seed", "5", "--out", dir.string()}), 0);
+  testing::internal::CaptureStdout();
+  const int rc =
+      run({"run", (dir / "world_5_res010.yaml").string(), "--max-scans", "3", "--quiet", "--json"});
+  const std::string out = testing::internal::GetCapturedStdout();
+  EXPECT_TRUE(rc == 0 || rc == 1) << rc;
+  EXPECT_EQ(out.rfind("[\n{", 0), 0u) << out.substr(0, 200);
+  for (const char* key : {"\"kinds\"", "\"name\": \"ramp\"", "\"hazard_recall\"",
+                          "\"unsafe_share_of_hazards\"", "\"kind_f1\"", "\"failures\""}) {
+    EXPECT_NE(out.find(key), std::string::npos) << key;
+  }
+}
