@@ -21,7 +21,7 @@ constexpr double kKeepOut = 0.9;
 // Obstacles are centred within this of the path, inside the 5 m score band.
 constexpr double kInReach = 4.5;
 constexpr double kFloorBottom = -3.5;  // the floor is a block: pits and holes get walls
-constexpr double kSpeed = 2.0;         // m/s: about 250-350 scans a world
+constexpr double kSpeed = 2.0;         // m/s: 215-311 scans a world (seeds 1-50)
 constexpr int kPlacementTries = 400;
 
 // Millimetres: every length in the file is one, and dependent positions are sums of them.
