@@ -11,6 +11,9 @@ namespace {
 // A plane needs an area of ground under it, not a line: the middle eigenvalue of the samples'
 // covariance at least this share of the largest (a strip one column wide has about 0).
 constexpr double kAreaNotLine = 0.01;
+// Heights are kept as float (a few 1e-7 m at a few metres): a face of exactly h* (a riser of
+// 0.2 m) must reach the step limit whichever way its two tops were rounded.
+constexpr double kHeightRounding = 1e-5;
 const std::vector<float> kNoTops;
 
 struct PlaneOfGround {
@@ -213,10 +216,13 @@ void GroundTruth::evaluate(TruthCell& c, std::vector<int>& drop_columns) const {
   // within the step limit of it. None there is a drop (or a rise) the robot cannot take.
   // Scratch kept between cells: a cell's footprint is a few hundred columns.
   thread_local std::vector<float> ground, grid;
+  thread_local std::vector<uint8_t> reached;
+  thread_local std::vector<int> queue;
   thread_local std::vector<Eigen::Vector3d> samples;
   ground.assign(footprint_.size(), kNone);
   samples.clear();
   bool blocked = false;
+  std::size_t with_ground = 0;
   for (std::size_t f = 0; f < footprint_.size(); ++f) {
     const Eigen::Vector2i& off = footprint_[f];
     const int k = columnIndex(c.ix + off.x(), c.iy + off.y());
@@ -233,7 +239,7 @@ void GroundTruth::evaluate(TruthCell& c, std::vector<int>& drop_columns) const {
     if (std::isnan(ground[f])) {
       drop_columns.push_back(k);
     } else {
-      samples.emplace_back(off.x() * res_, off.y() * res_, ground[f] - z0);
+      ++with_ground;
     }
   }
 
@@ -245,6 +251,9 @@ void GroundTruth::evaluate(TruthCell& c, std::vector<int>& drop_columns) const {
     grid[static_cast<std::size_t>(footprint_[f].y() + rr) * side + (footprint_[f].x() + rr)] =
         ground[f];
   }
+  auto isFace = [face_min](float a, float b) {
+    return std::abs(static_cast<double>(a) - b) > face_min + 1e-9;
+  };
   double h = 0.0;
   for (int j = 0; j < side; ++j) {
     for (int i = 0; i < side; ++i) {
@@ -253,24 +262,53 @@ void GroundTruth::evaluate(TruthCell& c, std::vector<int>& drop_columns) const {
       for (const auto& [di, dj] : {std::pair<int, int>{1, 0}, std::pair<int, int>{0, 1}}) {
         if (i + di >= side || j + dj >= side) continue;
         const float b = grid[static_cast<std::size_t>(j + dj) * side + (i + di)];
-        if (std::isnan(b)) continue;
-        const double rise = std::abs(static_cast<double>(a) - b);
-        if (rise > face_min + 1e-9) h = std::max(h, rise);
+        if (std::isnan(b) || !isFace(a, b)) continue;
+        h = std::max(h, std::abs(static_cast<double>(a) - b));
       }
+    }
+  }
+
+  // Slope and roughness are of the ground the cell stands on: the footprint columns reached
+  // from its own column without crossing a face. A step is the step term's; a plane fitted
+  // across it would lean and count it twice. 4-neighbours, the pairs faces are measured on, so
+  // the ground is cut exactly where the step term counts a face (a diagonal pair, res sqrt(2)
+  // apart, would need a threshold of its own, and a one-column line of a kerb at 45 deg would
+  // not cut it). A ramp under s* is joined at any heading: 4-neighbours differ by at most
+  // res tan(s).
+  reached.assign(grid.size(), 0);
+  queue.clear();
+  const int centre = rr * side + rr;  // the cell's own column: its ground is z0 itself
+  reached[static_cast<std::size_t>(centre)] = 1;
+  queue.push_back(centre);
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const int q = queue[head];
+    const int i = q % side, j = q / side;
+    const float a = grid[static_cast<std::size_t>(q)];
+    samples.emplace_back((i - rr) * res_, (j - rr) * res_, a - z0);
+    for (const auto& [di, dj] : {std::pair<int, int>{1, 0}, std::pair<int, int>{-1, 0},
+                                 std::pair<int, int>{0, 1}, std::pair<int, int>{0, -1}}) {
+      const int ni = i + di, nj = j + dj;
+      if (ni < 0 || nj < 0 || ni >= side || nj >= side) continue;
+      const int n = nj * side + ni;
+      const float b = grid[static_cast<std::size_t>(n)];
+      if (reached[static_cast<std::size_t>(n)] || std::isnan(b) || isFace(a, b)) continue;
+      reached[static_cast<std::size_t>(n)] = 1;
+      queue.push_back(n);
     }
   }
 
   const PlaneOfGround plane = fitPlane(samples);
   c.blocked = blocked;
   c.drop = !drop_columns.empty();
-  c.support = static_cast<float>(samples.size()) / static_cast<float>(footprint_.size());
+  c.support = static_cast<float>(with_ground) / static_cast<float>(footprint_.size());
+  c.plane_share = static_cast<float>(samples.size()) / static_cast<float>(footprint_.size());
   c.step_m = static_cast<float>(h);
   c.slope_rad = static_cast<float>(plane.slope);
   c.roughness_m = static_cast<float>(plane.roughness);
   // Equation (1) on the ground the footprint has; no plane (a strip, a post's top) is not
   // ground to stand on.
   double t_ground = 1.0;
-  if (plane.ok && h < h_crit && plane.slope < p_.slope_critical_rad &&
+  if (plane.ok && h < h_crit - kHeightRounding && plane.slope < p_.slope_critical_rad &&
       plane.roughness < p_.roughness_critical_m) {
     t_ground = std::clamp(p_.weight_step * h / h_crit +
                               p_.weight_slope * plane.slope / p_.slope_critical_rad +

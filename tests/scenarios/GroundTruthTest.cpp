@@ -58,10 +58,15 @@ TEST(GroundTruthTest, RampsAboveTheSlopeLimitAreNotTraversable) {
   ASSERT_NE(gentle, nullptr);
   EXPECT_NEAR(gentle->slope_rad, 20 * M_PI / 180, 1e-3);
   EXPECT_EQ(gentle->state, TravState::kTraversable);
+  // Over the slope limit every rise up the ramp between neighbouring columns is a face
+  // (0.1 tan 35 = 7 cm): the ground a cell stands on is its row across the ramp, a line, no
+  // plane.
   const TruthCell* steep = cellAt(g, 1.75, -2.05, 0.75 * std::tan(35 * M_PI / 180));
   ASSERT_NE(steep, nullptr);
-  EXPECT_NEAR(steep->slope_rad, 35 * M_PI / 180, 1e-3);
+  EXPECT_NEAR(steep->step_m, 0.1 * std::tan(35 * M_PI / 180), 1e-3);
+  EXPECT_LT(steep->plane_share, 0.25f);
   EXPECT_EQ(steep->state, TravState::kNonTraversable);
+  EXPECT_FLOAT_EQ(steep->t, 1.f);
 }
 
 TEST(GroundTruthTest, StepsOverTheLimitAndLowOverhangsBlock) {

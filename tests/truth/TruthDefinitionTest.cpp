@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "scenarios/GroundTruth.h"
 #include "scenarios/SceneLoader.h"
@@ -93,25 +94,23 @@ TEST(TruthDefinitionTest, AFaceSeenOnlyFromBelowIsNeverGround) {
 }
 
 TEST(TruthDefinitionTest, StepsAreFacesAndRampsAreSlopes) {
-  // A 5 cm kerb, a 15 cm step, a 20 deg ramp (0.36 m per metre, no face anywhere).
+  // A 5 cm kerb, a 20 deg ramp (0.36 m per metre, no face anywhere).
   const GroundTruth g =
       truthOf(sceneWith("  - box: {min: [-4, -4, 0], max: [-1, -3, 0.05]}\n"
-                        "  - box: {min: [-4, 3, 0], max: [4, 4, 0.15], surface: floor}\n"
                         "  - ramp: {foot: [1, -2, 0], length: 2, width: 2, angle_deg: 20}\n"));
   const TruthCell* kerb = cellAt(g, -2.55, -3.15, 0.0);
   EXPECT_FLOAT_EQ(kerb->step_m, 0.f) << "at 0.1 m a rise of 5 cm between columns is a slope";
+  EXPECT_FLOAT_EQ(kerb->plane_share, kerb->support) << "no face: one piece of ground";
   EXPECT_EQ(kerb->state, TravState::kTraversable) << "t " << kerb->t;
   const GroundTruth fine =
       truthOf(sceneWith("  - box: {min: [-4, -4, 0], max: [-1, -3, 0.05]}\n"), 0.05);
   const TruthCell* kerb_fine = cellAt(fine, -2.525, -3.125, 0.0);
   EXPECT_NEAR(kerb_fine->step_m, 0.05, 1e-6) << "at 0.05 m it is a face";
-  EXPECT_EQ(kerb_fine->state, TravState::kTraversable) << "t " << kerb_fine->t;
-  const TruthCell* step = cellAt(g, 0.05, 2.95, 0.0);
-  EXPECT_NEAR(step->step_m, 0.15, 1e-6);
-  // 0.4 * 0.75 for the face and the plane across it (about 20 deg and 3 cm of roughness).
-  EXPECT_EQ(step->state, TravState::kNonTraversable) << "t " << step->t;
+  EXPECT_LT(kerb_fine->plane_share, kerb_fine->support) << "the face cuts the footprint";
+  EXPECT_NEAR(kerb_fine->t, 0.4 * 0.05 / 0.2, 1e-5) << "the face alone: its level is flat";
   const TruthCell* ramp = cellAt(g, 2.05, -1.95, 1.05 * std::tan(20 * M_PI / 180));
   EXPECT_FLOAT_EQ(ramp->step_m, 0.f);
+  EXPECT_FLOAT_EQ(ramp->plane_share, ramp->support) << "a ramp is one piece of ground";
   EXPECT_NEAR(ramp->slope_rad, 20 * M_PI / 180, 1e-4);
   EXPECT_NEAR(ramp->roughness_m, 0.0, 1e-4);
   EXPECT_NEAR(ramp->t, 0.4 * 20.0 / 30.0, 1e-3);
@@ -119,6 +118,120 @@ TEST(TruthDefinitionTest, StepsAreFacesAndRampsAreSlopes) {
   EXPECT_EQ(cellAt(g, 2.05, -1.05, 1.05 * std::tan(20 * M_PI / 180))->state,
             TravState::kNonTraversable)
       << "0.05 m from the ramp's side: a drop of 0.38 m beside it";
+}
+
+TEST(TruthDefinitionTest, AStepUnderTheLimitIsTheStepTermsAloneOnEitherLevel) {
+  // Steps along y = 3 on flat floor. The plane is fitted to the level the cell stands on, so
+  // at and near the step t is the face's 0.4 h/h* and nothing else (a plane across the step
+  // would lean: 21 deg and 4 cm of roughness at 15 cm).
+  for (const double res : {0.1, 0.05}) {
+    for (const double h : {0.10, 0.15}) {
+      const std::string box =
+          "  - box: {min: [-4, 3, 0], max: [4, 4, " + std::to_string(h) + "]}\n";
+      const GroundTruth g = truthOf(sceneWith(box), res);
+      int near_step = 0;
+      for (double y = 2.5 + res / 2; y < 3.5; y += res) {
+        const double z = y < 3 ? 0.0 : h;
+        const TruthCell* c = cellAt(g, res / 2, y, z);
+        ASSERT_NEAR(c->z, z, 1e-6);
+        SCOPED_TRACE(testing::Message() << "res " << res << " h " << h << " y " << y);
+        EXPECT_EQ(c->state, TravState::kTraversable) << "t " << c->t;
+        EXPECT_FALSE(c->drop);
+        EXPECT_NEAR(c->slope_rad, 0.0, 1e-6);
+        EXPECT_NEAR(c->roughness_m, 0.0, 1e-6);
+        if (c->step_m > 0) {
+          ++near_step;
+          EXPECT_NEAR(c->step_m, h, 1e-6);
+          EXPECT_NEAR(c->t, 0.4 * h / 0.2, 1e-5);
+          EXPECT_LT(c->plane_share, c->support) << "the face cuts the footprint";
+        } else {
+          EXPECT_NEAR(c->t, 0.0, 1e-6);
+        }
+      }
+      // Every column whose footprint reaches over the step, on both sides: 0.35 m each.
+      EXPECT_EQ(near_step, res == 0.1 ? 6 : 14) << "res " << res << " h " << h;
+    }
+  }
+  // 25 cm is over the step limit: a rise from below (and blocked), a drop from above.
+  const GroundTruth g = truthOf(sceneWith("  - box: {min: [-4, 3, 0], max: [4, 4, 0.25]}\n"));
+  const TruthCell* below = cellAt(g, 0.05, 2.95, 0.0);
+  EXPECT_EQ(below->state, TravState::kNonTraversable);
+  EXPECT_TRUE(below->blocked);
+  const TruthCell* above = cellAt(g, 0.05, 3.05, 0.25);
+  EXPECT_EQ(above->state, TravState::kNonTraversable);
+  EXPECT_TRUE(above->drop_only);
+  EXPECT_EQ(cellAt(g, 0.05, 3.35, 0.25)->state, TravState::kTraversable) << "0.35 m on";
+}
+
+TEST(TruthDefinitionTest, ARampUnderTheSlopeLimitIsOnePieceOfGroundAtAnyHeading) {
+  // A 28 deg ramp laid at 45 deg to the grid: the ground is joined across 4-neighbours only
+  // (the pairs faces are measured on), which differ by 0.1 tan(28) cos(45) = 3.8 cm here, under
+  // the 5.8 cm of a face: the ramp is one piece, its plane the ramp's.
+  const GroundTruth g = truthOf(sceneWith(
+      "  - ramp: {foot: [-1, -1, 0], length: 3, width: 3, angle_deg: 28, yaw_deg: 45}\n"));
+  const double along = std::sqrt(2.0) * 1.05;  // the column centre (0.05, 0.05) up the ramp
+  const TruthCell* c = cellAt(g, 0.05, 0.05, along * std::tan(28 * M_PI / 180));
+  EXPECT_FALSE(c->drop);
+  EXPECT_FLOAT_EQ(c->step_m, 0.f);
+  EXPECT_FLOAT_EQ(c->plane_share, c->support);
+  EXPECT_NEAR(c->slope_rad, 28 * M_PI / 180, 1e-4);
+  EXPECT_EQ(c->state, TravState::kTraversable) << "t " << c->t;
+}
+
+TEST(TruthDefinitionTest, StairTreadsArePiecesOfGroundAndRisersFaces) {
+  // Flights of 12 steps up +x from x = -2, a landing at the top. Each tread is the ground of
+  // the cells on it (flat: no slope, no roughness), each riser a face. A tread cell is
+  // traversable, t = 0.4 rise/h*, where its footprint reaches no farther than the risers next
+  // to its tread; where it reaches a second riser, two risers (over h*) up are a rise within
+  // the clearance (blocked) and two down a drop. Share of traversable tread cells, by grid and
+  // tread (the same for every rise under h*): a footprint 0.7 m across spans 2-3 treads.
+  struct Share {
+    double res, run;
+    int traversable, cells;
+  };
+  for (const Share& e :
+       {Share{0.1, 0.25, 9, 12}, Share{0.1, 0.30, 18, 18}, Share{0.1, 0.35, 18, 18},
+        Share{0.05, 0.25, 6, 30}, Share{0.05, 0.30, 24, 36}, Share{0.05, 0.35, 42, 42}}) {
+    for (const double rise : {0.12, 0.15, 0.18, 0.20}) {
+      const int n = 12;
+      const std::string flight =
+          "  - stairs: {foot: [-2, 0, 0], steps: 12, rise: " + std::to_string(rise) +
+          ", run: " + std::to_string(e.run) + ", width: 1.2}\n  - box: {min: [" +
+          std::to_string(-2 + n * e.run) + ", -0.6, 0], max: [" +
+          std::to_string(-2 + n * e.run + 1.5) + ", 0.6, " + std::to_string(n * rise) + "]}\n";
+      // The centre line only: a truth over the whole scene at 0.05 m costs a fifth of a second.
+      const GroundTruth g(sceneWith(flight), RobotParams{}, e.res,
+                          [](double x, double y) { return std::abs(y) < 0.2 && x > -2 && x < 2; });
+      SCOPED_TRACE(testing::Message() << "res " << e.res << " rise " << rise << " run " << e.run);
+      int traversable = 0, cells = 0;
+      // Treads 3 to 8 on the flight's centre line, away from its foot and top: the columns
+      // whose centres lie on the tread (one on a riser's line could be either).
+      for (int i = 3; i < n - 3; ++i) {
+        const double z = rise * (i + 1), x0 = -2 + i * e.run, x1 = x0 + e.run;
+        for (int k = static_cast<int>(std::floor(x0 / e.res)); (k + 0.5) * e.res < x1; ++k) {
+          const double x = (k + 0.5) * e.res;
+          if (x < x0 + 1e-6 || x > x1 - 1e-6) continue;
+          const TruthCell* c = cellAt(g, x, e.res / 2, z);
+          ASSERT_NEAR(c->z, z, 1e-5) << "x " << x;
+          ++cells;
+          EXPECT_TRUE(c->kind == SurfaceKind::kStairs || c->kind == SurfaceKind::kNearHazard);
+          if (c->state == TravState::kTraversable) {
+            ++traversable;
+            EXPECT_NEAR(c->step_m, rise, 1e-5);
+            EXPECT_NEAR(c->t, 0.4 * rise / 0.2, 1e-4);
+            EXPECT_NEAR(c->slope_rad, 0.0, 1e-6) << "the tread alone: flat";
+            EXPECT_NEAR(c->roughness_m, 0.0, 1e-6);
+            EXPECT_LT(c->plane_share, c->support) << "the risers cut the footprint";
+          } else {
+            EXPECT_TRUE(c->blocked || c->drop || c->step_m >= 0.2f - 1e-5f) << "t " << c->t;
+          }
+        }
+      }
+      EXPECT_EQ(cells, e.cells);
+      // A riser of h* reaches the step limit: every tread is a hazard.
+      EXPECT_EQ(traversable, rise < 0.2 ? e.traversable : 0);
+    }
+  }
 }
 
 TEST(TruthDefinitionTest, ClearanceBlocksUnderATableButNotUnderAHighBeam) {

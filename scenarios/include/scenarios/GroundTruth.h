@@ -20,7 +20,10 @@ struct TruthCell {
   TravState state = TravState::kNonTraversable;
   float t = 1.f;  ///< equation (1) on the exact surface; 1 for a drop or a blocked footprint
   float step_m = 0.f, slope_rad = 0.f, roughness_m = 0.f;
-  float support = 0.f;     ///< share of the footprint's columns with ground within the step limit
+  float support = 0.f;  ///< share of the footprint's columns with ground within the step limit
+  /// Share of the footprint's columns the plane is fitted to: those reached from the cell's own
+  /// column without crossing a face (the ground it stands on; a step cuts the footprint).
+  float plane_share = 0.f;
   bool blocked = false;    ///< clearance violation
   bool drop = false;       ///< part of the footprint has no ground within the step limit
   bool drop_only = false;  ///< a hazard for its drop alone (the ground it has would pass)
@@ -43,7 +46,8 @@ struct TruthCell {
 /// voxel columns are), every top face of the union of the solids is a ground cell, and the robot
 /// config's footprint radius, clearance, critical values and weights are applied to the exact
 /// surfaces in the footprint disc: ground within the step limit, a drop where there is none, the
-/// tallest face, a least-squares plane (slope, roughness), clearance, equation (1).
+/// tallest face, a least-squares plane (slope, roughness) through the ground reached from the
+/// cell's column without crossing a face, clearance, equation (1).
 /// docs/scenarios.md, "Ground truth", has the definitions and why.
 class GroundTruth {
  public:
