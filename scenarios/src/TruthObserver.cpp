@@ -14,42 +14,36 @@ constexpr double kOnTop = 1e-6;
 
 TruthObserver::TruthObserver(GroundTruth& truth, const SolidBvh& solids, double max_range_m)
     : truth_(truth), solids_(solids), max_range_(max_range_m), res_(truth.resolution()) {
-  // The bands to watch, per column: one per distinct height of the drop-only cells whose
-  // footprint has that column without ground.
+  // The columns to watch: the drop columns of the drop-only cells. A drop is seen below the
+  // step limit under the cell, so a ray higher than the highest cell's band is of no use.
   const double step = truth.robot().step_critical_m;
   const std::size_t n_columns = static_cast<std::size_t>(truth.width()) * truth.rows();
-  std::vector<std::vector<float>> heights(n_columns);
+  watched_.assign(n_columns, 0);
+  lowest_free_.assign(n_columns, std::numeric_limits<float>::infinity());
+  const double inf = std::numeric_limits<double>::infinity();
+  watch_lo_ = Eigen::Vector3d(inf, inf, -inf);
+  watch_hi_ = Eigen::Vector3d(-inf, -inf, -inf);
   const auto& cells = truth.cells();
   for (std::size_t q = 0; q < cells.size(); ++q) {
     if (!cells[q].drop_only) continue;
     for (const int* k = truth.dropColumnsBegin(q); k != truth.dropColumnsEnd(q); ++k) {
-      heights[static_cast<std::size_t>(*k)].push_back(static_cast<float>(cells[q].z));
-    }
-  }
-  watch_lo_ = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
-  watch_hi_ = -watch_lo_;
-  watch_begin_.assign(n_columns + 1, 0);
-  for (std::size_t k = 0; k < n_columns; ++k) {
-    watch_begin_[k] = static_cast<uint32_t>(watches_.size());
-    auto& h = heights[k];
-    if (h.empty()) continue;
-    std::sort(h.begin(), h.end());
-    h.erase(std::unique(h.begin(), h.end()), h.end());
-    const double x0 = (truth.ix0() + static_cast<int>(k % truth.width())) * res_;
-    const double y0 = (truth.iy0() + static_cast<int>(k / truth.width())) * res_;
-    for (float z : h) {
-      watches_.push_back({z, static_cast<float>(z - step), static_cast<float>(z + step), 0});
-      watch_lo_ = watch_lo_.cwiseMin(Eigen::Vector3d(x0, y0, z - step));
-      watch_hi_ = watch_hi_.cwiseMax(Eigen::Vector3d(x0 + res_, y0 + res_, z + step));
+      const std::size_t kk = static_cast<std::size_t>(*k);
+      watched_[kk] = 1;
+      const double x0 = (truth.ix0() + static_cast<int>(kk % truth.width())) * res_;
+      const double y0 = (truth.iy0() + static_cast<int>(kk / truth.width())) * res_;
+      watch_lo_.x() = std::min(watch_lo_.x(), x0);
+      watch_lo_.y() = std::min(watch_lo_.y(), y0);
+      watch_hi_.x() = std::max(watch_hi_.x(), x0 + res_);
+      watch_hi_.y() = std::max(watch_hi_.y(), y0 + res_);
+      watch_hi_.z() = std::max(watch_hi_.z(), cells[q].z - step);
       any_watch_ = true;
     }
   }
-  watch_begin_[n_columns] = static_cast<uint32_t>(watches_.size());
   blocks_x_ = (truth.width() + kBlock - 1) / kBlock;
   blocks_y_ = (truth.rows() + kBlock - 1) / kBlock;
   block_watched_.assign(static_cast<std::size_t>(blocks_x_) * blocks_y_, 0);
   for (std::size_t k = 0; k < n_columns; ++k) {
-    if (watch_begin_[k] == watch_begin_[k + 1]) continue;
+    if (!watched_[k]) continue;
     const int i = static_cast<int>(k % truth.width()), j = static_cast<int>(k / truth.width());
     block_watched_[static_cast<std::size_t>(j / kBlock) * blocks_x_ + i / kBlock] = 1;
   }
@@ -93,7 +87,8 @@ void TruthObserver::groundHit(const Eigen::Vector3d& p) {
 }
 
 void TruthObserver::freeSegment(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double length) {
-  // Clip to the watched bounds, then walk the columns the segment crosses (2D DDA).
+  // Clip to the watched bounds (no floor: -inf clips nothing), then walk the columns the
+  // segment crosses (2D DDA).
   double t0 = 0, t1 = length;
   for (int a = 0; a < 3; ++a) {
     if (std::abs(d[a]) < 1e-15) {
@@ -145,12 +140,10 @@ void TruthObserver::freeSegment(const Eigen::Vector3d& o, const Eigen::Vector3d&
     }
     const double t_out = std::min({tx, ty, t1});
     const int k = truth_.columnIndex(ix, iy);
-    if (k >= 0 && watch_begin_[k] != watch_begin_[k + 1]) {
+    if (k >= 0 && watched_[static_cast<std::size_t>(k)]) {
       const double za = o.z() + t_in * d.z(), zb = o.z() + t_out * d.z();
-      const double lo = std::min(za, zb), hi = std::max(za, zb);
-      for (uint32_t w = watch_begin_[k]; w < watch_begin_[k + 1]; ++w) {
-        if (hi >= watches_[w].z_lo && lo <= watches_[w].z_hi) watches_[w].seen = 1;
-      }
+      float& lowest = lowest_free_[static_cast<std::size_t>(k)];
+      lowest = std::min(lowest, static_cast<float>(std::min(za, zb)));
     }
     if (tx < ty) {
       ix += sx;
@@ -164,19 +157,17 @@ void TruthObserver::freeSegment(const Eigen::Vector3d& o, const Eigen::Vector3d&
 }
 
 void TruthObserver::finish() {
+  // Free space lower than the step limit under the cell, in a column of its footprint without
+  // ground: ground the robot could step onto there would have stopped the ray, so the map can
+  // hold that there is none. A ray at the cell's own height (over a deck's edge from the deck)
+  // shows no more than one over flat ground between two rings.
+  const double step = truth_.robot().step_critical_m;
   const auto& cells = truth_.cells();
   for (std::size_t q = 0; q < cells.size(); ++q) {
     if (!cells[q].drop_only) continue;
-    const float z = static_cast<float>(cells[q].z);
+    const double below = cells[q].z - step;
     for (const int* k = truth_.dropColumnsBegin(q); k != truth_.dropColumnsEnd(q); ++k) {
-      bool seen = false;
-      for (uint32_t w = watch_begin_[*k]; w < watch_begin_[*k + 1]; ++w) {
-        if (watches_[w].z == z) {  // bands are kept one per distinct height
-          seen = watches_[w].seen != 0;
-          break;
-        }
-      }
-      if (seen) {
+      if (lowest_free_[static_cast<std::size_t>(*k)] < below) {
         truth_.markDropSeen(q);
         break;
       }

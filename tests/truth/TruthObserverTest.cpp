@@ -1,5 +1,5 @@
 // What the simulated rays observe of the truth: top faces hit within range, drops seen
-// through free space; never an underside, never beyond the map's range.
+// through free space below the step limit; never an underside, never beyond the map's range.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -66,7 +66,7 @@ TEST(TruthObserverTest, AnEndBeyondTheMapsRangeIsNotSeen) {
   EXPECT_FALSE(cellAt(g, -0.05, 0.05, 1.0).ground_seen);
 }
 
-TEST(TruthObserverTest, ADropIsObservedWhenFreeSpaceIsSeenWhereItsGroundWouldBe) {
+TEST(TruthObserverTest, ADropIsObservedWhenFreeSpaceIsSeenBelowTheStepLimit) {
   const Scene s = ledgeWithDeck();
   GroundTruth g(s, octotrav::RobotParams{}, 0.1, [](double, double) { return true; });
   const TruthCell& edge = cellAt(g, 1.85, 0.05, 1.0);
@@ -77,17 +77,48 @@ TEST(TruthObserverTest, ADropIsObservedWhenFreeSpaceIsSeenWhereItsGroundWouldBe)
   obs.finish();
   EXPECT_TRUE(edge.ground_seen);
   EXPECT_FALSE(edge.observed());
-  // A steep ray over the edge passes the drop's columns below the step limit: nothing seen.
-  TruthObserver obs2(g, *s.solids, 30.0);
-  cast(obs2, s, Vector3d(0.0, 0.0, 1.45), Vector3d(3.5, 0.05, 0.0));
-  obs2.finish();
+  // A flat ray over the edge crosses the drop's columns (x 2.0-2.2) at 1.05-1.08 m, within the
+  // step limit of the platform's 1 m: as a ray over flat ground between two rings would, so
+  // it shows no drop.
+  cast(obs, s, Vector3d(0.0, 0.0, 1.45), Vector3d(7.9, 0.05, 0.0));
+  obs.finish();
   EXPECT_FALSE(edge.drop_seen);
-  // A flat one crosses them within the step limit of the platform's height, in free space.
-  cast(obs2, s, Vector3d(0.0, 0.0, 1.45), Vector3d(7.9, 0.05, 0.0));
-  obs2.finish();
+  // A steep one from over the edge crosses them from 1.05 m down to 0.65 m, below 1 m - h*:
+  // ground the robot could step onto would have stopped it.
+  cast(obs, s, Vector3d(1.8, 0.05, 1.45), Vector3d(2.525, 0.05, 0.0));
+  obs.finish();
   EXPECT_TRUE(edge.drop_seen);
   EXPECT_TRUE(edge.observed());
   // A ray that ends on the platform short of the edge crossed no drop of a cell far from it.
   const TruthCell& far = cellAt(g, -3.05, 3.05, 1.0);
   EXPECT_FALSE(far.drop);
+}
+
+TEST(TruthObserverTest, ADropIsSeenFromBelowTooButNotPastARaysEndOrTheRange) {
+  const Scene s = ledgeWithDeck();
+  GroundTruth g(s, octotrav::RobotParams{}, 0.1, [](double, double) { return true; });
+  const TruthCell& edge = cellAt(g, 1.85, 0.05, 1.0);
+  ASSERT_TRUE(edge.drop_only);
+  {
+    // From the floor east of the ledge, a ray at 0.45 m to the platform's side: free space in
+    // the drop's columns below the platform's top, from below.
+    GroundTruth below(s, octotrav::RobotParams{}, 0.1, [](double, double) { return true; });
+    TruthObserver obs(below, *s.solids, 30.0);
+    cast(obs, s, Vector3d(3.5, 0.05, 0.45), Vector3d(1.0, 0.05, 0.45));
+    obs.finish();
+    EXPECT_TRUE(cellAt(below, 1.85, 0.05, 1.0).drop_seen);
+  }
+  {
+    // The same ray ending 0.4 m short of the drop's columns saw none of them; nor does one
+    // reaching them only past the map's range (1 m here): its free space is taken up to it.
+    GroundTruth g2(s, octotrav::RobotParams{}, 0.1, [](double, double) { return true; });
+    TruthObserver obs(g2, *s.solids, 30.0);
+    const Vector3d o(3.5, 0.05, 0.45), d(-1, 0, 0);
+    obs.ray(o, d, 0.9);  // ends at x 2.6
+    TruthObserver short_range(g2, *s.solids, 1.0);
+    short_range.ray(o, d, 1.5);  // ends at the side (x 2.0), past the range of 1 m
+    obs.finish();
+    short_range.finish();
+    EXPECT_FALSE(cellAt(g2, 1.85, 0.05, 1.0).drop_seen);
+  }
 }

@@ -33,7 +33,8 @@ struct TruthCell {
   SurfaceKind surface = SurfaceKind::kFloor;  ///< what the solid under it is tagged
   SurfaceKind kind = SurfaceKind::kFloor;     ///< its kind in the scores (surface or near_hazard)
   bool ground_seen = false;                   ///< a simulated ray ended on this top face
-  bool drop_seen = false;  ///< a simulated ray crossed the drop of its footprint, in free space
+  /// A simulated ray crossed the drop of its footprint in free space, over h* below the cell.
+  bool drop_seen = false;
 
   bool hazard() const { return state != TravState::kTraversable; }
   /// Observed by the sensor: its ground was hit, and for a hazard of its drop alone the drop
