@@ -15,6 +15,7 @@ struct TravOcTree::BatchContext {
   std::vector<octomap::OcTreeKey>& changed;
   std::vector<TravOcTreeNode>* leaves;  // null: not asked for
   std::vector<uint64_t>* clamped;       // null: not asked for
+  std::vector<uint64_t>* created_free;  // null: not asked for
   float hit_log, miss_log, clamp_min, clamp_max;
 };
 
@@ -66,21 +67,23 @@ void TravOcTree::applyKeyUpdates(const std::vector<KeyUpdate>& updates,
                                  const std::vector<float>& heights, float sensor_z,
                                  std::vector<octomap::OcTreeKey>& changed, unsigned threads,
                                  std::vector<TravOcTreeNode>* changed_leaves,
-                                 std::vector<uint64_t>* clamped_misses) {
+                                 std::vector<uint64_t>* clamped_misses,
+                                 std::vector<uint64_t>* created_free) {
   applyKeyUpdates(updates.data(), updates.data() + updates.size(), heights, sensor_z, changed,
-                  threads, changed_leaves, clamped_misses);
+                  threads, changed_leaves, clamped_misses, created_free);
 }
 
 void TravOcTree::applyKeyUpdates(const KeyUpdate* first, const KeyUpdate* last,
                                  const std::vector<float>& heights, float sensor_z,
                                  std::vector<octomap::OcTreeKey>& changed, unsigned threads,
                                  std::vector<TravOcTreeNode>* changed_leaves,
-                                 std::vector<uint64_t>* clamped_misses) {
+                                 std::vector<uint64_t>* clamped_misses,
+                                 std::vector<uint64_t>* created_free) {
   if (first == last) return;
   const auto context = [&](std::vector<octomap::OcTreeKey>& c, std::vector<TravOcTreeNode>* l,
-                           std::vector<uint64_t>* m) {
+                           std::vector<uint64_t>* m, std::vector<uint64_t>* f) {
     return BatchContext{
-        heights,           sensor_z, c, l, m, prob_hit_log, prob_miss_log, clamping_thres_min,
+        heights,           sensor_z, c, l, m, f, prob_hit_log, prob_miss_log, clamping_thres_min,
         clamping_thres_max};
   };
   bool created_root = false;
@@ -93,7 +96,7 @@ void TravOcTree::applyKeyUpdates(const KeyUpdate* first, const KeyUpdate* last,
   threads = std::max(
       1u, std::min<unsigned>(threads, static_cast<unsigned>(total / kMinUpdatesPerThread)));
   if (threads == 1) {
-    BatchContext ctx = context(changed, changed_leaves, clamped_misses);
+    BatchContext ctx = context(changed, changed_leaves, clamped_misses, created_free);
     applyKeyUpdatesRecurs(root, created_root, 0, first, last, ctx);
     return;
   }
@@ -109,6 +112,7 @@ void TravOcTree::applyKeyUpdates(const KeyUpdate* first, const KeyUpdate* last,
   std::vector<std::vector<octomap::OcTreeKey>> changed_of(n_tasks);
   std::vector<std::vector<TravOcTreeNode>> leaves_of(changed_leaves ? n_tasks : 0);
   std::vector<std::vector<uint64_t>> clamped_of(clamped_misses ? n_tasks : 0);
+  std::vector<std::vector<uint64_t>> created_of(created_free ? n_tasks : 0);
   std::vector<std::unique_ptr<TravOcTree>> counters(threads);
   for (auto& c : counters) {
     c = std::make_unique<TravOcTree>(resolution);
@@ -123,7 +127,8 @@ void TravOcTree::applyKeyUpdates(const KeyUpdate* first, const KeyUpdate* last,
     for (std::size_t i; (i = next_task.fetch_add(1, std::memory_order_relaxed)) < n_tasks;) {
       const BatchPlan::Task& t = plan.tasks[i];
       BatchContext ctx = context(changed_of[i], changed_leaves ? &leaves_of[i] : nullptr,
-                                 clamped_misses ? &clamped_of[i] : nullptr);
+                                 clamped_misses ? &clamped_of[i] : nullptr,
+                                 created_free ? &created_of[i] : nullptr);
       counter.applyKeyUpdatesRecurs(t.node, t.created, t.depth, t.begin, t.end, ctx);
     }
   });
@@ -140,6 +145,9 @@ void TravOcTree::applyKeyUpdates(const KeyUpdate* first, const KeyUpdate* last,
     }
     if (clamped_misses) {
       clamped_misses->insert(clamped_misses->end(), clamped_of[i].begin(), clamped_of[i].end());
+    }
+    if (created_free) {
+      created_free->insert(created_free->end(), created_of[i].begin(), created_of[i].end());
     }
   }
 }
@@ -221,6 +229,7 @@ void TravOcTree::applyKeyUpdatesRecurs(TravOcTreeNode* node, bool just_created, 
       if (ctx.leaves) ctx.leaves->push_back(*leaf);
     } else {
       addLogOdds(leaf, ctx.miss_log);
+      if (created && ctx.created_free) ctx.created_free->push_back(u.morton);
       if (was_occupied && !isNodeOccupied(leaf)) {
         ctx.changed.push_back(u.key);
         if (ctx.leaves) ctx.leaves->push_back(*leaf);

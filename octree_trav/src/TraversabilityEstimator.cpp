@@ -8,10 +8,12 @@
 #include <vector>
 
 #include "octree_trav/ChangedVoxels.h"
+#include "octree_trav/ColumnFreeDepth.h"
 #include "octree_trav/ColumnInference.h"
 #include "octree_trav/PlaneFit.h"
 #include "octree_trav/Sector.h"
 #include "octree_trav/SparseKernel.h"
+#include "octree_trav/TravOcTree.h"
 
 namespace octotrav {
 
@@ -31,6 +33,7 @@ struct Neighbour {
 }  // namespace
 
 struct TraversabilityEstimator::Scratch {
+  std::vector<uint8_t> drops;
   std::vector<Neighbour> nbrs;
   FootprintColumns foot;
   std::vector<FootprintState::Level> levels;
@@ -102,7 +105,35 @@ TraversabilityEstimator::TraversabilityEstimator(const RobotParams& params, doub
       foot_table_.push_back(c);
     }
   }
+  // The footprint's columns other than the voxel's own, as bits (where the state holds them).
+  for (std::size_t at = 0; at < foot_table_.size() && at < 64 * FootprintState::kFaceWords; ++at) {
+    const FootColumn& c = foot_table_[at];
+    if (c.sector >= 0 && c.ix * c.ix + c.iy * c.iy <= VoxelIndex::discD2(radius_vox_)) {
+      foot_mask_[at >> 6] |= uint64_t{1} << (at & 63);
+    }
+  }
+  // The footprint's rim, the columns of its outermost ring, by angle around the voxel.
+  const int d2_foot = VoxelIndex::discD2(radius_vox_);
+  const double rim_inner = std::max(0.0, radius_vox_ - 1.0);
+  std::vector<std::pair<double, uint16_t>> rim;
+  for (std::size_t at = 0; at < foot_table_.size(); ++at) {
+    const FootColumn& c = foot_table_[at];
+    const int d2 = c.ix * c.ix + c.iy * c.iy;
+    if (d2 > d2_foot || d2 <= rim_inner * rim_inner) continue;
+    rim.emplace_back(std::atan2(static_cast<double>(c.iy), static_cast<double>(c.ix)),
+                     static_cast<uint16_t>(at));
+  }
+  std::sort(rim.begin(), rim.end());
+  for (const auto& r : rim) {
+    rim_.push_back(r.second);
+    rim_angle_.push_back(r.first);
+    if (r.second < 64 * FootprintState::kFaceWords) {
+      rim_mask_[r.second >> 6] |= uint64_t{1} << (r.second & 63);
+    }
+  }
 }
+
+std::vector<uint8_t>& TraversabilityEstimator::dropScratch() { return scratchOfThisThread().drops; }
 
 TravState TraversabilityEstimator::state(float t, float sigma2) const {
   if (std::isnan(t) || std::isnan(sigma2) || sigma2 >= p_.sigma2_threshold) {
@@ -208,6 +239,150 @@ PlaneFit TraversabilityEstimator::levelPlane(const FootprintState& st, const Pla
   return high_ok ? high : full;
 }
 
+TraversabilityEstimator::RimCoverage TraversabilityEstimator::emptyRim(
+    const VoxelIndex& index, const IndexedVoxel& v, const FootprintState& st) const {
+  // The longest run of rim columns with no voxel in the read range, as a share of the rim in
+  // eighths: the edge of the seen ground crossing the footprint leaves its far side's rim empty
+  // in one arc. That part of the footprint is not seen, whatever the sectors' other voxels say.
+  RimCoverage out;
+  const std::size_t n = rim_.size();
+  if (n == 0) return out;
+  if (fold_ok_) {
+    // Most rims hold a voxel in every column: one test of the bits.
+    uint64_t empty_rim = 0;
+    for (int w = 0; w < FootprintState::kFaceWords; ++w) {
+      empty_rim |= rim_mask_[w] & ~st.occupied_columns[w];
+    }
+    if (empty_rim == 0) return out;
+  }
+  const int kz_lo = static_cast<int>(v.kz) - down_k_, kz_hi = static_cast<int>(v.kz) + up_k_;
+  const auto empty = [&](std::size_t i) {
+    const std::size_t at = rim_[i % n];
+    if (fold_ok_) return !(st.occupied_columns[at >> 6] >> (at & 63) & 1u);
+    const FootColumn& fc = foot_table_[at];
+    const IndexedVoxel *first, *last;
+    index.columnVoxels(v.kx + fc.ix, v.ky + fc.iy, kz_lo, kz_hi, first, last);
+    return first == last;
+  };
+  std::size_t start = 0;
+  while (start < n && empty(start)) ++start;
+  if (start == n) {
+    out.missing = 8.0;  // nothing on the rim
+    return out;
+  }
+  std::size_t longest = 0, run = 0, end = 0;
+  for (std::size_t i = start + 1; i <= start + n; ++i) {
+    if (empty(i)) {
+      if (++run > longest) {
+        longest = run;
+        end = i;
+      }
+    } else {
+      run = 0;
+    }
+  }
+  out.missing = 8.0 * static_cast<double>(longest) / static_cast<double>(n);
+  if (out.missing <= 1.0) return out;  // within what the coverage rule allows anyway
+  // A gap between two LiDAR rings crosses the footprint just as an edge does (its far ring lies
+  // beyond the rim); the ground beyond tells them apart. Out to twice the footprint radius,
+  // along the arc's middle and its quarters, ground near v's level means the ground goes on.
+  out.looked = true;
+  const double a0 = rim_angle_[(end + 1 - longest) % n];
+  double a1 = rim_angle_[end % n];
+  if (a1 < a0) a1 += 2.0 * kPi;
+  const int kz_band_lo = static_cast<int>(v.kz) - band_k_;
+  const int kz_band_hi = static_cast<int>(v.kz) + band_k_;
+  for (double f : {0.5, 0.25, 0.75}) {
+    const double a = a0 + f * (a1 - a0);
+    for (double d = radius_vox_ + 1.0; d <= 2.0 * radius_vox_ + 1e-9; d += 1.0) {
+      const int kx = v.kx + static_cast<int>(std::lround(d * std::cos(a)));
+      const int ky = v.ky + static_cast<int>(std::lround(d * std::sin(a)));
+      const IndexedVoxel *first, *last;
+      index.columnVoxels(kx, ky, kz_band_lo, kz_band_hi, first, last);
+      for (const IndexedVoxel* p = first; p != last; ++p) {
+        if (std::abs(static_cast<double>(p->z) - static_cast<double>(v.z)) <= p_.neighbour_band_m) {
+          out.missing = 0.0;
+          return out;
+        }
+      }
+    }
+  }
+  return out;
+}
+
+uint8_t TraversabilityEstimator::coveredSectors(const FootprintState& s) {
+  uint8_t m = 0;
+  for (int k = 0; k < 8; ++k) m |= s.seen[k] > 0 ? uint8_t(1u << k) : 0;
+  return m;
+}
+
+int TraversabilityEstimator::dropProbeLevel(const IndexedVoxel& v) const {
+  // The voxel whose top lies at or below v's height less the step limit (key 32768's floor is
+  // at 0): ground within the step would have stopped a ray from above before it.
+  return static_cast<int>(std::floor((static_cast<double>(v.z) - p_.step_critical_m) / res_)) +
+         32768 - 1;
+}
+
+uint8_t TraversabilityEstimator::dropSectors(const VoxelIndex& index, const IndexedVoxel& v,
+                                             const FootprintState& st) const {
+  if (!free_depth_ || !free_tree_) return 0;
+  const int probe = dropProbeLevel(v);
+  if (probe < 0) return 0;
+  const auto known_free = [&](int kx, int ky, int kz) {
+    const TravOcTreeNode* n = free_tree_->search(octomap::OcTreeKey(
+        static_cast<uint16_t>(kx), static_cast<uint16_t>(ky), static_cast<uint16_t>(kz)));
+    return n && !free_tree_->isNodeOccupied(n);
+  };
+  const int kz_lo = static_cast<int>(v.kz) - down_k_, kz_hi = static_cast<int>(v.kz) + up_k_;
+  const int foot_w = 2 * VoxelIndex::isqrt(disc_d2_[0]) + 1;
+  // The footprint's columns where a drop was seen: empty in the read range, their free depth
+  // below v's step limit (one look-up), then the tree free there and at v's own two levels (a
+  // ray passed where ground within the step would be, and nothing lies over it at v's level: no
+  // overhang, no thin slab v is part of). Most footprints have few empty columns: only those
+  // are looked at.
+  std::vector<uint8_t>& seen = dropScratch();
+  bool any = false;
+  const auto probeColumn = [&](std::size_t at) {
+    const FootColumn& fc = foot_table_[at];
+    const int kx = v.kx + fc.ix, ky = v.ky + fc.iy;
+    if (free_depth_->lowest(kx, ky) > probe) return;
+    if (!known_free(kx, ky, probe) || !known_free(kx, ky, v.kz) || !known_free(kx, ky, v.kz - 1)) {
+      return;
+    }
+    if (!any) seen.assign(foot_table_.size(), 0);
+    seen[at] = 1;
+    any = true;
+  };
+  if (fold_ok_) {
+    for (int w = 0; w < FootprintState::kFaceWords; ++w) {
+      for (uint64_t bits = foot_mask_[w] & ~st.occupied_columns[w]; bits; bits &= bits - 1) {
+        probeColumn(64 * static_cast<std::size_t>(w) + __builtin_ctzll(bits));
+      }
+    }
+  } else {
+    for (std::size_t at = 0; at < foot_table_.size(); ++at) {
+      const FootColumn& fc = foot_table_[at];
+      if (fc.sector < 0 || fc.ix * fc.ix + fc.iy * fc.iy > disc_d2_[0]) continue;
+      const IndexedVoxel *first, *last;
+      index.columnVoxels(v.kx + fc.ix, v.ky + fc.iy, kz_lo, kz_hi, first, last);
+      if (first == last) probeColumn(at);
+    }
+  }
+  if (!any) return 0;
+  // A drop is an area, not a voxel: a column counts with a drop next to it (4-neighbours).
+  // Rays that graze a slab a voxel thin, seen from both sides, free a lone voxel of it here and
+  // there (range noise along a shallow ray); a real edge leaves a band of columns beyond it.
+  uint8_t drops = 0;
+  for (std::size_t at = 0; at < foot_table_.size(); ++at) {
+    if (!seen[at]) continue;
+    const int ix = static_cast<int>(at) % foot_w, iy = static_cast<int>(at) / foot_w;
+    const bool neighbour = (ix > 0 && seen[at - 1]) || (ix + 1 < foot_w && seen[at + 1]) ||
+                           (iy > 0 && seen[at - foot_w]) || (iy + 1 < foot_w && seen[at + foot_w]);
+    if (neighbour) drops = static_cast<uint8_t>(drops | (1u << foot_table_[at].sector));
+  }
+  return drops;
+}
+
 int TraversabilityEstimator::missingSectors(const FootprintState& s) {
   int missing = 0;
   for (int k = 0; k < 8; ++k) missing += s.seen[k] <= 0;
@@ -282,6 +457,7 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index, const I
         }
         if (foot_masks) foot.masks[at] |= mask;
         if (seenThrough(rules, first, last)) setSeenThrough(st, at, true);
+        setOccupiedColumn(st, at, true);
       });
   // The rising-face rule: the footprint's faces, from the tops the gather found (or, with more
   // levels than the masks hold, from the index).
@@ -295,7 +471,7 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index, const I
       *keep = st;
       keep->valid = true;
     }
-    return finishAt(v, fit, ok, 0, st.plane, missingSectors(st), st);
+    return finishAt(index, v, fit, ok, 0, st.plane, coveredSectors(st), st);
   }
 
   // The support grows (x2) up to the largest radius while it cannot fit a plane (too few
@@ -354,12 +530,18 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index, const I
     keep->grown.assign(levels.begin(), levels.end());
     keep->valid = true;
   }
-  return finishAt(v, fit, ok, level, levels.back().plane, missing, st);
+  uint8_t covered_mask = 0;
+  for (int k = 0; k < 8; ++k) covered_mask |= covered[k] ? uint8_t(1u << k) : 0;
+  return finishAt(index, v, fit, ok, level, levels.back().plane, covered_mask, st);
 }
 
-VoxelEstimate TraversabilityEstimator::finishAt(const IndexedVoxel& v, const PlaneFit& support,
-                                                bool ok, std::size_t level, const PlaneMoments& m,
-                                                int missing, const FootprintState& st) const {
+VoxelEstimate TraversabilityEstimator::finishAt(const VoxelIndex& index, const IndexedVoxel& v,
+                                                const PlaneFit& support, bool ok, std::size_t level,
+                                                const PlaneMoments& m, uint8_t covered,
+                                                const FootprintState& st) const {
+  // An observed drop is a hazard known as well as what was seen: its sector counts as observed.
+  const uint8_t drops = dropSectors(index, v, st);
+  const int missing = 8 - __builtin_popcount(static_cast<unsigned>(covered | drops));
   // A support that stayed at the footprint scores the slope and roughness of v's own level; one
   // that grew over sparse rings, the plane it grew to.
   const PlaneFit fit = ok && level == 0 ? levelPlane(st, support) : support;
@@ -370,7 +552,15 @@ VoxelEstimate TraversabilityEstimator::finishAt(const IndexedVoxel& v, const Pla
   s.voxels = m.count;
   s.weight = static_cast<double>(m.s0) * weight_unit_ * (res_ * res_ / 0.01);
   s.missing = missing;
-  return finishWith(v, fit, ok, s, st.obstacles > 0 || st.seen_through_count > 0,
+  // A support grown over sparse rings covers its footprint's gaps with its discs' sectors.
+  s.coverage_missing = missing;
+  if (level == 0) {
+    const RimCoverage rim = emptyRim(index, v, st);
+    s.coverage_missing = std::max<double>(missing, rim.missing);
+    // It read beyond the footprint: a change out there can change it.
+    if (rim.looked) s.radius_m = std::max(s.radius_m, 2.0 * radius_vox_ * res_);
+  }
+  return finishWith(v, fit, ok, s, st.obstacles > 0 || st.seen_through_count > 0 || drops != 0,
                     ok ? stepOnSlope(st, fit.slope()) : 0.0, st.face_rise);
 }
 
@@ -408,7 +598,10 @@ VoxelEstimate TraversabilityEstimator::finishWith(const IndexedVoxel& v, const P
       t_lidar = std::clamp(t_lidar, 0.0, 1.0);
     }
     const double var_bgk = 1.0 / (1.0 / p_.prior_variance + s.weight / p_.measurement_variance);
-    const double var_cov = p_.coverage_variance * std::max(0, e.missing_sectors - 1) / 8.0;
+    // What was not seen of the footprint leaves the score uncertain, unless what was seen
+    // already blocks it (an obstacle, a drop, ground seen through): that hazard is known.
+    const double var_cov =
+        blocked ? 0.0 : p_.coverage_variance * std::max(0.0, s.coverage_missing - 1.0) / 8.0;
     var_lidar = std::min(p_.prior_variance, var_bgk + var_cov);
   } else if (blocked) {
     t_lidar = 1.0;  // an obstacle in the footprint is known even without a plane
@@ -435,8 +628,10 @@ void TraversabilityEstimator::raiseSteps(FootprintState& st, double adz, double 
 }
 
 bool TraversabilityEstimator::attainsStep(const FootprintState& st, double adz, double d) const {
+  // Maxima within the level's tolerance all read as that tolerance (stepOnSlope): taking away
+  // the voxel that attains one changes nothing read, and is folded in.
   for (int k = 0; k < FootprintState::kStepAllowances; ++k) {
-    if (st.h_geom[k] > 0.0 && adz - d * tan_allowance_[k] >= st.h_geom[k]) return true;
+    if (st.h_geom[k] > kLevelTolerance && adz - d * tan_allowance_[k] >= st.h_geom[k]) return true;
   }
   return false;
 }
@@ -449,7 +644,12 @@ double TraversabilityEstimator::stepOnSlope(const FootprintState& st, double slo
   while (k + 2 < tan_allowance_.size() && tan_allowance_[k + 1] <= tan_s) ++k;
   const double f = std::clamp(
       (tan_s - tan_allowance_[k]) / (tan_allowance_[k + 1] - tan_allowance_[k]), 0.0, 1.0);
-  const double h = st.h_geom[k] + f * (st.h_geom[k + 1] - st.h_geom[k]);
+  // Height differences within the level's tolerance are the range noise of voxel means, not a
+  // step (and a maximum there need not be kept exact: attainsStep).
+  const double h0 = std::max(st.h_geom[k], kLevelTolerance);
+  const double h1 = std::max(st.h_geom[k + 1], kLevelTolerance);
+  const double h = h0 + f * (h1 - h0);
+  if (h <= kLevelTolerance) return 0.0;
   // Less the rise the ground's own slope gives across one column: a ramp's surface voxels
   // zigzag about its plane by up to that, where its surface crosses voxel layers.
   return std::max(0.0, h - res_ * tan_s);
@@ -471,6 +671,11 @@ bool TraversabilityEstimator::seenThrough(const FootRules& r, const IndexedVoxel
 }
 
 void TraversabilityEstimator::setSeenThrough(FootprintState& s, std::size_t at, bool on) {
+  // Beyond the state's columns (voxels finer than it keeps, a first gather only): counted.
+  if (at >= 64 * FootprintState::kFaceWords) {
+    s.seen_through_count += on ? 1 : 0;
+    return;
+  }
   const uint64_t bit = uint64_t{1} << (at & 63);
   uint64_t& w = s.seen_through[at >> 6];
   if (((w & bit) != 0) == on) return;
@@ -478,7 +683,16 @@ void TraversabilityEstimator::setSeenThrough(FootprintState& s, std::size_t at, 
   s.seen_through_count += on ? 1 : -1;
 }
 
+void TraversabilityEstimator::setOccupiedColumn(FootprintState& s, std::size_t at, bool on) {
+  if (at >= 64 * FootprintState::kFaceWords) return;  // read from the index instead
+  const uint64_t bit = uint64_t{1} << (at & 63);
+  uint64_t& w = s.occupied_columns[at >> 6];
+  w = on ? (w | bit) : (w & ~bit);
+}
+
 void TraversabilityEstimator::setFaceColumn(FootprintState& s, std::size_t at, bool on) {
+  // Beyond the state's columns only voxels too fine for folding have faces: nothing reads them.
+  if (at >= 64 * FootprintState::kFaceWords) return;
   const uint64_t bit = uint64_t{1} << (at & 63);
   uint64_t& w = s.face_columns[at >> 6];
   w = on ? (w | bit) : (w & ~bit);
@@ -529,6 +743,7 @@ VoxelEstimate TraversabilityEstimator::estimateFolding(const VoxelIndex& index,
         const IndexedVoxel *first, *last;
         index.columnVoxels(k.kx, k.ky, kz_lo, kz_hi, first, last);
         setSeenThrough(s, at, seenThrough(rules, first, last));
+        setOccupiedColumn(s, at, first != last);
       }
       // Faces are read from the band's floor to its top; a change above reaches them only
       // through the surface bit of the voxel below it, a change of its own.
@@ -621,7 +836,10 @@ VoxelEstimate TraversabilityEstimator::estimateFolding(const VoxelIndex& index,
   st = s;
   st.grown = std::move(levels);
   st.valid = true;
-  return finishAt(v, fit, ok, level, level ? st.grown.back().plane : st.plane, missing, st);
+  uint8_t covered_mask = 0;
+  for (int k = 0; k < 8; ++k) covered_mask |= covered[k] ? uint8_t(1u << k) : 0;
+  return finishAt(index, v, fit, ok, level, level ? st.grown.back().plane : st.plane, covered_mask,
+                  st);
 }
 
 double TraversabilityEstimator::faceRise(const IndexedVoxel& v, const IndexedVoxel& u,

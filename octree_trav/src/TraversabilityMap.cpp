@@ -77,9 +77,11 @@ TraversabilityMap::TraversabilityMap(const RobotParams& params)
     : params_(params),
       tree_(makeTree(params)),
       estimator_(params, params.resolution_m),
+      free_depth_(std::make_unique<ColumnFreeDepth>()),
       scratch_(std::make_unique<FastInsertScratch>(tree_->getResolution())),
       memo_(std::make_unique<PredictionMemo>(estimator_.readRadiusVoxels(), tree_->getResolution(),
                                              params_.clearance_height_m)) {
+  estimator_.setFreeSpace(free_depth_.get(), tree_.get());
   footprint_reach_ = footprintReach();
 }
 
@@ -87,9 +89,11 @@ TraversabilityMap::TraversabilityMap(const RobotParams& params, std::unique_ptr<
     : params_(withResolution(params, tree->getResolution())),
       tree_(std::move(tree)),
       estimator_(params_, params_.resolution_m),
+      free_depth_(std::make_unique<ColumnFreeDepth>()),
       scratch_(std::make_unique<FastInsertScratch>(tree_->getResolution())),
       memo_(std::make_unique<PredictionMemo>(estimator_.readRadiusVoxels(), tree_->getResolution(),
                                              params_.clearance_height_m)) {
+  estimator_.setFreeSpace(free_depth_.get(), tree_.get());
   configureTree(*tree_, params_);
   footprint_reach_ = footprintReach();
   rebuildIndex();
@@ -107,7 +111,7 @@ Result<std::unique_ptr<TraversabilityMap>> TraversabilityMap::load(const std::st
 }
 
 Status TraversabilityMap::save(const std::string& path) const {
-  if (!pending_.empty()) {
+  if (traversabilityPending()) {
     // The file keeps scores as they are and a load does not recompute them: saving now would
     // store stale scores for good.
     return Status(StatusCode::kFailedPrecondition,
@@ -125,6 +129,8 @@ TravOcTree& TraversabilityMap::mutableTree() {
 
 void TraversabilityMap::clear() {
   tree_->clear();
+  free_depth_->clear();
+  pending_depth_.clear();
   scratch_->clamped_free.clear();
   index_.clear();
   memo_->clear();
@@ -188,8 +194,108 @@ IndexedVoxel* TraversabilityMap::updateSurfaceBit(const octomap::OcTreeKey& key)
   return v;
 }
 
+void TraversabilityMap::noteDepthChange(uint16_t kx, uint16_t ky, uint16_t before, uint16_t after) {
+  if (before == after) return;
+  // A voxel v probes the level just below its step limit (dropProbeLevel): it depends on the
+  // change when that level lies between the two depths. v.kz is the probe level plus about
+  // step / res; the bounds are widened by the rounding of v's height within its voxel.
+  const int s_lo = static_cast<int>(std::floor(params_.step_critical_m / resolution()));
+  const int s_hi = static_cast<int>(std::ceil(params_.step_critical_m / resolution())) + 2;
+  const int lo = std::min(before, after), hi = std::max(before, after);
+  pending_depth_.push_back(
+      DepthChange{kx, ky, lo + s_lo, hi == ColumnFreeDepth::kNone ? 65535 : hi + s_hi});
+}
+
+void TraversabilityMap::noteFree(const octomap::OcTreeKey& k) {
+  const uint16_t before = free_depth_->lowest(k[0], k[1]);
+  if (k[2] >= before) return;
+  free_depth_->set(k[0], k[1], k[2]);
+  noteDepthChange(k[0], k[1], before, k[2]);
+}
+
+void TraversabilityMap::noteFirstSeen(const octomap::OcTreeKey& k) {
+  // A drop probe reads a column free at v's own level and at its probe level (and the column's
+  // depth, noted apart). Space first seen free at k is the one for voxels at k's level when the
+  // column reaches their probe level, and the other for voxels a step above when their level
+  // there is free: only those can see it.
+  const int s_lo = static_cast<int>(std::floor(params_.step_critical_m / resolution()));
+  const int s_hi = static_cast<int>(std::ceil(params_.step_critical_m / resolution())) + 2;
+  const int kz = k[2];
+  // Most space first seen lies where no voxel of those levels is near (the air over a floor).
+  const int r = static_cast<int>(std::ceil(params_.footprint_radius_m / resolution()));
+  const auto near = [&](int lo, int hi) {
+    const int b = VoxelIndex::kCellBits;
+    for (int cy = (k[1] - r) >> b; cy <= (k[1] + r) >> b; ++cy) {
+      for (int cx = (k[0] - r) >> b; cx <= (k[0] + r) >> b; ++cx) {
+        if (index_.cellMayHold(cx, cy, lo, hi)) return true;
+      }
+    }
+    return false;
+  };
+  if (free_depth_->lowest(k[0], k[1]) + s_lo <= kz + 1 && near(kz, kz + 1)) {
+    pending_depth_.push_back(DepthChange{k[0], k[1], kz, kz + 1});
+  }
+  if (!near(kz + s_lo, std::min(65535, kz + s_hi))) return;
+  for (int j = s_lo - 1; j <= s_hi && kz + j <= 65535; ++j) {
+    const TravOcTreeNode* n =
+        tree_->search(octomap::OcTreeKey(k[0], k[1], static_cast<uint16_t>(kz + j)));
+    if (n && !tree_->isNodeOccupied(n)) {
+      pending_depth_.push_back(DepthChange{k[0], k[1], kz + s_lo, std::min(65535, kz + s_hi)});
+      break;
+    }
+  }
+}
+
+void TraversabilityMap::noteOccupied(const octomap::OcTreeKey& k) {
+  const uint16_t before = free_depth_->lowest(k[0], k[1]);
+  if (k[2] != before) return;
+  // The next free voxel up the column, unknown space skipped a whole missing node at a time.
+  const unsigned depth = tree_->getTreeDepth();
+  unsigned kz = k[2] + 1u;
+  uint16_t after = ColumnFreeDepth::kNone;
+  while (kz <= 65535u) {
+    const octomap::OcTreeKey q(k[0], k[1], static_cast<uint16_t>(kz));
+    const TravOcTreeNode* node = tree_->getRoot();
+    unsigned d = 0;
+    while (node && d < depth && tree_->nodeHasChildren(node)) {
+      const unsigned pos = octomap::computeChildIdx(q, static_cast<int>(depth - 1 - d));
+      node = tree_->nodeChildExists(node, pos) ? tree_->getNodeChild(node, pos) : nullptr;
+      ++d;
+    }
+    if (node && !tree_->isNodeOccupied(node)) {
+      after = static_cast<uint16_t>(kz);
+      break;
+    }
+    // The node at depth d holds 2^(depth - d) levels: the rest of them are skipped.
+    const unsigned span = 1u << (depth - d);
+    kz = (kz & ~(span - 1u)) + span;
+  }
+  free_depth_->set(k[0], k[1], after);
+  noteDepthChange(k[0], k[1], before, after);
+}
+
+void TraversabilityMap::rebuildFreeDepth() {
+  free_depth_->clear();
+  pending_depth_.clear();
+  const unsigned depth = tree_->getTreeDepth();
+  for (auto it = tree_->begin_leafs(), end = tree_->end_leafs(); it != end; ++it) {
+    if (tree_->isNodeOccupied(*it)) continue;
+    // A free leaf stands for a cube: each of its columns is free from its lowest level.
+    const octomap::OcTreeKey base = it.getIndexKey();
+    const int n = 1 << (depth - it.getDepth());
+    for (int dy = 0; dy < n; ++dy) {
+      for (int dx = 0; dx < n; ++dx) {
+        const octomap::OcTreeKey k(static_cast<uint16_t>(base[0] + dx),
+                                   static_cast<uint16_t>(base[1] + dy), base[2]);
+        if (k[2] < free_depth_->lowest(k[0], k[1])) free_depth_->set(k[0], k[1], k[2]);
+      }
+    }
+  }
+}
+
 void TraversabilityMap::rebuildIndex() {
   scratch_->clamped_free.clear();  // a tree the batches did not make
+  rebuildFreeDepth();
   index_.clear();
   memo_->clear();
   forgetFootprints();
@@ -287,7 +393,8 @@ bool TraversabilityMap::writeEstimate(IndexedVoxel* v, const VoxelEstimate& e,
   return writeEstimateWith(v, e, [node] { return node; });
 }
 
-std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeKey>& changed) {
+std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeKey>& changed,
+                                              const std::vector<DepthChange>& depth) {
   // Cells (8 x 8 columns) near a change, with the kz range that may depend on it. A voxel's
   // estimate reads voxels within readRadiusVoxels() and kz in [kz - band, kz + up]; so a change
   // at kz_c matters to voxels with kz in [kz_c - up, kz_c + band].
@@ -303,6 +410,26 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
     } else {
       it->second.lo = std::min<int>(it->second.lo, k[2]);
       it->second.hi = std::max<int>(it->second.hi, k[2]);
+    }
+  }
+  // A column whose free depth changed matters to the voxels of the levels it names whose
+  // footprint holds it (their drop probes): a change of those levels in that column.
+  std::vector<octomap::OcTreeKey> columns_changed;
+  if (!depth.empty()) {
+    columns_changed.reserve(changed.size() + depth.size());
+    columns_changed.assign(changed.begin(), changed.end());
+    for (const DepthChange& d : depth) {
+      columns_changed.emplace_back(d.kx, d.ky, static_cast<uint16_t>(d.lo));
+      const uint32_t c = VoxelIndex::cellOf(d.kx, d.ky);
+      // Widened back by what the loop below adds to a change's levels.
+      const int lo = d.lo + estimator_.upKeys(), hi = d.hi - estimator_.downKeys();
+      auto it = changed_cells.find(c);
+      if (it == changed_cells.end()) {
+        changed_cells.emplace(c, Range{lo, hi});
+      } else {
+        it->second.lo = std::min(it->second.lo, lo);
+        it->second.hi = std::max(it->second.hi, hi);
+      }
     }
   }
   const int cell = 1 << VoxelIndex::kCellBits;
@@ -335,7 +462,8 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
   // Then, per voxel, whether a changed column lies within its own reach.
   // Most surface voxels' last estimate stayed at the footprint: the disc it read (not the disc
   // of its reach, rounded up to whole columns) is kept as a bitmap.
-  const ChangedColumns columns(changed, estimator_.footprintDiscD2());
+  const ChangedColumns columns(depth.empty() ? changed : columns_changed,
+                               estimator_.footprintDiscD2());
   struct DirtyCell {
     int cx, cy;
     DirtyCells::Range range;
@@ -604,7 +732,7 @@ std::size_t TraversabilityMap::refreshKeys(const std::vector<octomap::OcTreeKey>
 void TraversabilityMap::setRefreshEvery(unsigned scans) { refresh_every_ = scans; }
 
 std::size_t TraversabilityMap::refreshTraversability() {
-  if (pending_.empty()) {
+  if (!traversabilityPending()) {
     pending_scans_ = 0;
     return 0;
   }
@@ -619,7 +747,7 @@ std::size_t TraversabilityMap::refreshTraversability() {
 std::size_t TraversabilityMap::updatePending() {
   pending_scans_ = 0;
   last_footprint_ = last_grown_ = 0;
-  if (pending_.empty()) {
+  if (!traversabilityPending()) {
     before_.clear();
     return 0;
   }
@@ -627,8 +755,9 @@ std::size_t TraversabilityMap::updatePending() {
   std::sort(pending_.begin(), pending_.end(),
             [](const auto& a, const auto& b) { return packKey(a) < packKey(b); });
   pending_.erase(std::unique(pending_.begin(), pending_.end()), pending_.end());
-  const std::size_t n = recomputeDirty(pending_);
+  const std::size_t n = recomputeDirty(pending_, pending_depth_);
   pending_.clear();
+  pending_depth_.clear();
   return n;
 }
 
@@ -692,10 +821,12 @@ void TraversabilityMap::indexChanges(const std::vector<octomap::OcTreeKey>& keys
         continue;
       }
       if (folding) noteBefore(k, old);
+      if (!old) noteOccupied(k);
       index_.upsert(fresh);
     } else if (const IndexedVoxel* gone = index_.find(k)) {
       if (folding) noteBefore(k, gone);
       index_.erase(k);
+      noteFree(k);
       // A voxel that stopped being occupied: it no longer answers anything.
       if (TravOcTreeNode* leaf = leaves ? nodes.search(k) : searched) {
         const bool was_scored = leaf->scoreQuantized() != TravOcTreeNode::kNoScore;
@@ -798,6 +929,7 @@ TraversabilityMap::FoldStats TraversabilityMap::foldStats() const {
 std::size_t TraversabilityMap::recomputeAll() {
   last_changed_.clear();
   pending_.clear();
+  pending_depth_.clear();
   pending_scans_ = 0;
   rebuildIndex();
   std::vector<const IndexedVoxel*> all;
@@ -975,12 +1107,18 @@ void TraversabilityMap::insertRaysExact(const octomap::Pointcloud& cloud,
   }
   for (const auto& key : occupied_cells) free_cells.erase(key);
 
+  std::vector<octomap::OcTreeKey> first_seen;
   for (const auto& key : free_cells) {
     // The index holds exactly the occupied leaves: cheaper than a second tree descent.
     const bool was_occ = index_.contains(key);
+    const bool unknown = !was_occ && tree_->search(key) == nullptr;
     const TravOcTreeNode* after = tree_->updateNode(key, false);
     if (was_occ && !(after && tree_->isNodeOccupied(after))) changed.push_back(key);
+    if (after && !tree_->isNodeOccupied(after)) noteFree(key);
+    if (unknown) first_seen.push_back(key);
   }
+  // As the fast insertion does, once the tree holds all of the scan's free space.
+  for (const auto& key : first_seen) noteFirstSeen(key);
   // Each hit gets its height samples right after its update: added after all the hits, they
   // could find eight voxels first hit in this scan already pruned into one coarse node (none had
   // a payload yet to keep them apart) and land on it, and a later expansion would copy them, and
@@ -1161,9 +1299,12 @@ void TraversabilityMap::insertRaysFast(const ScanPoints& scan, ScanInsertStats& 
   st.misses_left_out = caster.dropMarked(s.clamped_free);
   const std::size_t n = caster.collectInto(hit_updates, s.batch, threads_);
   st.voxels_freed = n - hit_updates.size() + st.misses_left_out;
+  s.created_free.clear();
   tree_->applyKeyUpdates(s.batch.data(), s.batch.data() + n, heights,
                          static_cast<float>(origin.z()), changed, threads_, &s.changed_leaves,
-                         &s.clamped);
+                         &s.clamped, &s.created_free);
+  for (const uint64_t code : s.created_free) noteFree(keyOfMorton(code));
+  for (const uint64_t code : s.created_free) noteFirstSeen(keyOfMorton(code));
   for (const uint64_t code : s.clamped) s.clamped_free.set(code);
 }
 

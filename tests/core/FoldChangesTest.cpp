@@ -122,7 +122,7 @@ TEST(FoldChanges, TheSameAtTenCentimetres) { runTwins(1, 0.1); }
 // A table too small for the map fills again and again: each time only the footprints the
 // update folds into stay.
 TEST(FoldChanges, TheSameWhenTheTableFills) {
-  runTwins(1, 0.05, stepsBeamRampAndAMovingBox(), {0.6f}, 12000);
+  runTwins(1, 0.05, stepsBeamRampAndAMovingBox(), {0.6f}, 16000);
 }
 
 // An update that folds in scans from above and below a deck: the changed columns hold changes

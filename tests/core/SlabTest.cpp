@@ -155,6 +155,53 @@ TEST(SlabSeenFromBothSides, IncrementalUpdateEqualsFullRecomputation) {
   }
 }
 
+// A platform's edge seen from its top: rays over the edge pass at its level; then a scan from
+// the floor sends rays along the edge, below the step limit, and nothing else near it. The
+// drop is observed by that free space alone: the edge's places become non-traversable with a
+// low variance, and the incremental update equals a full recomputation.
+TEST(SlabSeenFromBothSides, ADropSeenLaterByFreeSpaceAlone) {
+  const double res = 0.05;
+  const Slab platform{-2.0, 2.0, -2.0, 2.0, 0.0, 1.0};
+  TraversabilityMap map(testParams(res));
+  std::mt19937 rng(3);
+  // From 2 m and more off the edge: rays over it fall below the step limit only beyond the
+  // footprints of its places.
+  for (const octomap::point3d& top :
+       {octomap::point3d(0.0f, 0.3f, 1.6f), octomap::point3d(-0.5f, -0.3f, 1.6f),
+        octomap::point3d(-1.0f, 0.0f, 1.6f)}) {
+    ASSERT_TRUE(map.insertScanWorld(scanFrom(top, platform, rng), top).isOk());
+  }
+  // The edge's places that are not yet a hazard (the drop not seen), within 0.2 m of the edge.
+  std::vector<octomap::OcTreeKey> edge;
+  map.index().forEach([&](const IndexedVoxel& v) {
+    const auto c = map.voxelCentre(v.key());
+    if (!v.surface() || c[0] < 1.8 || std::abs(c[1]) > 1.0 || std::abs(v.z - 1.0) > 0.05) return;
+    const VoxelAnswer a = map.query(c[0], c[1], c[2]);
+    if (a.found && a.key == v.key() && a.state != TravState::kNonTraversable) {
+      edge.push_back(v.key());
+    }
+  });
+  ASSERT_GE(edge.size(), 10u);
+  // Level rays 0.12 m beyond the edge, 0.2-0.25 m below the top, that end far away.
+  octomap::Pointcloud along;
+  const octomap::point3d o(2.12f, -6.0f, 0.78f);
+  for (int i = -20; i <= 20; ++i) {
+    for (double z : {0.77, 0.75}) {
+      along.push_back(static_cast<float>(2.12 + 0.002 * i), 14.0f, static_cast<float>(z));
+    }
+  }
+  ASSERT_TRUE(map.insertScanWorld(along, o).isOk());
+  std::size_t now_hazard = 0;
+  for (const auto& k : edge) {
+    const auto c = map.voxelCentre(k);
+    const VoxelAnswer a = map.query(c[0], c[1], c[2]);
+    if (std::abs(c[1]) < 0.8 && a.state == TravState::kNonTraversable) ++now_hazard;
+  }
+  EXPECT_GE(now_hazard, edge.size() / 2) << "of " << edge.size();
+  EXPECT_EQ(map.query(0.0, 0.0, 1.0).state, TravState::kTraversable);
+  expectEqualToFullRecompute(map);
+}
+
 INSTANTIATE_TEST_SUITE_P(ThicknessAndResolution, SlabSeenFromBothSides,
                          ::testing::Combine(::testing::Values(0.05, 0.1),
                                             ::testing::Values(0.05, 0.1, 0.3, 0.5)));

@@ -234,12 +234,13 @@ TEST(TraversabilityEstimator, SlabSeenFromAboveAndBelowIsNoStep) {
   // column is a stack of voxels from the underside to the top, which is the slab, not a face
   // rising from the deck.
   addEndpoints(map, boxSurface(-2.0, 2.0, -2.0, 2.0, 2.8 + kZ0, 3.0 + kZ0, 0.02));
-  for (double y : {0.0, 1.8}) {  // the middle, and next to the side face
+  for (double y : {0.0, 1.6, 1.8}) {  // the middle, and near the side face
     const VoxelAnswer deck = map.query(0.0, y, 3.0);
     ASSERT_TRUE(deck.found);
     const VoxelEstimate e = map.explain(deck.key);
     EXPECT_NEAR(e.step_m, 0.0, 0.005) << "y " << y;
-    EXPECT_EQ(deck.state, TravState::kTraversable) << "y " << y;
+    // At 1.8 m the footprint reaches past the deck's edge, where nothing was seen: unknown.
+    EXPECT_EQ(deck.state, y < 1.7 ? TravState::kTraversable : TravState::kUnknown) << "y " << y;
   }
 }
 

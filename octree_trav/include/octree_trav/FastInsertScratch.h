@@ -44,7 +44,8 @@ struct FastInsertScratch {
   /// scan's misses there are left out of its batch. Cleared by every write to the tree that is
   /// not a batch (see ClampedFreeMask).
   ClampedFreeMask clamped_free;
-  std::vector<uint64_t> clamped;  // this batch's leaves left at the minimum
+  std::vector<uint64_t> clamped;       // this batch's leaves left at the minimum
+  std::vector<uint64_t> created_free;  // this batch's leaves a miss created
 };
 
 }  // namespace octotrav

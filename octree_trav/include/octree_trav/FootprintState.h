@@ -49,6 +49,9 @@ struct FootprintState {
   /// (TraversabilityEstimator::seenThrough), and how many there are.
   uint64_t seen_through[kFaceWords] = {};
   int32_t seen_through_count = 0;
+  /// Footprint columns (the same offsets) holding a voxel within the read range: the others are
+  /// where a drop may have been seen (TraversabilityEstimator::dropSectors).
+  uint64_t occupied_columns[kFaceWords] = {};
   bool valid = false;  ///< holds the gathers of the index as it is
   /// The discs the support grew through, smallest first; it ended at the last one (empty: it
   /// stayed at the footprint).

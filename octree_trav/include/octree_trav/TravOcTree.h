@@ -57,16 +57,20 @@ class TravOcTree : public octomap::OccupancyOcTreeBase<TravOcTreeNode> {
   /// leaves without a search, each taken while the batch had it in cache.
   /// With `clamped_misses`, also appends the Morton code of each leaf a miss left at the
   /// clamping minimum (a ClampedFreeMask's bits), in no particular order.
+  /// With `created_free`, also appends the Morton code of each leaf a miss created (space first
+  /// seen, free), in no particular order.
   void applyKeyUpdates(const std::vector<KeyUpdate>& updates, const std::vector<float>& heights,
                        float sensor_z, std::vector<octomap::OcTreeKey>& changed,
                        unsigned threads = 1, std::vector<TravOcTreeNode>* changed_leaves = nullptr,
-                       std::vector<uint64_t>* clamped_misses = nullptr);
+                       std::vector<uint64_t>* clamped_misses = nullptr,
+                       std::vector<uint64_t>* created_free = nullptr);
   /// The same for the updates [begin, end).
   void applyKeyUpdates(const KeyUpdate* begin, const KeyUpdate* end,
                        const std::vector<float>& heights, float sensor_z,
                        std::vector<octomap::OcTreeKey>& changed, unsigned threads = 1,
                        std::vector<TravOcTreeNode>* changed_leaves = nullptr,
-                       std::vector<uint64_t>* clamped_misses = nullptr);
+                       std::vector<uint64_t>* clamped_misses = nullptr,
+                       std::vector<uint64_t>* created_free = nullptr);
 
   /// Reads the node data after the header, refusing what OctoMap's reader silently accepts:
   /// a stream that ends early, a node deeper than the tree, more nodes than expectedNodes()

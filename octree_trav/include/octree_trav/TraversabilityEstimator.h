@@ -18,6 +18,8 @@
 namespace octotrav {
 
 class ChangedVoxels;
+class ColumnFreeDepth;
+class TravOcTree;
 
 /// What the estimator found for one voxel, with the terms of equation (1) for diagnostics.
 struct VoxelEstimate {
@@ -85,6 +87,18 @@ class TraversabilityEstimator {
     return !index.contains(octomap::OcTreeKey(k[0], k[1], static_cast<uint16_t>(k[2] + 1)));
   }
 
+  /// Where rays have been seen in each column, and the tree whose free voxels they are (the
+  /// map's), for observed drops: a footprint column with no voxel, known free both at v's level
+  /// and just below v's step limit (a ray passed where ground within the step would be, and
+  /// none lies over it at v's level: not an overhang). Null: no drop is ever seen.
+  void setFreeSpace(const ColumnFreeDepth* free_depth, const TravOcTree* tree) {
+    free_depth_ = free_depth;
+    free_tree_ = tree;
+  }
+  /// The level a ray must have crossed in an empty footprint column of v for a drop: the voxel
+  /// just below v's step limit.
+  int dropProbeLevel(const IndexedVoxel& v) const;
+
   /// Whether estimate() keeps footprints for estimateFolding(): the footprint's square fits
   /// FootprintState's face columns (512; a 0.35 m footprint down to 0.035 m voxels) and the
   /// band's levels a 64-bit mask.
@@ -112,6 +126,7 @@ class TraversabilityEstimator {
   };
   struct Scratch;  // per-thread buffers of estimate()
   static Scratch& scratchOfThisThread();
+  static std::vector<uint8_t>& dropScratch();
   /// The rising-face rule: a face in a footprint column (a top with a stack under it) shows a
   /// step. kNoFace: none.
   static constexpr double kNoFace = -std::numeric_limits<double>::infinity();
@@ -176,6 +191,7 @@ class TraversabilityEstimator {
     int voxels = 0;
     double weight = 0.0;
     int missing = 8;
+    double coverage_missing = 8.0;  // missing sectors, or the empty rim arc if longer [eighths]
   };
   FootRules rulesFor(const IndexedVoxel& v) const;
   static FootPart footPart(const FootColumn& fc, const IndexedVoxel& u, const FootRules& r);
@@ -198,8 +214,23 @@ class TraversabilityEstimator {
   /// it cannot fit a plane; the largest disc ends it.
   bool endsAt(std::size_t level, int missing, const PlaneMoments& m, PlaneFit& fit, bool& ok) const;
   /// The estimate of a support that ended at `level` (0: the footprint).
-  VoxelEstimate finishAt(const IndexedVoxel& v, const PlaneFit& fit, bool ok, std::size_t level,
-                         const PlaneMoments& m, int missing, const FootprintState& st) const;
+  VoxelEstimate finishAt(const VoxelIndex& index, const IndexedVoxel& v, const PlaneFit& fit,
+                         bool ok, std::size_t level, const PlaneMoments& m, uint8_t covered,
+                         const FootprintState& st) const;
+  /// The footprint's sectors holding an observed drop: a column with no voxel within the read
+  /// range (FootprintState::occupied_columns, or the index where the state cannot hold them)
+  /// where a ray was seen below v's step limit.
+  uint8_t dropSectors(const VoxelIndex& index, const IndexedVoxel& v,
+                      const FootprintState& st) const;
+  static uint8_t coveredSectors(const FootprintState& s);
+  /// The longest arc of the footprint's rim without a voxel, in eighths of the rim (0 when the
+  /// ground goes on beyond it, a gap between rings); whether it looked beyond the footprint.
+  struct RimCoverage {
+    double missing = 0.0;
+    bool looked = false;
+  };
+  RimCoverage emptyRim(const VoxelIndex& index, const IndexedVoxel& v,
+                       const FootprintState& st) const;
   VoxelEstimate finishWith(const IndexedVoxel& v, const PlaneFit& fit, bool ok, const Support& s,
                            bool blocked, double h_geom, double face_rise) const;
   /// The footprint's geometric steps (FootprintState::h_geom) with one more ground voxel |dz|
@@ -224,14 +255,21 @@ class TraversabilityEstimator {
   /// underside) is seen from below, and a deck's ground lies deeper than the drop depth.
   static bool seenThrough(const FootRules& r, const IndexedVoxel* first, const IndexedVoxel* last);
   static void setSeenThrough(FootprintState& s, std::size_t at, bool on);
+  static void setOccupiedColumn(FootprintState& s, std::size_t at, bool on);
   std::vector<FootColumn> foot_table_;
-  double foot_disc_vox_ = 0;  // radius of the first gather [voxel edges]
-  double r_first_ = 0;        // the same [m]
-  double weight_unit_ = 0;    // a plane weight of 1 in the exact sums: 2^-16 / n_sat
+  std::vector<uint16_t> rim_;  // the footprint's outermost columns (foot_table_), by angle
+  std::vector<double> rim_angle_;
+  uint64_t foot_mask_[FootprintState::kFaceWords] = {};  // footprint columns but v's, as bits
+  uint64_t rim_mask_[FootprintState::kFaceWords] = {};   // the rim's columns, as bits
+  double foot_disc_vox_ = 0;                             // radius of the first gather [voxel edges]
+  double r_first_ = 0;                                   // the same [m]
+  double weight_unit_ = 0;  // a plane weight of 1 in the exact sums: 2^-16 / n_sat
   bool fold_ok_ = false;  // footprints can be kept (the square fits face_columns, the band a mask)
-  int band_k_;            // keys above or below a voxel that can hold neighbours
-  int down_k_;            // keys below a voxel that are read (neighbours, and drops)
-  int up_k_;              // keys above a voxel that are read (band, clearance, surface bits)
+  const ColumnFreeDepth* free_depth_ = nullptr;
+  const TravOcTree* free_tree_ = nullptr;
+  int band_k_;  // keys above or below a voxel that can hold neighbours
+  int down_k_;  // keys below a voxel that are read (neighbours, and drops)
+  int up_k_;    // keys above a voxel that are read (band, clearance, surface bits)
 };
 
 }  // namespace octotrav

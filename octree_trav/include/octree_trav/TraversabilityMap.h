@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "octree_trav/ChangedVoxels.h"
+#include "octree_trav/ColumnFreeDepth.h"
 #include "octree_trav/DirtyCells.h"
 #include "octree_trav/EstimateLog.h"
 #include "octree_trav/FastInsertScratch.h"
@@ -138,7 +139,7 @@ class TraversabilityMap {
   /// Scans inserted since the last traversability update.
   unsigned pendingScans() const { return pending_scans_; }
   /// Whether changes wait for the traversability update (save() refuses until it ran).
-  bool traversabilityPending() const { return !pending_.empty(); }
+  bool traversabilityPending() const { return !pending_.empty() || !pending_depth_.empty(); }
 
   /// Folds tactile contacts in (DESIGN.md section 3): touched flags and counts, blind-spot fill,
   /// then the neighbourhood recomputed.
@@ -250,7 +251,14 @@ class TraversabilityMap {
   /// joins pending_. `leaves` (or null: searched for) holds each key's leaf as it is now.
   void indexChanges(const std::vector<octomap::OcTreeKey>& keys,
                     const std::vector<TravOcTreeNode>* leaves = nullptr);
-  std::size_t recomputeDirty(const std::vector<octomap::OcTreeKey>& changed);
+  // Columns whose free depth changed since the last update, as the levels [lo, hi] of the voxels
+  // whose drop probe it can change.
+  struct DepthChange {
+    uint16_t kx, ky;
+    int lo, hi;
+  };
+  std::size_t recomputeDirty(const std::vector<octomap::OcTreeKey>& changed,
+                             const std::vector<DepthChange>& depth);
   /// The surface and local-support flags of a node as IndexedVoxel::node_bits holds them.
   static uint8_t nodeBits(const TravOcTreeNode& node);
   /// How far an estimate read [voxel edges, rounded up], and that of a support that stayed at
@@ -286,6 +294,22 @@ class TraversabilityMap {
   std::size_t last_footprint_ = 0, last_grown_ = 0;  // the last update's surface estimates
   uint16_t footprint_reach_ = 0;                     // reachOf() a support at the footprint
   std::vector<octomap::OcTreeKey> pending_;  // changed for the estimator, not yet recomputed
+  // How deep rays have seen into each column (the estimator's observed drops), kept in step
+  // with the tree's free voxels: the lowest level of each column that is known and not
+  // occupied. Held apart so that the estimator's pointer to it outlives a move of the map.
+  std::unique_ptr<ColumnFreeDepth> free_depth_;
+  std::vector<DepthChange> pending_depth_;
+  /// Queues the voxels a change of a column's free depth may change.
+  void noteDepthChange(uint16_t kx, uint16_t ky, uint16_t before, uint16_t after);
+  /// A voxel became free: its column's depth may fall.
+  void noteFree(const octomap::OcTreeKey& k);
+  /// Space first seen free: the drop probes that may read it are queued.
+  void noteFirstSeen(const octomap::OcTreeKey& k);
+  /// A voxel became occupied: if it was its column's lowest free voxel, the depth rises to the
+  /// next one found in the tree.
+  void noteOccupied(const octomap::OcTreeKey& k);
+  /// From the tree's free leaves (a loaded or rebuilt map).
+  void rebuildFreeDepth();
   unsigned refresh_every_ = 1;
   unsigned pending_scans_ = 0;
   EstimateLog* record_ = nullptr;  // recordEstimatesTo

@@ -100,6 +100,13 @@ class VoxelIndex {
     return r;
   }
 
+  /// Whether cell (cx, cy) may hold voxels with kz in [kz_lo, kz_hi] (false: it holds none; the
+  /// test is by blocks of levels, so true may still find none).
+  bool cellMayHold(int cx, int cy, int kz_lo, int kz_hi) const {
+    const Cell* c = cell(cx, cy);
+    return c && (c->levels & levelMask(kz_lo, kz_hi));
+  }
+
   /// Calls f for the voxels of one column with kz in [kz_lo, kz_hi], bottom up.
   template <typename F>
   void forEachInColumn(int kx, int ky, int kz_lo, int kz_hi, F&& f) const;
