@@ -14,6 +14,9 @@ constexpr double kAreaNotLine = 0.01;
 // Heights are kept as float (a few 1e-7 m at a few metres): a face of exactly h* (a riser of
 // 0.2 m) must reach the step limit whichever way its two tops were rounded.
 constexpr double kHeightRounding = 1e-5;
+// The corners of a column's square are sampled this share of the resolution inside it: an edge
+// of the geometry on a column border (mm lengths on a 5 cm grid) belongs to one column only.
+constexpr double kCornerInset = 1e-4;
 const std::vector<float> kNoTops;
 
 struct PlaneOfGround {
@@ -77,7 +80,9 @@ GroundTruth::GroundTruth(const Scene& scene, const RobotParams& robot, double re
   }
   columns_.resize(n_columns);
   tops_.resize(n_columns);
+  square_tops_.resize(n_columns);
   std::vector<std::vector<SurfaceKind>> top_surface(n_columns);
+  const double inset = kCornerInset * res_;
   for (std::size_t k = 0; k < n_columns; ++k) {
     if (!needed[k]) continue;
     const int i = static_cast<int>(k % nx_), j = static_cast<int>(k / nx_);
@@ -89,6 +94,19 @@ GroundTruth::GroundTruth(const Scene& scene, const RobotParams& robot, double re
       top_surface[k].push_back(solid < scene.surfaces.size() ? scene.surfaces[solid]
                                                              : SurfaceKind::kFloor);
     }
+    // The tops anywhere in the square, for the drop test: a voxel column holds ground when the
+    // ground is anywhere in it, so an edge inside a column puts ground in it for the map.
+    std::vector<float>& sq = square_tops_[k];
+    sq = tops_[k];
+    const double half = 0.5 * res_ - inset;
+    for (const auto& [sx, sy] : {std::pair<int, int>{-1, -1}, std::pair<int, int>{1, -1},
+                                 std::pair<int, int>{-1, 1}, std::pair<int, int>{1, 1}}) {
+      for (const ColumnSpan& s : scene.solids->columnSpans(x + sx * half, y + sy * half)) {
+        sq.push_back(static_cast<float>(s.hi));
+      }
+    }
+    std::sort(sq.begin(), sq.end());
+    sq.erase(std::unique(sq.begin(), sq.end()), sq.end());
   }
 
   // The cells: every top of every scoped column, column by column.
@@ -212,9 +230,11 @@ void GroundTruth::evaluate(TruthCell& c, std::vector<int>& drop_columns) const {
   const double face_min = res_ * std::tan(p_.slope_critical_rad);
   constexpr float kNone = std::numeric_limits<float>::quiet_NaN();
 
-  // The ground of each footprint column: its top nearest to the cell's height among those
-  // within the step limit of it. None there is a drop (or a rise) the robot cannot take.
-  // Scratch kept between cells: a cell's footprint is a few hundred columns.
+  // The ground of each footprint column for the step and the plane: its top at the centre
+  // nearest to the cell's height among those within the step limit of it. A drop is a column
+  // with no such top anywhere in its square (centre and corners): the map's voxel column holds
+  // ground wherever in its square the ground is, so an edge's place inside a column must not
+  // decide it. Scratch kept between cells: a cell's footprint is a few hundred columns.
   thread_local std::vector<float> ground, grid;
   thread_local std::vector<uint8_t> reached;
   thread_local std::vector<int> queue;
@@ -236,7 +256,10 @@ void GroundTruth::evaluate(TruthCell& c, std::vector<int>& drop_columns) const {
       // A solid between the step limit and the clearance height above the cell.
       if (iv.y() > z0 + h_crit + 1e-6 && iv.x() <= z0 + clearance) blocked = true;
     }
-    if (std::isnan(ground[f])) {
+    const bool square_ground = !std::isnan(ground[f]) ||
+                               std::any_of(square_tops_[k].begin(), square_tops_[k].end(),
+                                           [&](float top) { return std::abs(top - z0) <= h_crit; });
+    if (!square_ground) {
       drop_columns.push_back(k);
     } else {
       ++with_ground;

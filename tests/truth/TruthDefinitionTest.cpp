@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 #include <string>
+#include <utility>
 
 #include "scenarios/GroundTruth.h"
 #include "scenarios/SceneLoader.h"
@@ -72,6 +74,93 @@ TEST(TruthDefinitionTest, AHoleInASlabIsADropForEveryCellWithinTheRadius) {
   EXPECT_TRUE(cellAt(g, 0.75, 0.05, 0.0)->drop_only);
   EXPECT_EQ(cellAt(g, 0.95, 0.05, 0.0)->state, TravState::kTraversable);
   EXPECT_TRUE(g.tops(0, 0).empty()) << "nothing under the hole";
+}
+
+namespace {
+// The columns of a row, from ix0 on, at the ground height z: 'T' traversable, 'H' hazard, '.' no
+// cell there (the column's centre has no ground at z).
+std::string rowAt(const GroundTruth& g, int ix0, int count, int iy, double z) {
+  std::string out;
+  for (int ix = ix0; ix < ix0 + count; ++ix) {
+    const int k = g.columnIndex(ix, iy);
+    char ch = '.';
+    for (std::size_t q = g.firstCell(k); q < g.firstCell(k) + g.cellCount(k); ++q) {
+      if (std::abs(g.cells()[q].z - z) < 1e-5) ch = g.cells()[q].hazard() ? 'H' : 'T';
+    }
+    out += ch;
+  }
+  return out;
+}
+
+// The footprint columns without ground of every drop-only cell, as (ix, iy).
+std::set<std::pair<int, int>> dropColumns(const GroundTruth& g) {
+  std::set<std::pair<int, int>> out;
+  for (std::size_t q = 0; q < g.cells().size(); ++q) {
+    for (const int* k = g.dropColumnsBegin(q); k != g.dropColumnsEnd(q); ++k) {
+      out.emplace(g.ix0() + *k % g.width(), g.iy0() + *k / g.width());
+    }
+  }
+  return out;
+}
+}  // namespace
+
+TEST(TruthDefinitionTest, AColumnIsADropOnlyWhereNoPartOfItsSquareHoldsGround) {
+  // A platform 1 m high whose edge runs through column 20 (x 2.0..2.1) at its quarter, middle
+  // and three-quarter. The map's voxel column 20 holds the platform's top in each case, so the
+  // truth's drop starts at column 21 in each; read at the centres alone it started at 20 for
+  // the quarter (centre 2.05 beyond the edge), and the hazard band moved with it.
+  for (const double edge : {2.025, 2.05, 2.075}) {
+    SCOPED_TRACE(testing::Message() << "edge at x " << edge);
+    const GroundTruth g = truthOf(sceneWith("  - box: {min: [-6, -6, 0], max: [" +
+                                            std::to_string(edge) + ", 6, 1], surface: floor}\n"));
+    const auto drops = dropColumns(g);
+    ASSERT_FALSE(drops.empty());
+    EXPECT_EQ(drops.begin()->first, 21) << "column 20 holds the platform's top in part";
+    // Columns 14-19 on the platform: the footprint (3 columns each way at 0.1 m) reaches
+    // column 21 from column 18 on. Column 20's own cell is the centre's: on the platform
+    // for the three-quarter placement (a hazard), on the floor below for the quarter.
+    EXPECT_EQ(rowAt(g, 14, 6, 0, 1.0), "TTTTHH");
+    const std::string col20 = rowAt(g, 20, 1, 0, 1.0);
+    if (edge > 2.06) {
+      EXPECT_EQ(col20, "H");
+    } else if (edge < 2.04) {
+      EXPECT_EQ(col20, ".");
+    }
+    if (col20 == "H") {
+      const TruthCell* c = cellAt(g, 2.05, 0.05, 1.0);
+      EXPECT_TRUE(c->drop_only);
+    }
+  }
+}
+
+TEST(TruthDefinitionTest, AHolesDropIsTheColumnsWhollyInsideIt) {
+  // A hole from x0 to x0 + 1 m across rows -5..4 (y -0.5..0.5), its x edges at a quarter,
+  // the middle or three-quarters of columns 0 and 10: the drop is columns 1-9 in each case
+  // (centres alone gave 0-9 for the quarter, 1-10 for three-quarters), and so is the hazard
+  // band: every cell whose footprint reaches column 1 or 9, columns -2..12 on the hole's rows.
+  for (const double x0 : {0.025, 0.05, 0.075}) {
+    SCOPED_TRACE(testing::Message() << "hole from x " << x0);
+    const GroundTruth g = truthOf(sceneWith(
+        "", "  - slab: {x: [-6, 6], y: [-6, 6], top: 0.0, thickness: 0.2, holes: [{x: [" +
+                std::to_string(x0) + ", " + std::to_string(x0 + 1.0) + "], y: [-0.5, 0.5]}]}\n"));
+    // Every drop column lies wholly inside the hole, and on each of its rows the first and the
+    // last of them are reached by a footprint from beside the hole.
+    const auto drops = dropColumns(g);
+    for (const auto& [ix, iy] : drops) {
+      EXPECT_TRUE(ix >= 1 && ix <= 9 && iy >= -5 && iy <= 4) << ix << ", " << iy;
+    }
+    for (int iy = -5; iy <= 4; ++iy) {
+      EXPECT_EQ(drops.count({1, iy}), 1u) << iy;
+      EXPECT_EQ(drops.count({9, iy}), 1u) << iy;
+    }
+    // Columns -4..14 on row 0: columns 0 and 10 have a cell only where their centre is on the
+    // slab (x0 beyond 0.05 for column 0, x0 + 1 beyond 1.05 for column 10).
+    const std::string row = rowAt(g, -4, 19, 0, 0.0);
+    std::string want = "TTHH?.........?HHTT";
+    want[4] = x0 > 0.06 ? 'H' : x0 < 0.04 ? '.' : row[4];
+    want[14] = x0 > 0.06 ? '.' : x0 < 0.04 ? 'H' : row[14];
+    EXPECT_EQ(row, want);
+  }
 }
 
 TEST(TruthDefinitionTest, AFaceSeenOnlyFromBelowIsNeverGround) {

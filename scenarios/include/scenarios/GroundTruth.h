@@ -20,12 +20,14 @@ struct TruthCell {
   TravState state = TravState::kNonTraversable;
   float t = 1.f;  ///< equation (1) on the exact surface; 1 for a drop or a blocked footprint
   float step_m = 0.f, slope_rad = 0.f, roughness_m = 0.f;
-  float support = 0.f;  ///< share of the footprint's columns with ground within the step limit
+  /// Share of the footprint's columns with ground within the step limit anywhere in their
+  /// square (the centre or a corner).
+  float support = 0.f;
   /// Share of the footprint's columns the plane is fitted to: those reached from the cell's own
   /// column without crossing a face (the ground it stands on; a step cuts the footprint).
   float plane_share = 0.f;
   bool blocked = false;    ///< clearance violation
-  bool drop = false;       ///< part of the footprint has no ground within the step limit
+  bool drop = false;       ///< a footprint column's square has no ground within the step limit
   bool drop_only = false;  ///< a hazard for its drop alone (the ground it has would pass)
   bool border = false;     ///< within one cell of a truth border (excluded from scores)
   int level = -1;          ///< index into Scene::levels; -1: in no level (not scored)
@@ -46,7 +48,8 @@ struct TruthCell {
 /// of the estimator): on a grid of the map's resolution (columns centred where the octree's
 /// voxel columns are), every top face of the union of the solids is a ground cell, and the robot
 /// config's footprint radius, clearance, critical values and weights are applied to the exact
-/// surfaces in the footprint disc: ground within the step limit, a drop where there is none, the
+/// surfaces in the footprint disc: ground within the step limit, a drop where a column's square
+/// holds none (its centre and corners: the map's voxel column holds ground anywhere in it), the
 /// tallest face, a least-squares plane (slope, roughness) through the ground reached from the
 /// cell's column without crossing a face, clearance, equation (1).
 /// docs/scenarios.md, "Ground truth", has the definitions and why.
@@ -87,8 +90,9 @@ class GroundTruth {
   double res_;
   int ix0_ = 0, iy0_ = 0, nx_ = 0, ny_ = 0;            // grid incl. a footprint margin
   std::vector<std::vector<Eigen::Vector2f>> columns_;  // solid intervals per column
-  std::vector<std::vector<float>> tops_;
-  std::vector<Eigen::Vector2i> footprint_;  // column offsets within the radius
+  std::vector<std::vector<float>> tops_;               // at the column centre
+  std::vector<std::vector<float>> square_tops_;        // at the centre and the four corners
+  std::vector<Eigen::Vector2i> footprint_;             // column offsets within the radius
   std::vector<TruthCell> cells_;
   std::vector<std::size_t> cell_begin_;  // per column, its first cell; one past the end last
   std::vector<int> drop_columns_;        // of the drop-only cells, flat
