@@ -18,6 +18,7 @@ const char* toString(SceneKind kind) {
     case SceneKind::kSite:
       return "site";
     case SceneKind::kGenerated:
+      // F1 of traversable on each (kindF1): stairs too, whose treads are mixed.
       return "generated";
   }
   return "?";
@@ -60,6 +61,7 @@ Expectations Expectations::forKind(SceneKind kind) {
       e.f1_min = 0.90;
       break;
     case SceneKind::kGenerated:
+      // F1 of traversable on each (kindF1): stairs too, whose treads are mixed.
       e.kind_f1_min[static_cast<int>(SurfaceKind::kFloor)] = 0.95;
       e.kind_f1_min[static_cast<int>(SurfaceKind::kDeck)] = 0.95;
       e.kind_f1_min[static_cast<int>(SurfaceKind::kRamp)] = 0.90;

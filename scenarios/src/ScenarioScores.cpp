@@ -27,7 +27,13 @@ double ScoreSet::precision() const {
 double ScoreSet::recall() const {
   return truth_traversable == 0 ? 1.0 : ratio(true_pos, truth_traversable);
 }
-double ScoreSet::f1() const { return harmonic(precision(), recall()); }
+double ScoreSet::f1() const {
+  // No traversable cell to find and none answered traversable (a kind all hazard, such as a
+  // flight with risers of h*): nothing was missed, nothing claimed wrongly. Spelled out, not
+  // left to the conventions of precision and recall.
+  if (truth_traversable == 0 && true_pos + observed_false_pos == 0) return 1.0;
+  return harmonic(precision(), recall());
+}
 double ScoreSet::hazardRecall() const {
   return hazards_observed == 0 ? 1.0 : ratio(hazards_found, hazards_observed);
 }
@@ -42,7 +48,7 @@ double ScoreSet::unknownShare() const { return ratio(map_unknown, observed); }
 double ScoreSet::mixupRate() const { return ratio(mixups, overlap_answers); }
 
 double kindF1(const ScoreSet& s, SurfaceKind kind) {
-  return kind == SurfaceKind::kStairs || kind == SurfaceKind::kOther ? s.hazardF1() : s.f1();
+  return kind == SurfaceKind::kOther ? s.hazardF1() : s.f1();
 }
 
 CellVerdict judgeCell(const TraversabilityMap& map, const GroundTruth& truth, const TruthCell& c,

@@ -37,7 +37,31 @@ TEST(ScenarioScoresTest, RatesFromCounts) {
   s.mixups = 2;
   EXPECT_NEAR(s.mixupRate(), 0.01, 1e-12);
   EXPECT_DOUBLE_EQ(kindF1(s, SurfaceKind::kFloor), s.f1());
-  EXPECT_DOUBLE_EQ(kindF1(s, SurfaceKind::kStairs), s.hazardF1());
+  EXPECT_DOUBLE_EQ(kindF1(s, SurfaceKind::kStairs), s.f1()) << "treads are mixed, as ramps";
+  EXPECT_DOUBLE_EQ(kindF1(s, SurfaceKind::kOther), s.hazardF1()) << "obstacle tops: hazards";
+  EXPECT_NE(s.f1(), s.hazardF1());
+}
+
+TEST(ScenarioScoresTest, AKindWithNoTraversableCellHasF1OneUnlessTheMapClaimsOne) {
+  // A flight with risers of h*: every tread a hazard. Answered non_traversable or unknown
+  // throughout, nothing was missed and nothing claimed wrongly: F1 1 (the hazards answered
+  // unknown count against hazard recall, not here).
+  ScoreSet s;
+  s.cells = s.observed = s.hazards = s.hazards_observed = 50;
+  s.map_non_traversable = s.hazards_found = 40;
+  s.map_unknown = s.hazards_unknown = 10;
+  EXPECT_DOUBLE_EQ(s.f1(), 1.0);
+  EXPECT_DOUBLE_EQ(kindF1(s, SurfaceKind::kStairs), 1.0);
+  // One tread answered traversable: every traversable claim is wrong, F1 0.
+  s.false_pos = s.observed_false_pos = 1;
+  s.map_unknown = s.hazards_unknown = 9;
+  EXPECT_DOUBLE_EQ(s.precision(), 0.0);
+  EXPECT_DOUBLE_EQ(s.f1(), 0.0);
+  EXPECT_DOUBLE_EQ(kindF1(s, SurfaceKind::kStairs), 0.0);
+  // A kind with traversable cells and no traversable answer: recall 0, F1 0.
+  ScoreSet t;
+  t.cells = t.observed = t.truth_traversable = t.false_neg = t.map_unknown = 20;
+  EXPECT_DOUBLE_EQ(t.f1(), 0.0);
 }
 
 TEST(ScenarioScoresTest, ExpectationsNameWhatWasMissed) {

@@ -37,7 +37,8 @@ struct ScoreSet {
 
   double precision() const;
   double recall() const;
-  /// F1 of `traversable` over the observed cells.
+  /// F1 of `traversable` over the observed cells; 1 when no observed cell is traversable by
+  /// the truth and none is answered traversable (nothing to find, nothing claimed wrongly).
   double f1() const;
   /// F1 of `non_traversable` over the observed cells (hazards found against hazards claimed).
   double hazardF1() const;
@@ -55,10 +56,10 @@ struct ScoreSet {
   double mixupRate() const;
 };
 
-/// The F1 a kind of surface is judged by: of `non_traversable` on stairs and on the tops of
-/// obstacles (by equation (1) every tread of a flight is a hazard for the shipped robot, and so
-/// is nearly every obstacle top, so F1 of traversable says nothing there), of `traversable` on
-/// every other kind.
+/// The F1 a kind of surface is judged by: of `non_traversable` on the tops of obstacles (nearly
+/// every one is a hazard, so F1 of traversable says nothing there), of `traversable` on every
+/// other kind, stairs too: a tread whose footprint meets only its own risers (under h*) is
+/// traversable, so a flight is mixed, as a ramp with drops at its sides is.
 double kindF1(const ScoreSet& s, SurfaceKind kind);
 
 /// Every score of a run: over all scored cells, per level, per kind of surface.
