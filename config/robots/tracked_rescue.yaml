@@ -14,7 +14,7 @@ map:
   max_range_m: 30.0
   sensor_model:                # OctoMap's occupancy model
     prob_hit: 0.7
-    prob_miss: 0.4
+    prob_miss: 0.45
     clamp_min: 0.1192
     clamp_max: 0.971
 

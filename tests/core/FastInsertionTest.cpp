@@ -507,6 +507,9 @@ TEST(FastInsertion, MissesLeftOutOfTheBatchChangeNothing) {
     const unsigned threads = run.threads;
     RobotParams p = test::testParams(res);
     p.max_range_m = 8.0;
+    // OctoMap's miss (-0.41): free space reaches the clamp in five misses, often enough in 24
+    // scans for the mask to matter.
+    p.prob_miss = 0.4;
     if (run.one_miss_clamps) {
       p.prob_hit = 0.55;   // +0.20 a hit
       p.prob_miss = 0.4;   // -0.41 a miss

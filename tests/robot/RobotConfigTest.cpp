@@ -28,7 +28,7 @@ TEST(RobotConfig, ShippedConfigHasTheDocumentedValues) {
   EXPECT_DOUBLE_EQ(p.resolution_m, 0.05);
   EXPECT_DOUBLE_EQ(p.max_range_m, 30.0);
   EXPECT_DOUBLE_EQ(p.prob_hit, 0.7);
-  EXPECT_DOUBLE_EQ(p.prob_miss, 0.4);
+  EXPECT_DOUBLE_EQ(p.prob_miss, 0.45);
   EXPECT_DOUBLE_EQ(p.clamp_min, 0.1192);
   EXPECT_DOUBLE_EQ(p.clamp_max, 0.971);
   EXPECT_DOUBLE_EQ(p.footprint_radius_m, 0.35);

@@ -28,7 +28,7 @@ struct RobotParams {
   double resolution_m = 0.05;  ///< leaf voxel edge [m]
   double max_range_m = 30.0;   ///< endpoints farther than this from the sensor are not inserted
   double prob_hit = 0.7;       ///< occupancy sensor model (OctoMap's defaults)
-  double prob_miss = 0.4;
+  double prob_miss = 0.45;     ///< not OctoMap's 0.4: thin obstacles survive (docs/robot.md)
   double clamp_min = 0.1192;
   double clamp_max = 0.971;
 
