@@ -37,6 +37,8 @@ function(octotrav_add_test name)
   add_executable(${name} ${ARG_SOURCES})
   octotrav_set_warnings(${name})
   target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main ${ARG_LIBS})
+  # Helpers every test may use (TempDir.h).
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/../tests/support)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()

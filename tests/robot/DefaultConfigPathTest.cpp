@@ -3,7 +3,7 @@
 
 #include <filesystem>
 
-#include "TempDir.h"
+#include "RobotTestFiles.h"
 #include "octree_trav/robot/RobotConfig.h"
 #include "octree_trav/robot/internal/ConfigSearch.h"
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "TempDir.h"
+#include "RobotTestFiles.h"
 #include "octree_trav/robot/RobotConfig.h"
 
 namespace octotrav::robot {

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "TempDir.h"
+#include "RobotTestFiles.h"
 #include "octree_trav/robot/RobotDescription.h"
 
 namespace octotrav::robot {

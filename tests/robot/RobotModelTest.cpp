@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "TempDir.h"
+#include "RobotTestFiles.h"
 
 namespace octotrav::robot {
 namespace {

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "TactileTestSupport.h"
+#include "TempDir.h"
 #include "tactile_layer/ContactKinematics.h"
 
 namespace octotrav::tactile {
@@ -67,7 +68,8 @@ TEST_F(PressureRendererTest, ShowsTheGroundSideOfEachFlipperInItsPlace) {
 }
 
 TEST_F(PressureRendererTest, WritesTheRobotPictureWithColoursAtKnownCells) {
-  const std::string dir = test::tempDir();
+  const octotrav::test::TempDir tmp;
+  const std::string dir = tmp.str();
   const std::string path = dir + "/pressure.png";
   PressureRenderer::Config config;
   ASSERT_TRUE(PressureRenderer::writeRobotPng(robot_, path, config).isOk());
@@ -117,7 +119,8 @@ TEST_F(PressureRendererTest, WritesTheProfileSectionAsDataAndPicture) {
   EXPECT_EQ(right_max, 0.0);
   EXPECT_NE(prof.toCsv().find("left,chassis,"), std::string::npos);
 
-  const std::string path = test::tempDir() + "/profile.png";
+  const octotrav::test::TempDir tmp;
+  const std::string path = tmp.str() + "/profile.png";
   ASSERT_TRUE(PressureRenderer::writeProfilePng(prof, path).isOk());
   cairo_surface_t* s = cairo_image_surface_create_from_png(path.c_str());
   ASSERT_EQ(cairo_surface_status(s), CAIRO_STATUS_SUCCESS);

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "TactileTestSupport.h"
+#include "TempDir.h"
 #include "tactile_layer/SequenceRecords.h"
 #include "tactile_layer/TactileRecords.h"
 
@@ -34,7 +35,7 @@ class TactileCommandTest : public ::testing::Test {
  protected:
   void SetUp() override {
     params_ = test::shippedParams();
-    dir_ = test::tempDir();
+    dir_ = tmp_.str();
     RobotFrame f;
     ModuleFrame chassis = test::uniformFrame(params_, "chassis", 1.0, 40);
     chassis.raw[100] = 106;
@@ -44,6 +45,7 @@ class TactileCommandTest : public ::testing::Test {
     ASSERT_TRUE(TactileRecords::writeTactile(frame_file_, {f}).isOk());
   }
   RobotParams params_;
+  octotrav::test::TempDir tmp_;
   std::string dir_;
   std::string frame_file_;
 };
@@ -111,9 +113,10 @@ class SequenceRecordsTest : public ::testing::Test {
  protected:
   void SetUp() override {
     params_ = test::shippedParams();
-    dir_ = test::tempDir();
+    dir_ = tmp_.str();
   }
   RobotParams params_;
+  octotrav::test::TempDir tmp_;
   std::string dir_;
 };
 

@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 #include <octomap/Pointcloud.h>
-#include <stdlib.h>
 
 #include <cmath>
 #include <memory>
@@ -80,16 +79,6 @@ inline std::unique_ptr<TraversabilityMap> flatGroundMap(const RobotParams& param
   auto st = map->insertScanWorld(cloud, octomap::point3d(0.f, 0.f, 3.0f));
   EXPECT_TRUE(st.isOk()) << st.status().message();
   return map;
-}
-
-/// A fresh directory under the system's temporary folder.
-inline std::string tempDir() {
-  std::string tmpl = ::testing::TempDir() + "octotrav_tactile_XXXXXX";
-  std::vector<char> buf(tmpl.begin(), tmpl.end());
-  buf.push_back('\0');
-  const char* d = ::mkdtemp(buf.data());
-  EXPECT_NE(d, nullptr);
-  return d ? std::string(d) : std::string();
 }
 
 }  // namespace octotrav::tactile::test

@@ -5,18 +5,18 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <system_error>
 
-namespace octotrav::robot::test {
+namespace octotrav::test {
 
-/// A fresh directory under the system's temp dir, removed with everything in it at the end.
+/// A fresh directory under the system's temp dir, removed with everything in it at the end, so
+/// that test runs leave nothing behind.
 class TempDir {
  public:
-  TempDir() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "octotrav-robot-XXXXXX");
-    if (mkdtemp(pattern.data()) == nullptr) ADD_FAILURE() << "mkdtemp failed";
+  explicit TempDir(const std::string& prefix = "octotrav-test") {
+    std::string pattern = (std::filesystem::temp_directory_path() / (prefix + "-XXXXXX"));
+    if (mkdtemp(pattern.data()) == nullptr) ADD_FAILURE() << "mkdtemp failed for " << pattern;
     path_ = pattern;
   }
   ~TempDir() {
@@ -27,6 +27,7 @@ class TempDir {
   TempDir& operator=(const TempDir&) = delete;
 
   const std::filesystem::path& path() const { return path_; }
+  std::string str() const { return path_.string(); }
 
   /// Writes `text` to `name` (folders created) and returns its path.
   std::string write(const std::string& name, const std::string& text) const {
@@ -41,15 +42,4 @@ class TempDir {
   std::filesystem::path path_;
 };
 
-inline std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-inline std::string shippedConfigDir() { return OCTOTRAV_TEST_CONFIG_DIR; }
-inline std::string shippedYaml() { return shippedConfigDir() + "/robots/tracked_rescue.yaml"; }
-inline std::string shippedUrdf() { return shippedConfigDir() + "/robots/tracked_rescue.urdf"; }
-
-}  // namespace octotrav::robot::test
+}  // namespace octotrav::test
