@@ -30,6 +30,9 @@ function(octotrav_library name)
   octotrav_set_warnings(${name})
 endfunction()
 
+# Helpers every test may use (TempDir.h, KnownMissReport.h).
+set(OCTOTRAV_TEST_SUPPORT_DIR ${CMAKE_CURRENT_LIST_DIR}/../tests/support)
+
 # octotrav_add_test(name PREFIX core SOURCES ... LIBS ... [LABELS ...])
 # ctest names are PREFIX.Suite.Case so that a part's tests run alone (ctest -R '^core\.').
 function(octotrav_add_test name)
@@ -37,8 +40,7 @@ function(octotrav_add_test name)
   add_executable(${name} ${ARG_SOURCES})
   octotrav_set_warnings(${name})
   target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main ${ARG_LIBS})
-  # Helpers every test may use (TempDir.h).
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/../tests/support)
+  target_include_directories(${name} PRIVATE ${OCTOTRAV_TEST_SUPPORT_DIR})
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()

@@ -8,6 +8,7 @@ octotrav_add_test(scenario_unit_tests PREFIX scenario
 
 add_executable(scenario_scene_test SceneRunTest.cpp)
 octotrav_set_warnings(scenario_scene_test)
+target_include_directories(scenario_scene_test PRIVATE ${OCTOTRAV_TEST_SUPPORT_DIR})
 target_link_libraries(scenario_scene_test PRIVATE GTest::gtest octotrav::octotrav_scenarios
                       octotrav::octotrav_robot)
 

@@ -8,8 +8,8 @@
 #include <iostream>
 #include <string>
 
+#include "KnownMissReport.h"
 #include "octree_trav/robot/RobotConfig.h"
-#include "scenarios/KnownMisses.h"
 #include "scenarios/ScenarioReport.h"
 #include "scenarios/ScenarioRunner.h"
 #include "scenarios/SceneLoader.h"
@@ -22,6 +22,8 @@ std::string g_known_misses;
 
 TEST(SceneRun, MeetsExpectations) {
   ASSERT_FALSE(g_scene_file.empty()) << "usage: scenario_scene_test SCENE.yaml";
+  auto known = octotrav::test::knownMissesFrom(g_known_misses);
+  ASSERT_TRUE(known.isOk()) << known.status().message();
   auto robot = octotrav::robot::loadRobotConfig(octotrav::robot::defaultRobotConfigPath());
   ASSERT_TRUE(robot.isOk()) << robot.status().message();
   auto scene = octotrav::scenarios::loadScene(g_scene_file);
@@ -40,28 +42,7 @@ TEST(SceneRun, MeetsExpectations) {
   }
   EXPECT_GT(r->scans, 0);
   EXPECT_GT(r->scores.front().cells, 0u);
-  octotrav::scenarios::KnownMisses known;
-  if (!g_known_misses.empty()) {
-    auto k = octotrav::scenarios::KnownMisses::load(g_known_misses);
-    ASSERT_TRUE(k.isOk()) << k.status().message();
-    known = std::move(*k);
-  }
-  std::size_t listed = 0;
-  for (const std::string& f : r->failures) {
-    if (known.contains(scene->name, octotrav::scenarios::missedCheck(f))) {
-      std::cout << "KNOWN MISS " << scene->name << ": " << f << "\n";
-      ++listed;
-    } else {
-      ADD_FAILURE() << scene->name << ": " << f;
-    }
-  }
-  for (const std::string& check : known.checksOf(scene->name)) {
-    bool missed = false;
-    for (const std::string& f : r->failures) {
-      missed = missed || octotrav::scenarios::missedCheck(f) == check;
-    }
-    if (!missed) std::cout << "MET NOW " << scene->name << ": " << check << ": remove its line\n";
-  }
+  const std::size_t listed = octotrav::test::reportKnownMisses(*known, scene->name, r->failures);
   if (listed > 0 && !HasFailure()) {
     GTEST_SKIP() << scene->name << ": " << listed << " known miss(es) of the estimator, above";
   }

@@ -7,6 +7,7 @@ octotrav_add_test(truth_unit_tests PREFIX truth
 
 add_executable(truth_world_test TruthWorldTest.cpp)
 octotrav_set_warnings(truth_world_test)
+target_include_directories(truth_world_test PRIVATE ${OCTOTRAV_TEST_SUPPORT_DIR})
 target_link_libraries(truth_world_test PRIVATE GTest::gtest octotrav::octotrav_scenarios
                       octotrav::octotrav_robot)
 

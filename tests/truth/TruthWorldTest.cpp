@@ -11,8 +11,8 @@
 #include <iostream>
 #include <string>
 
+#include "KnownMissReport.h"
 #include "octree_trav/robot/RobotConfig.h"
-#include "scenarios/KnownMisses.h"
 #include "scenarios/ScenarioReport.h"
 #include "scenarios/ScenarioRunner.h"
 #include "scenarios/SceneLoader.h"
@@ -30,12 +30,8 @@ constexpr std::size_t kMinObservedHazards = 300;
 TEST(TruthWorld, MeetsTheTargets) {
   ASSERT_TRUE(g_resolution == "0.05" || g_resolution == "0.10")
       << "usage: truth_world_test SEED 0.05|0.10 [KNOWN_MISSES]";
-  KnownMisses known;
-  if (!g_known_misses.empty()) {
-    auto k = KnownMisses::load(g_known_misses);
-    ASSERT_TRUE(k.isOk()) << k.status().message();
-    known = std::move(*k);
-  }
+  auto known = octotrav::test::knownMissesFrom(g_known_misses);
+  ASSERT_TRUE(known.isOk()) << known.status().message();
   auto robot = octotrav::robot::loadRobotConfig(octotrav::robot::defaultRobotConfigPath());
   ASSERT_TRUE(robot.isOk()) << robot.status().message();
   ASSERT_DOUBLE_EQ(robot->resolution_m, 0.05) << "the shipped configuration is the 0.05 m run";
@@ -57,23 +53,7 @@ TEST(TruthWorld, MeetsTheTargets) {
   EXPECT_GE(r->scores.front().hazards_observed, kMinObservedHazards)
       << scene->name << ": a generated world has at least 300 observed hazard cells";
 
-  std::size_t listed = 0;
-  for (const std::string& f : r->failures) {
-    if (known.contains(scene->name, missedCheck(f))) {
-      std::cout << "KNOWN MISS " << scene->name << ": " << f << "\n";
-      ++listed;
-    } else {
-      ADD_FAILURE() << scene->name << ": " << f;
-    }
-  }
-  for (const std::string& check : known.checksOf(scene->name)) {
-    bool missed = false;
-    for (const std::string& f : r->failures) missed = missed || missedCheck(f) == check;
-    if (!missed) {
-      std::cout << "MET NOW " << scene->name << ": " << check
-                << " is listed as a known miss but was met: remove its line\n";
-    }
-  }
+  const std::size_t listed = octotrav::test::reportKnownMisses(*known, scene->name, r->failures);
   if (listed > 0 && !HasFailure()) {
     GTEST_SKIP() << scene->name << ": " << listed << " known miss(es) of the estimator, above";
   }
