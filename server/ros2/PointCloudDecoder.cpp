@@ -64,6 +64,13 @@ Result<DecodedCloud> decodePointCloud(const PointCloudIn& c, std::size_t max_poi
     }
     offset[a] = found->offset;
   }
+  // Rows of no points carry no bytes, so nothing below would bound a loop over them: a 61-byte
+  // sample declaring 4e9 empty rows kept the decoder busy for seconds. An empty cloud has at most
+  // one row.
+  if (c.width == 0 && c.height > 1) {
+    return Status::invalid("PointCloud2: height " + std::to_string(c.height) +
+                           " rows of width 0 (an empty cloud has height 0 or 1)");
+  }
   const uint64_t points = static_cast<uint64_t>(c.height) * c.width;
   if (points > max_points) {
     return Status::invalid("PointCloud2: " + std::to_string(points) + " points, at most " +

@@ -142,6 +142,19 @@ void expectRefused(const PointCloudIn& c, const std::string& needle) {
   EXPECT_NE(r.status().message().find(needle), std::string::npos) << r.status().message();
 }
 
+TEST(PointCloudDecoder, EmptyRowsAreRefusedNotWalked) {
+  // Found by fuzzing: width 0 and row_step 0 pass every size check (height x width = 0) and
+  // the rows were walked one by one, 4e9 of them.
+  std::vector<uint8_t> data;
+  PointCloudIn c = makeCloud({}, Layout{}, data);
+  c.height = 4000000000u;
+  expectRefused(c, "height 4000000000 rows of width 0");
+  c.height = 0;
+  auto none = decodePointCloud(c, 1000);
+  ASSERT_TRUE(none) << none.status().message();
+  EXPECT_EQ(none->points, 0u);
+}
+
 TEST(PointCloudDecoder, UnusableLayoutsAreRefusedNamingTheProblem) {
   std::vector<uint8_t> data;
   PointCloudIn c = makeCloud(kPts, Layout{}, data);
