@@ -36,16 +36,19 @@ if(OCTOTRAV_BUILD_TESTS)
   enable_testing()
 endif()
 
-# Dependency order: core -> robot loader -> tactile -> scenarios -> idl -> server -> clients -> tools.
+# Dependency order: core -> robot loader -> tactile -> scenarios -> command line -> idl -> server
+# -> clients -> tools.
 set(_octotrav_dds_parts idl server clients/cpp clients/python)
-foreach(part octree_trav tactile_layer scenarios idl server clients/cpp clients/python tools)
+foreach(part octree_trav tactile_layer scenarios command_line idl server clients/cpp clients/python
+             tools)
   if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt OR
      NOT (OCTOTRAV_PARTS STREQUAL "all" OR part IN_LIST OCTOTRAV_PARTS))
     continue()
   endif()
   if((part IN_LIST _octotrav_dds_parts AND NOT OCTOTRAV_BUILD_DDS) OR
      (part STREQUAL "clients/python" AND NOT OCTOTRAV_BUILD_PYTHON) OR
-     (part STREQUAL "tools" AND NOT OCTOTRAV_BUILD_TOOLS))
+     (part STREQUAL "tools" AND NOT OCTOTRAV_BUILD_TOOLS) OR
+     (part STREQUAL "command_line" AND NOT (OCTOTRAV_BUILD_TOOLS OR OCTOTRAV_BUILD_DDS)))
     continue()
   endif()
   add_subdirectory(${part})

@@ -51,6 +51,13 @@ if(OCTOTRAV_BUILD_DDS)
   find_package(CycloneDDS 0.10 REQUIRED)
 endif()
 
+if(OCTOTRAV_BUILD_TOOLS OR OCTOTRAV_BUILD_DDS)
+  # The command lines of octotrav and octotrav-server (Debian's libcli11-dev, header only), and
+  # their man pages, made from their --help at build time.
+  find_package(CLI11 2.1 REQUIRED)
+  find_program(OCTOTRAV_HELP2MAN help2man REQUIRED)
+endif()
+
 if(OCTOTRAV_BUILD_PYTHON)
   # Debian's interpreter is the one with python3-numpy and python3-pytest; another python3 may
   # come first on PATH.

@@ -45,3 +45,27 @@ function(octotrav_add_test name)
     DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS "${ARG_PREFIX};${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT} ENVIRONMENT "${ARG_ENV}")
 endfunction()
+
+# octotrav_man_page(target SUMMARY "..." [HELP_OPTION --help-all]): the man page
+# share/man/man1/<program>.1 of the build tree, made by help2man from the built program's help
+# and --version (so it lists every option the program has), and installed.
+function(octotrav_man_page target)
+  cmake_parse_arguments(ARG "" "SUMMARY;HELP_OPTION" "" ${ARGN})
+  if(NOT ARG_HELP_OPTION)
+    set(ARG_HELP_OPTION --help)
+  endif()
+  get_target_property(_program ${target} OUTPUT_NAME)
+  if(NOT _program)
+    set(_program ${target})
+  endif()
+  set(_dir ${CMAKE_BINARY_DIR}/share/man/man1)
+  add_custom_command(OUTPUT ${_dir}/${_program}.1
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${_dir}
+    COMMAND ${OCTOTRAV_HELP2MAN} --no-info --name=${ARG_SUMMARY} --help-option=${ARG_HELP_OPTION}
+            --version-option=--version --output=${_dir}/${_program}.1 $<TARGET_FILE:${target}>
+    DEPENDS ${target}
+    COMMENT "help2man ${_program}"
+    VERBATIM)
+  add_custom_target(${target}_man_page ALL DEPENDS ${_dir}/${_program}.1)
+  install(FILES ${_dir}/${_program}.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+endfunction()
