@@ -17,6 +17,12 @@ octotrav_library(octotrav_ros2_io STATIC SOURCES
   ros2/GridMessage.cpp ros2/SurfaceMarkers.cpp)
 target_link_libraries(octotrav_ros2_io PUBLIC octotrav::octotrav_map_service)
 
+# The program's command line and log, without DDS, so that tests parse and log as it does.
+octotrav_library(octotrav_server_cli STATIC SOURCES ServerOptions.cpp LogLevel.cpp Logger.cpp
+  RefusalLog.cpp)
+target_link_libraries(octotrav_server_cli PUBLIC octotrav::octotrav_ros2_io
+  octotrav::octotrav_command_line)
+
 if(NOT OCTOTRAV_BUILD_DDS)
   return()
 endif()
@@ -27,7 +33,9 @@ octotrav_library(octotrav_dds_adapter STATIC SOURCES dds/Conversions.cpp dds/Dds
 target_link_libraries(octotrav_dds_adapter PUBLIC octotrav::octotrav_map_service octotrav::idl
   octotrav::octotrav_ros2_io)
 
-add_executable(octotrav-server main.cpp ServerOptions.cpp)
+add_executable(octotrav-server main.cpp)
 octotrav_set_warnings(octotrav-server)
-target_link_libraries(octotrav-server PRIVATE octotrav::octotrav_dds_adapter octotrav::octotrav_robot)
+target_link_libraries(octotrav-server PRIVATE octotrav::octotrav_dds_adapter octotrav::octotrav_robot
+  octotrav::octotrav_server_cli)
 install(TARGETS octotrav-server RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+octotrav_man_page(octotrav-server SUMMARY "the OctoTrav traversability map service over DDS")

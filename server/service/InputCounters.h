@@ -2,9 +2,11 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <string>
+#include <utility>
 
 namespace octotrav::server {
 
@@ -25,11 +27,26 @@ class InputCounters {
     st.last = now;
     ++st.count;
   }
+  /// Told of every refusal after it is counted (the server's log).
+  using RefusalListener =
+      std::function<void(const std::string& reason, const std::string& message)>;
+
   /// Counts one refusal and remembers its message as the last error.
   void refused(const std::string& reason, const std::string& message, uint64_t n = 1) {
+    RefusalListener listener;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      refused_[reason] += n;
+      last_error_ = message;
+      listener = listener_;
+    }
+    // Outside the lock: a listener may be slow (it writes a line) or read the counts.
+    if (listener) listener(reason, message);
+  }
+  /// Replaces the refusal listener (empty: none).
+  void setRefusalListener(RefusalListener listener) {
     std::lock_guard<std::mutex> lock(mutex_);
-    refused_[reason] += n;
-    last_error_ = message;
+    listener_ = std::move(listener);
   }
   uint64_t count(Stream s) const {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -59,6 +76,7 @@ class InputCounters {
   StreamState streams_[kStreams];
   std::map<std::string, uint64_t> refused_;
   std::string last_error_;
+  RefusalListener listener_;
 };
 
 }  // namespace octotrav::server

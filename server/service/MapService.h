@@ -84,6 +84,10 @@ class MapService {
   void countRefusal(const std::string& reason, const std::string& message) {
     counters_.refused(reason, message);
   }
+  /// Tells listener of every refusal, the service's and countRefusal()'s (empty: none).
+  void setRefusalListener(InputCounters::RefusalListener listener) {
+    counters_.setRefusalListener(std::move(listener));
+  }
   /// Of the changes applied so far: the traversability updates the second copy took from the
   /// first, and those it had to compute itself (never, while the copies stay equal).
   /// With threads chosen per scan (config threads 0): the policy, to see what it measured.

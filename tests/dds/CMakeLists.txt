@@ -26,17 +26,27 @@ if(TARGET octotrav::octotrav_tactile)
   target_compile_definitions(dds_server_test PRIVATE OCTOTRAV_HAVE_TACTILE)
 endif()
 
+# octotrav_dds_server_test(name SOURCES ... LIBS ...): a test that starts the real server
+# (support/ServerProcess) and talks to it over the loopback configuration.
+function(octotrav_dds_server_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  octotrav_add_test(${name} PREFIX dds
+    SOURCES ${ARG_SOURCES} support/ServerProcess.cpp
+    LIBS octotrav::octotrav_client octotrav::octotrav_core ${ARG_LIBS}
+    ENV ${_dds_env}
+    TIMEOUT 600)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    OCTOTRAV_SERVER_PATH="$<TARGET_FILE:octotrav-server>"
+    OCTOTRAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(${name} octotrav-server)
+endfunction()
+
 # --refresh-every and --refresh-idle-ms on the real server.
-octotrav_add_test(dds_refresh_test PREFIX dds
-  SOURCES DdsRefreshTest.cpp support/ServerProcess.cpp
-  LIBS octotrav::octotrav_client octotrav::octotrav_core octotrav::octotrav_robot
-  ENV ${_dds_env}
-  TIMEOUT 600)
-target_include_directories(dds_refresh_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(dds_refresh_test PRIVATE
-  OCTOTRAV_SERVER_PATH="$<TARGET_FILE:octotrav-server>"
-  OCTOTRAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(dds_refresh_test octotrav-server)
+octotrav_dds_server_test(dds_refresh_test SOURCES DdsRefreshTest.cpp LIBS octotrav::octotrav_robot)
+
+# The domain order and the log levels on the real server.
+octotrav_dds_server_test(dds_command_line_test SOURCES DdsCommandLineTest.cpp)
 
 # The server's map scheme, without DDS.
 octotrav_add_test(dds_left_right_map_test PREFIX dds
@@ -63,9 +73,10 @@ octotrav_add_test(dds_map_service_prediction_memo_test PREFIX dds
   SOURCES MapServicePredictionMemoTest.cpp
   LIBS octotrav::octotrav_map_service)
 
+# The server's options, the domain order and its log, without DDS.
 octotrav_add_test(dds_server_options_test PREFIX dds
-  SOURCES ServerOptionsTest.cpp ${PROJECT_SOURCE_DIR}/server/ServerOptions.cpp
-  LIBS octotrav::octotrav_map_service)
+  SOURCES ServerOptionsTest.cpp DomainOrderTest.cpp ServerLogTest.cpp
+  LIBS octotrav::octotrav_server_cli)
 
 # The ROS 2 interface files of idl/octotrav_msgs/ are what the IDL says.
 add_test(NAME dds.idl_matches_ros2_interfaces

@@ -1,6 +1,9 @@
 // The command line of octotrav-server: every bad option or value is named in the message.
 #include <gtest/gtest.h>
 
+#include <optional>
+#include <utility>
+
 #include "server/ServerOptions.h"
 
 namespace octotrav::server {
@@ -107,6 +110,84 @@ TEST(ServerOptions, RefusesBadOptionsNamingThem) {
   expectRefused({"--refresh-idle-ms", "600001"}, "--refresh-idle-ms '600001'");
   expectRefused({"--refresh-idle-ms", "99999999999"}, "--refresh-idle-ms '99999999999'");
   expectRefused({"--refresh-idle-ms"}, "--refresh-idle-ms needs a value");
+}
+
+TEST(ServerOptions, ValuesAfterAnEqualsSignAsAfterASpace) {
+  auto o = ServerOptions::parse({"--domain=5", "--map=m.ot", "--autosave=2", "--threads=auto",
+                                 "--refresh-every=3", "--log-level=debug"});
+  ASSERT_TRUE(o) << o.status().message();
+  EXPECT_EQ(o->domain, std::optional<uint32_t>(5u));
+  EXPECT_EQ(o->map, "m.ot");
+  EXPECT_DOUBLE_EQ(o->autosave_s, 2.0);
+  EXPECT_EQ(o->refresh_every, 3u);
+  EXPECT_EQ(o->log_level, LogLevel::kDebug);
+  // A value that starts with '-' still is the option's value, and still refused by its check.
+  auto negative = ServerOptions::parse({"--autosave=-1"});
+  ASSERT_FALSE(negative);
+  EXPECT_NE(negative.status().message().find("--autosave '-1'"), std::string::npos);
+}
+
+TEST(ServerOptions, LogLevelInfoByDefaultOrNamed) {
+  auto d = ServerOptions::parse({});
+  ASSERT_TRUE(d);
+  EXPECT_EQ(d->log_level, LogLevel::kInfo);
+  for (const auto& [name, level] :
+       {std::pair{"error", LogLevel::kError}, std::pair{"warn", LogLevel::kWarn},
+        std::pair{"debug", LogLevel::kDebug}}) {
+    auto o = ServerOptions::parse({"--log-level", name});
+    ASSERT_TRUE(o) << name;
+    EXPECT_EQ(o->log_level, level);
+  }
+  auto bad = ServerOptions::parse({"--log-level", "loud"});
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.status().message().find("--log-level 'loud' is not error, warn, info or debug"),
+            std::string::npos)
+      << bad.status().message();
+}
+
+TEST(ServerOptions, HelpAndVersionStopBeforeTheValuesAreChecked) {
+  auto help = ServerOptions::parse({"--threads", "many", "--help"});
+  ASSERT_TRUE(help) << help.status().message();
+  EXPECT_TRUE(help->help);
+  auto version = ServerOptions::parse({"--version"});
+  ASSERT_TRUE(version);
+  EXPECT_TRUE(version->version);
+  EXPECT_FALSE(version->help);
+}
+
+TEST(ServerOptions, HelpNamesEveryOption) {
+  const std::string help = ServerOptions::usage();
+  EXPECT_EQ(help.rfind("usage: octotrav-server", 0), 0u) << help;
+  for (const char* opt : {"--robot CONFIG",
+                          "--map MAP.ot",
+                          "--save-to MAP.ot",
+                          "--autosave SECONDS",
+                          "--domain N",
+                          "--refresh-every N",
+                          "--refresh-idle-ms MS",
+                          "--threads N|auto",
+                          "--prediction-memo on|off",
+                          "--log-level LEVEL",
+                          "--cloud-topic NAME",
+                          "--map-frame NAME",
+                          "--pose-topic NAME",
+                          "--pose-frame NAME",
+                          "--tf-wait SECONDS",
+                          "--floors NAME:HEIGHT[,...]",
+                          "--grid-rate HZ",
+                          "--marker-rate HZ",
+                          "--version",
+                          "--help",
+                          "ROS_DOMAIN_ID"}) {
+    EXPECT_NE(help.find(opt), std::string::npos) << opt << " in\n" << help;
+  }
+}
+
+TEST(ServerOptions, PositionalArgumentsAreRefused) {
+  auto o = ServerOptions::parse({"map.ot"});
+  ASSERT_FALSE(o);
+  EXPECT_NE(o.status().message().find("unexpected argument 'map.ot'"), std::string::npos)
+      << o.status().message();
 }
 
 }  // namespace

@@ -41,8 +41,8 @@ if(TARGET octotrav-server AND TARGET octotrav_client)
   endif()
 
   octotrav_add_test(ros2_options_test PREFIX ros2
-    SOURCES Ros2OptionsTest.cpp ${PROJECT_SOURCE_DIR}/server/ServerOptions.cpp
-    LIBS octotrav::octotrav_map_service)
+    SOURCES Ros2OptionsTest.cpp
+    LIBS octotrav::octotrav_server_cli)
   target_compile_definitions(ros2_options_test PRIVATE
     OCTOTRAV_SERVER_PATH="$<TARGET_FILE:octotrav-server>")
   add_dependencies(ros2_options_test octotrav-server)

@@ -25,12 +25,23 @@ void ServerProcess::useLoopbackConfig() {
 
 ServerProcess::ServerProcess(uint32_t domain, const std::vector<std::string>& extra_args,
                              const std::string& log_path) {
-  useLoopbackConfig();
-  std::vector<std::string> args = {serverPath(), "--domain", std::to_string(domain)};
+  std::vector<std::string> args = {"--domain", std::to_string(domain)};
   args.insert(args.end(), extra_args.begin(), extra_args.end());
+  start(args, {}, log_path);
+}
+
+ServerProcess::ServerProcess(const Launch& launch, const std::string& log_path) {
+  start(launch.args, launch.env, log_path);
+}
+
+void ServerProcess::start(std::vector<std::string> args, const std::vector<std::string>& env,
+                          const std::string& log_path) {
+  useLoopbackConfig();
+  args.insert(args.begin(), serverPath());
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
+  std::vector<std::string> env_entries = env;  // putenv keeps the pointers: they must live on
   pid_ = fork();
   if (pid_ < 0) throw std::runtime_error("ServerProcess: fork failed");
   if (pid_ == 0) {
@@ -40,6 +51,7 @@ ServerProcess::ServerProcess(uint32_t domain, const std::vector<std::string>& ex
       dup2(fd, 2);
       close(fd);
     }
+    for (std::string& e : env_entries) putenv(e.data());
     execv(argv[0], argv.data());
     _exit(127);
   }

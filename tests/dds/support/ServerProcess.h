@@ -15,6 +15,13 @@ class ServerProcess {
   /// Starts the server: --domain domain plus extra arguments. Output goes to log_path.
   ServerProcess(uint32_t domain, const std::vector<std::string>& extra_args,
                 const std::string& log_path);
+  /// The arguments and environment of a server started without the test's --domain.
+  struct Launch {
+    std::vector<std::string> args;  ///< exactly these (no --domain added)
+    std::vector<std::string> env;   ///< "NAME=VALUE" each, on top of this process' environment
+  };
+  /// Starts the server as `launch` says: to test how the domain is chosen.
+  ServerProcess(const Launch& launch, const std::string& log_path);
   ~ServerProcess();
   ServerProcess(const ServerProcess&) = delete;
   ServerProcess& operator=(const ServerProcess&) = delete;
@@ -33,6 +40,9 @@ class ServerProcess {
   static void useLoopbackConfig();
 
  private:
+  void start(std::vector<std::string> args, const std::vector<std::string>& env,
+             const std::string& log_path);
+
   pid_t pid_ = -1;
   int status_ = 0;
   bool reaped_ = false;

@@ -32,6 +32,13 @@ enum TestDomain : uint32_t {
   kDomainRefreshSave = 130,
   kDomainRefreshShutdown = 131,
   kDomainRefreshZero = 132,
+  kDomainFromRosDomainId = 133,
+  kDomainOptionOverEnv = 134,
+  kDomainOptionOverEnvDecoy = 135,
+  kDomainLogLevels = 136,
+  kDomainLogQuiet = 137,
+  kDomainLogDebug = 138,
+  kDomainEnvNotConsulted = 139,
   // ros2. tests
   kDomainCdrGolden = 190,
   kDomainRos2Grid = 191,
