@@ -5,8 +5,10 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <utility>
 
 #include "BaselineOctomap.h"
+#include "BuildProgress.h"
 #include "Commands.h"
 #include "PointCloudReader.h"
 #include "RobotParamsSource.h"
@@ -23,39 +25,46 @@ namespace octotrav::cli {
 
 namespace {
 
-constexpr const char* kBuildHelp =
-    R"(usage: octotrav build [--robot CONFIG] [--resolution M] [--max-range M] [--voxel M]
-                      [--pose x,y,z,qw,qx,qy,qz]... [--skip-bad] [--baseline-octomap]
-                      --out MAP.ot INPUT...
-
-Builds a traversability map from scans and writes it to MAP.ot (atomically).
+constexpr const char* kBuildFooter =
+    R"(Builds a traversability map from scans and writes it to MAP.ot (atomically).
 INPUT is a scan sequence folder (poses.csv + PCD, PLY or KITTI .bin files in the sensor frame),
 an OctoMap .graph scan graph, or PCD/PLY/.bin files in the sensor frame placed by --pose (one
 --pose for all files, or one per file in order). A .bin file is KITTI's Velodyne format:
 float32 x, y, z, remission per point, little endian, no header.
 
-  --robot CONFIG       robot YAML (default: the shipped tracked_rescue.yaml)
-  --resolution M       voxel edge [m] (default: the robot config's)
-  --max-range M        endpoints farther than M [m] from the sensor only clear space
-  --voxel M            voxel-grid downsampling of each scan before insertion [m]
-  --skip-bad           go on past unreadable scans and bad poses.csv rows, counting them
-  --baseline-octomap   also time plain octomap::OcTree::insertPointCloud on the same points
-  --out MAP.ot         output map (required)
-
-A progress line is drawn on stderr when it is a terminal. The summary (key: value lines) goes
-to stderr: the result of build is the map file, stdout stays empty.
-Exit 0 ok, 2 bad usage or input.
-)";
+On a terminal a progress line on stderr shows the scan (i/N) and the phase: inserting,
+updating traversability, saving; elsewhere (a pipe, a file) nothing but the summary.
+The summary (key: value lines) goes to stderr: the result of build is the map file, stdout
+stays empty. Exit 0 ok, 2 bad usage or input.)";
 
 struct BuildOptions {
   std::string robot, out;
-  std::optional<double> resolution, max_range;
-  double voxel = 0;
+  std::optional<std::string> resolution, max_range, voxel;  // as given, checked in runBuild()
   bool skip_bad = false, baseline = false;
   std::vector<std::string> poses, inputs;
 };
 
+/// The numbers of BuildOptions, checked.
+struct BuildNumbers {
+  std::optional<double> resolution, max_range;
+  double voxel = 0;
+};
+
 enum class InputKind { kSequence, kGraph, kCloud };
+
+/// One input, read ahead (poses.csv rows, the graph) so that every scan is counted before the
+/// first is inserted.
+struct PlannedInput {
+  InputKind kind = InputKind::kCloud;
+  std::string path;
+  octomap::pose6d pose;                       // kCloud
+  std::unique_ptr<octomap::ScanGraph> graph;  // kGraph
+  std::vector<SequenceEntry> sequence;        // kSequence
+  std::size_t scans() const {
+    if (kind == InputKind::kGraph) return graph->size();
+    return kind == InputKind::kSequence ? sequence.size() : 1;
+  }
+};
 
 struct Totals {
   std::size_t scans = 0, skipped = 0, points_in = 0, points_used = 0;
@@ -66,7 +75,13 @@ struct Totals {
 
 class Builder {
  public:
-  Builder(const BuildOptions& o, TraversabilityMap& map) : o_(o), map_(map) {}
+  Builder(const BuildOptions& o, double voxel, TraversabilityMap& map, BuildProgress& progress)
+      : o_(o), voxel_(voxel), map_(map), progress_(progress) {}
+
+  /// The next scan is about to be inserted (or found bad): the progress line shows it.
+  void next(const std::string& where) {
+    progress_.inserting(++started_, totals_.skipped, where, totals_.points_used);
+  }
 
   // Returns false when the build must stop (a bad scan without --skip-bad).
   bool insert(const std::string& where, const octomap::Pointcloud& points,
@@ -87,12 +102,11 @@ class Builder {
     totals_.seconds_insert += s.seconds_insert;
     totals_.seconds_trav += s.seconds_traversability;
     if (o_.baseline) baseline_.addScan(points, pose);
-    progress(where);
     return true;
   }
 
   bool insertFile(const std::string& path, const octomap::pose6d& pose) {
-    Result<LoadedCloud> cloud = readPointCloud(path, o_.voxel);
+    Result<LoadedCloud> cloud = readPointCloud(path, voxel_);
     if (!cloud.isOk()) return bad(path, cloud.status().message());
     totals_.nonfinite += cloud->removed_nonfinite;
     totals_.no_return += cloud->removed_no_return;
@@ -103,7 +117,7 @@ class Builder {
   }
 
   bool bad(const std::string& where, const std::string& message) {
-    endProgress();
+    progress_.end();
     if (!o_.skip_bad) {
       std::cerr << "octotrav build: " << message
                 << (message.find(where) == std::string::npos ? " (" + where + ")" : "")
@@ -115,67 +129,32 @@ class Builder {
     return true;
   }
 
-  void progress(const std::string& where) {
-    if (!stderrIsTerminal()) return;
-    std::fprintf(stderr, "\r\033[Kscan %zu (%zu skipped): %s, %zu points", totals_.scans,
-                 totals_.skipped, where.c_str(), totals_.points_used);
-    std::fflush(stderr);
-    progress_drawn_ = true;
-  }
-  void endProgress() {
-    if (progress_drawn_) std::fputc('\n', stderr);
-    progress_drawn_ = false;
-  }
-
   const Totals& totals() const { return totals_; }
   const BaselineOctomap& baseline() const { return baseline_; }
 
  private:
   const BuildOptions& o_;
+  double voxel_;
   TraversabilityMap& map_;
+  BuildProgress& progress_;
   Totals totals_;
   BaselineOctomap baseline_;
-  bool progress_drawn_ = false;
+  std::size_t started_ = 0;
 };
 
-// Parses the command line; returns an exit code when it must stop (help or bad usage).
-std::optional<int> parseOptions(const Args& args, BuildOptions& o) {
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&](std::string& out) {
-      if (i + 1 >= args.size()) return false;
-      out = args[++i];
-      return true;
-    };
-    std::string v, err;
-    if (isHelpFlag(a)) {
-      std::cout << kBuildHelp;
-      return kExitOk;
-    } else if (a == "--robot" || a == "--out" || a == "--pose" || a == "--resolution" ||
-               a == "--max-range" || a == "--voxel") {
-      if (!value(v)) return failUsage("build", a + " needs a value");
-      if (a == "--robot") o.robot = v;
-      if (a == "--out") o.out = v;
-      if (a == "--pose") o.poses.push_back(v);
-      double d = 0;
-      if (a == "--resolution" || a == "--max-range" || a == "--voxel") {
-        if (!parsePositiveOption(a, v, d, err)) return failUsage("build", err);
-        if (a == "--resolution") o.resolution = d;
-        if (a == "--max-range") o.max_range = d;
-        if (a == "--voxel") o.voxel = d;
-      }
-    } else if (a == "--skip-bad") {
-      o.skip_bad = true;
-    } else if (a == "--baseline-octomap") {
-      o.baseline = true;
-    } else if (a.size() > 1 && a[0] == '-') {
-      return failUsage("build", "unknown option '" + a + "' (see octotrav build --help)");
-    } else {
-      o.inputs.push_back(a);
-    }
+// Checks the numbers given; returns an exit code when one is bad.
+std::optional<int> checkNumbers(const BuildOptions& o, BuildNumbers& n) {
+  const std::pair<const char*, const std::optional<std::string>*> given[] = {
+      {"--resolution", &o.resolution}, {"--max-range", &o.max_range}, {"--voxel", &o.voxel}};
+  for (const auto& [option, text] : given) {
+    if (!*text) continue;
+    double d = 0;
+    std::string err;
+    if (!parsePositiveOption(option, **text, d, err)) return failUsage("build", err);
+    if (text == &o.resolution) n.resolution = d;
+    if (text == &o.max_range) n.max_range = d;
+    if (text == &o.voxel) n.voxel = d;
   }
-  if (o.out.empty()) return failUsage("build", "--out MAP.ot is required");
-  if (o.inputs.empty()) return failUsage("build", "no INPUT given (see octotrav build --help)");
   return std::nullopt;
 }
 
@@ -240,27 +219,17 @@ void printSummary(const Totals& t, const TraversabilityMap& map, const BuildOpti
   std::fprintf(stderr, "map: %s\n", o.out.c_str());
 }
 
-}  // namespace
-
-int runBuild(const Args& args) {
-  BuildOptions o;
-  if (std::optional<int> stop = parseOptions(args, o)) return *stop;
-
-  Result<RobotParams> loaded = loadRobotParams(o.robot);
-  if (!loaded.isOk()) return failUsage("build", loaded.status().message());
-  RobotParams params = loaded.value();
-  if (o.resolution) params.resolution_m = *o.resolution;
-  if (o.max_range) params.max_range_m = *o.max_range;
-  if (Status v = params.validate(); !v.isOk()) return failUsage("build", v.message());
-
-  // Classify every input and check the poses of loose files before any work is done.
-  std::vector<InputKind> kinds;
+/// Reads every input ahead and checks the poses of loose files; an exit code when one is bad.
+std::optional<int> planInputs(const BuildOptions& o, std::vector<PlannedInput>& plan) {
   std::size_t clouds = 0;
   for (const std::string& in : o.inputs) {
     Result<InputKind> k = classify(in);
     if (!k.isOk()) return failUsage("build", k.status().message());
-    kinds.push_back(k.value());
-    if (k.value() == InputKind::kCloud) ++clouds;
+    PlannedInput p;
+    p.kind = k.value();
+    p.path = in;
+    if (p.kind == InputKind::kCloud) ++clouds;
+    plan.push_back(std::move(p));
   }
   std::vector<octomap::pose6d> cloud_poses;
   for (const std::string& p : o.poses) {
@@ -277,6 +246,65 @@ int runBuild(const Args& args) {
   if (clouds == 0 && !cloud_poses.empty()) {
     return failUsage("build", "--pose applies to PCD/PLY inputs only");
   }
+  std::size_t cloud_index = 0;
+  for (PlannedInput& p : plan) {
+    if (p.kind == InputKind::kCloud) {
+      p.pose = cloud_poses.size() == 1 ? cloud_poses[0] : cloud_poses[cloud_index];
+      ++cloud_index;
+    } else if (p.kind == InputKind::kGraph) {
+      Result<std::unique_ptr<octomap::ScanGraph>> graph = readScanGraph(p.path);
+      if (!graph.isOk()) return failUsage("build", graph.status().message());
+      p.graph = std::move(graph.value());
+    } else {
+      Result<std::vector<SequenceEntry>> seq = readScanSequence(p.path);
+      if (!seq.isOk()) return failUsage("build", seq.status().message());
+      p.sequence = std::move(seq.value());
+    }
+  }
+  return std::nullopt;
+}
+
+/// Inserts every scan of one input; false when the build must stop.
+bool insertInput(const PlannedInput& p, Builder& builder, TraversabilityMap& map) {
+  if (p.kind == InputKind::kCloud) {
+    builder.next(p.path);
+    return builder.insertFile(p.path, p.pose);
+  }
+  if (p.kind == InputKind::kGraph) {
+    std::size_t n = 0;
+    for (const octomap::ScanNode* node : *p.graph) {
+      const std::string where = p.path + " scan " + std::to_string(n++);
+      builder.next(where);
+      if (!builder.insert(where, *node->scan, node->pose)) return false;
+    }
+    return true;
+  }
+  for (const SequenceEntry& e : p.sequence) {
+    builder.next(e.problem.isOk() ? e.path : e.where);
+    const bool go_on = e.problem.isOk() ? builder.insertFile(e.path, e.T_W_S)
+                                        : builder.bad(e.where, e.problem.message());
+    if (!go_on) return false;
+  }
+  return fuseRecords(p.path, map);
+}
+
+int runBuild(const BuildOptions& o) {
+  BuildNumbers numbers;
+  if (std::optional<int> stop = checkNumbers(o, numbers)) return *stop;
+
+  Result<RobotParams> loaded = loadRobotParams(o.robot);
+  if (!loaded.isOk()) return failUsage("build", loaded.status().message());
+  RobotParams params = loaded.value();
+  if (numbers.resolution) params.resolution_m = *numbers.resolution;
+  if (numbers.max_range) params.max_range_m = *numbers.max_range;
+  if (Status v = params.validate(); !v.isOk()) return failUsage("build", v.message());
+
+  // Every input is classified and read ahead, and the poses of loose files checked, before any
+  // work is done.
+  std::vector<PlannedInput> plan;
+  if (std::optional<int> stop = planInputs(o, plan)) return *stop;
+  std::size_t total_scans = 0;
+  for (const PlannedInput& p : plan) total_scans += p.scans();
 
   std::unique_ptr<TraversabilityMap> map;
   try {
@@ -286,49 +314,62 @@ int runBuild(const Args& args) {
   }
   // Offline, nobody reads the map before the end: one traversability update for all scans.
   map->setRefreshEvery(0);
-  Builder builder(o, *map);
-  std::size_t cloud_index = 0;
-  for (std::size_t i = 0; i < o.inputs.size(); ++i) {
-    const std::string& in = o.inputs[i];
-    if (kinds[i] == InputKind::kCloud) {
-      const octomap::pose6d& pose =
-          cloud_poses.size() == 1 ? cloud_poses[0] : cloud_poses[cloud_index];
-      ++cloud_index;
-      if (!builder.insertFile(in, pose)) return kExitBadInput;
-    } else if (kinds[i] == InputKind::kGraph) {
-      Result<std::unique_ptr<octomap::ScanGraph>> graph = readScanGraph(in);
-      if (!graph.isOk()) return failUsage("build", graph.status().message());
-      std::size_t n = 0;
-      for (const octomap::ScanNode* node : *graph.value()) {
-        const std::string where = in + " scan " + std::to_string(n++);
-        if (!builder.insert(where, *node->scan, node->pose)) return kExitBadInput;
-      }
-    } else {
-      Result<std::vector<SequenceEntry>> seq = readScanSequence(in);
-      if (!seq.isOk()) return failUsage("build", seq.status().message());
-      for (const SequenceEntry& e : seq.value()) {
-        const bool go_on = e.problem.isOk() ? builder.insertFile(e.path, e.T_W_S)
-                                            : builder.bad(e.where, e.problem.message());
-        if (!go_on) return kExitBadInput;
-      }
-      if (!fuseRecords(in, *map)) return kExitBadInput;
-    }
+  BuildProgress progress(total_scans, stderrIsTerminal());
+  Builder builder(o, numbers.voxel, *map, progress);
+  for (const PlannedInput& p : plan) {
+    if (!insertInput(p, builder, *map)) return kExitBadInput;
   }
-  builder.endProgress();
   if (builder.totals().scans == 0) {
+    progress.end();
     return failUsage("build", "no scan could be inserted (" +
                                   std::to_string(builder.totals().skipped) + " skipped)");
   }
   Totals totals = builder.totals();
+  progress.updatingTraversability();
   const auto t_refresh = std::chrono::steady_clock::now();
   map->refreshTraversability();
   const double refresh_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_refresh).count();
   totals.seconds_trav += refresh_s;
   totals.seconds_total += refresh_s;
-  if (Status saved = map->save(o.out); !saved.isOk()) return failUsage("build", saved.message());
+  progress.saving(o.out);
+  const Status saved = map->save(o.out);
+  progress.end();
+  if (!saved.isOk()) return failUsage("build", saved.message());
   printSummary(totals, *map, o, builder);
   return kExitOk;
+}
+
+}  // namespace
+
+Subcommand addBuild(CLI::App& program) {
+  auto o = std::make_shared<BuildOptions>();
+  CLI::App* app = program.add_subcommand("build", "build a traversability map (.ot) from scans");
+  app->footer(kBuildFooter);
+  addRobotOption(*app, o->robot);
+  app->add_option("--resolution", o->resolution, "voxel edge [m] (default: the robot config's)")
+      ->type_name("M");
+  app->add_option("--max-range", o->max_range,
+                  "endpoints farther than M [m] from the sensor only clear space")
+      ->type_name("M");
+  app->add_option("--voxel", o->voxel, "voxel-grid downsampling of each scan before insertion [m]")
+      ->type_name("M");
+  app->add_option("--pose", o->poses,
+                  "sensor pose of the PCD/PLY/.bin inputs in the map frame (once for all, or "
+                  "once per file in order)")
+      ->type_name("x,y,z,qw,qx,qy,qz")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->allow_extra_args(false);
+  app->add_flag("--skip-bad", o->skip_bad,
+                "go on past unreadable scans and bad poses.csv rows, counting them");
+  app->add_flag("--baseline-octomap", o->baseline,
+                "also time plain octomap::OcTree::insertPointCloud on the same points");
+  app->add_option("--out", o->out, "the map written")->type_name("MAP.ot")->required();
+  app->add_option("INPUT", o->inputs, "scan sequence folders, .graph files, PCD/PLY/.bin files")
+      ->type_name("")
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
+      ->required();
+  return {app, [o] { return runBuild(*o); }};
 }
 
 }  // namespace octotrav::cli

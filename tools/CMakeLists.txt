@@ -3,7 +3,7 @@
 add_library(octotrav_cli_pcl_io STATIC PointCloudReader.cpp PlyWriter.cpp VoxelColour.cpp)
 octotrav_set_warnings(octotrav_cli_pcl_io)
 target_link_libraries(octotrav_cli_pcl_io
-  PUBLIC octotrav::octotrav_core octotrav::octotrav_image
+  PUBLIC octotrav::octotrav_core octotrav::octotrav_image octotrav::octotrav_command_line
   PRIVATE octotrav_dep::pcl)
 
 add_executable(octotrav-cli
@@ -16,7 +16,9 @@ add_executable(octotrav-cli
   BaselineOctomap.cpp
   QueryFormat.cpp
   ColorOcTreeExport.cpp
+  BuildProgress.cpp
   BuildCommand.cpp
+  JsonText.cpp
   InfoCommand.cpp
   QueryCommand.cpp
   ExportCommand.cpp
@@ -25,7 +27,7 @@ add_executable(octotrav-cli
 set_target_properties(octotrav-cli PROPERTIES OUTPUT_NAME octotrav)
 octotrav_set_warnings(octotrav-cli)
 target_link_libraries(octotrav-cli PRIVATE octotrav_cli_pcl_io octotrav::octotrav_core
-  octotrav::octotrav_image)
+  octotrav::octotrav_image octotrav::octotrav_command_line)
 
 if(TARGET octotrav_robot)
   target_link_libraries(octotrav-cli PRIVATE octotrav::octotrav_robot)
@@ -41,3 +43,6 @@ if(TARGET octotrav_scenarios)
 endif()
 
 install(TARGETS octotrav-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# --help-all: every command's options in the one page.
+octotrav_man_page(octotrav-cli SUMMARY "build, query and export OctoTrav traversability maps"
+  HELP_OPTION --help-all)

@@ -14,8 +14,6 @@ int failUsage(const std::string& command, const std::string& message) {
   return kExitBadInput;
 }
 
-bool isHelpFlag(const std::string& arg) { return arg == "--help" || arg == "-h"; }
-
 bool parseFiniteDouble(const std::string& text, double& out) {
   if (text.empty()) return false;
   const char* begin = text.c_str();

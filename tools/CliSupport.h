@@ -3,22 +3,19 @@
 #include <string>
 #include <vector>
 
+#include "command_line/ExitStatus.h"
+
 namespace octotrav::cli {
 
-/// Exit codes of every subcommand (DESIGN.md section 5).
+/// Exit codes of every subcommand (docs/cli.md).
 enum ExitCode : int {
   kExitOk = 0,
   kExitFailedCheck = 1,
-  kExitBadInput = 2,
+  kExitBadInput = command_line::kExitBadUsage,
 };
-
-/// The arguments of one subcommand, without the program and subcommand names.
-using Args = std::vector<std::string>;
 
 /// Prints "octotrav <command>: <message>" on stderr and returns kExitBadInput.
 int failUsage(const std::string& command, const std::string& message);
-
-bool isHelpFlag(const std::string& arg);
 
 /// Parses a whole string as a finite decimal number; false for trailing text, NaN or infinity.
 bool parseFiniteDouble(const std::string& text, double& out);

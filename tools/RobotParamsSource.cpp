@@ -20,4 +20,9 @@ Result<RobotParams> loadRobotParams(const std::string& robot_path) {
 #endif
 }
 
+void addRobotOption(CLI::App& app, std::string& robot_path) {
+  app.add_option("--robot", robot_path, "robot YAML (default: the shipped tracked_rescue.yaml)")
+      ->type_name("CONFIG");
+}
+
 }  // namespace octotrav::cli

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <array>
 #include <string>
 #include <vector>
@@ -49,6 +51,14 @@ constexpr const char* kScenePose = "0,0,1,1,0,0,0";
 
 /// Builds the scene at 0.1 m into `map_path`; fails the calling test when the build fails.
 void buildSceneMap(const TempDir& dir, const std::string& map_path);
+
+/// A test with the scene built at 0.1 m into map_ in a fresh folder.
+class SceneMapTest : public ::testing::Test {
+ protected:
+  void SetUp() override { buildSceneMap(dir_, map_); }
+  TempDir dir_;
+  std::string map_ = dir_.file("scene.ot");
+};
 
 void writeText(const std::string& path, const std::string& text);
 std::string readText(const std::string& path);

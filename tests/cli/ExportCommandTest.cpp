@@ -13,12 +13,7 @@
 namespace octotrav::cli_test {
 namespace {
 
-class ExportCommand : public ::testing::Test {
- protected:
-  void SetUp() override { buildSceneMap(dir_, map_); }
-  TempDir dir_;
-  std::string map_ = dir_.file("scene.ot");
-};
+class ExportCommand : public SceneMapTest {};
 
 bool isGreen(image::Rgba c) { return c.g > c.r + 60 && c.g > c.b + 60; }
 bool isRed(image::Rgba c) { return c.r > c.g + 60 && c.r > c.b + 60; }

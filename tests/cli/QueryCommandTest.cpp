@@ -9,12 +9,7 @@
 namespace octotrav::cli_test {
 namespace {
 
-class QueryCommand : public ::testing::Test {
- protected:
-  void SetUp() override { buildSceneMap(dir_, map_); }
-  TempDir dir_;
-  std::string map_ = dir_.file("scene.ot");
-};
+class QueryCommand : public SceneMapTest {};
 
 TEST_F(QueryCommand, TextLinesInInputOrder) {
   const RunResult r = runOctotrav(

@@ -1,0 +1,11 @@
+#pragma once
+
+#include <string>
+
+namespace octotrav::cli {
+
+/// `text` as a JSON string, quotes included: '"', '\' and control characters escaped (a path
+/// may hold any of them).
+std::string jsonString(const std::string& text);
+
+}  // namespace octotrav::cli
