@@ -18,6 +18,9 @@ class HelpFormatter : public CLI::Formatter {
                         CLI::AppFormatMode mode) const override;
   std::string make_description(const CLI::App* app) const override;
   std::string make_option_desc(const CLI::Option* opt) const override;
+  /// A command in --help-all: a "Command NAME:" heading (a subsection of the help2man page),
+  /// its arguments and options (without the help flags), its description and footer.
+  std::string make_expanded(const CLI::App* sub) const override;
 };
 
 /// `text` with its lines broken at spaces so that none is longer than `width` (a longer word

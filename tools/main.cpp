@@ -44,8 +44,6 @@ int main(int argc, char** argv) {
       "queries on them and exports them for other programs.",
       "octotrav"};
   command_line::prepareApp(app);
-  app.set_help_all_flag("--help-all", "print the help of every command and exit");
-  app.footer(kFooter);
   const std::vector<Subcommand> commands = {addBuild(app), addInfo(app), addQuery(app),
                                             addExport(app)};
   // Listed in the help; their parts parse their arguments themselves.
@@ -55,6 +53,9 @@ int main(int argc, char** argv) {
   app.add_subcommand("tactile", "pressure pictures for recorded tactile frames")
       ->allow_extras()
       ->set_help_flag();
+  // After the commands, which would take them as theirs.
+  app.set_help_all_flag("--help-all", "print the help of every command and exit");
+  app.footer(kFooter);
 
   if (argc < 2) {
     std::cerr << app.help();
