@@ -7,8 +7,7 @@
 namespace octotrav::cli {
 
 float scoreOf(const IndexedVoxel& v) {
-  return v.t_q == TravOcTreeNode::kNoScore ? std::numeric_limits<float>::quiet_NaN()
-                                           : static_cast<float>(v.t_q) / 65534.f;
+  return static_cast<float>(TravOcTreeNode::dequantiseScore(v.t_q));
 }
 
 Rgb voxelColour(const TraversabilityMap& map, const IndexedVoxel& v) {

@@ -562,7 +562,7 @@ VoxelAnswer ColumnInference::infer(const octomap::OcTreeKey& ck, double z_hint, 
                           ? table[static_cast<std::size_t>(ay) * (table_r_ + 1) + ax]
                           : sparseKernel(std::sqrt(dx * dx + dy * dy), r + 0.5 * res_);
     const double k = kd * count_weights_[c->n_eff];
-    const double t_c = static_cast<double>(c->t_q) / 65534.0;
+    const double t_c = TravOcTreeNode::dequantiseScore(c->t_q);
     kern.push_back(k);
     score.push_back(t_c);
     acc.add(Eigen::Vector3d(dx, dy, c->z), k);

@@ -1382,8 +1382,7 @@ VoxelAnswer TraversabilityMap::answerFrom(const IndexedVoxel& v) const {
   a.x = c[0];
   a.y = c[1];
   a.z = c[2];
-  a.t = v.t_q == TravOcTreeNode::kNoScore ? std::numeric_limits<float>::quiet_NaN()
-                                          : static_cast<float>(v.t_q) / 65534.f;
+  a.t = static_cast<float>(TravOcTreeNode::dequantiseScore(v.t_q));
   a.sigma2 = v.sigma2;
   a.state = estimator_.state(a.t, a.sigma2);
   a.flags = static_cast<uint8_t>(v.flags & (kFlagTouched | kFlagFilled));

@@ -38,8 +38,7 @@ VoxelAnswer answerForKey(const TraversabilityMap& map, const octomap::OcTreeKey&
   const IndexedVoxel* v = map.index().find(key);
   if (v != nullptr && v->surface()) {
     a.found = true;
-    a.t = v->t_q == TravOcTreeNode::kNoScore ? std::numeric_limits<float>::quiet_NaN()
-                                             : static_cast<float>(v->t_q) / 65534.f;
+    a.t = static_cast<float>(TravOcTreeNode::dequantiseScore(v->t_q));
     a.sigma2 = v->sigma2;
     a.state = map.state(a.t, a.sigma2);
     a.flags = v->flags;

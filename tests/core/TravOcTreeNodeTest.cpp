@@ -183,6 +183,22 @@ TEST(TravOcTreeNode, ScoreIsQuantisedAndNaNMeansNone) {
   EXPECT_FALSE(n.hasPayload());
 }
 
+// Every reader of a score code goes through dequantiseScore: in double for the kernel's sums,
+// cast to float for answers. Its float must be what the float division the readers used before
+// gave, for every code, or answers and pictures would move by an ulp.
+TEST(TravOcTreeNode, EveryScoreCodeReadsBackAsItsFloatQuotientAndRequantisesToItself) {
+  for (uint32_t q = 0; q < TravOcTreeNode::kNoScore; ++q) {
+    const uint16_t code = static_cast<uint16_t>(q);
+    const double t = TravOcTreeNode::dequantiseScore(code);
+    ASSERT_EQ(t, static_cast<double>(q) / 65534.0) << "code " << q;
+    ASSERT_EQ(static_cast<float>(t), static_cast<float>(q) / 65534.f) << "code " << q;
+    ASSERT_EQ(TravOcTreeNode::quantiseScore(static_cast<float>(t)), code) << "code " << q;
+  }
+  EXPECT_TRUE(std::isnan(TravOcTreeNode::dequantiseScore(TravOcTreeNode::kNoScore)));
+  EXPECT_EQ(TravOcTreeNode::dequantiseScore(0), 0.0);
+  EXPECT_EQ(TravOcTreeNode::dequantiseScore(65534), 1.0);
+}
+
 TEST(TravOcTreeNode, EqualityComparesPayloadNotJustOccupancy) {
   TravOcTreeNode a, b;
   a.setLogOdds(0.85f);

@@ -131,14 +131,18 @@ class TravOcTreeNode : public octomap::OcTreeNode {
 
   // --- traversability -----------------------------------------------------------------------
   /// Score t in [0, 1], NaN when the voxel is not a scored surface voxel.
-  float score() const {
-    return t_q_ == kNoScore ? std::numeric_limits<float>::quiet_NaN()
-                            : static_cast<float>(t_q_) / 65534.f;
-  }
+  float score() const { return static_cast<float>(dequantiseScore(t_q_)); }
   uint16_t scoreQuantized() const { return t_q_; }
   void setScore(float t) { t_q_ = quantiseScore(t); }
   /// t's 16-bit code: t clamped to [0, 1] in steps of 1/65534, kNoScore for NaN.
   static uint16_t quantiseScore(float t);
+  /// The score a code stands for (NaN for kNoScore): the one reading of a code, wherever it is
+  /// kept (node, index entry, kernel candidate). In double for the sums that weigh many codes;
+  /// its float is the float nearest to code / 65534, as a float division would give.
+  static double dequantiseScore(uint16_t q) {
+    return q == kNoScore ? std::numeric_limits<double>::quiet_NaN()
+                         : static_cast<double>(q) / 65534.0;
+  }
   /// Variance of t as stored (see quantiseSigma2); NaN when not a surface voxel.
   float sigma2() const { return dequantiseSigma2(sigma2_q_); }
   void setSigma2(float v) { sigma2_q_ = quantiseSigma2(v); }
