@@ -1390,6 +1390,18 @@ VoxelAnswer TraversabilityMap::answerFrom(const IndexedVoxel& v) const {
   return a;
 }
 
+VoxelAnswer TraversabilityMap::answerAt(const octomap::OcTreeKey& key) const {
+  const IndexedVoxel* v = index_.find(key);
+  if (v != nullptr && v->surface()) return answerFrom(*v);
+  VoxelAnswer a;
+  a.key = key;
+  const std::array<double, 3> c = voxelCentre(key);
+  a.x = c[0];
+  a.y = c[1];
+  a.z = c[2];
+  return a;
+}
+
 const IndexedVoxel* TraversabilityMap::surfaceNear(const octomap::OcTreeKey& key, double z) const {
   const double res = tree_->getResolution();
   const double clearance = params_.clearance_height_m;

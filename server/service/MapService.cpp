@@ -27,26 +27,6 @@ std::string fmt(double v) {
   return s.str();
 }
 
-/// The wire's view of one voxel, read from the index (the MapUpdate entries).
-VoxelAnswer answerForKey(const TraversabilityMap& map, const octomap::OcTreeKey& key) {
-  VoxelAnswer a;
-  a.key = key;
-  const std::array<double, 3> c = map.voxelCentre(key);
-  a.x = c[0];
-  a.y = c[1];
-  a.z = c[2];
-  const IndexedVoxel* v = map.index().find(key);
-  if (v != nullptr && v->surface()) {
-    a.found = true;
-    a.t = static_cast<float>(TravOcTreeNode::dequantiseScore(v->t_q));
-    a.sigma2 = v->sigma2;
-    a.state = map.state(a.t, a.sigma2);
-    a.flags = v->flags;
-    a.touch_count = v->touches;
-  }
-  return a;
-}
-
 std::vector<octomap::OcTreeKey> surfaceKeys(const TraversabilityMap& map) {
   std::vector<octomap::OcTreeKey> keys;
   map.index().forEach([&](const IndexedVoxel& v) {
@@ -192,9 +172,9 @@ Result<MapChange> MapService::applyChange(const LeftRightMap::Change& change,
           });
       keys.insert(before.begin(), before.end());
       for (const auto& k : surfaceKeys(m)) keys.insert(k);
-      for (const auto& k : keys) out.changed.push_back(answerForKey(m, k));
+      for (const auto& k : keys) out.changed.push_back(m.answerAt(k));
     } else {
-      for (const auto& k : m.lastChangedVoxels()) out.changed.push_back(answerForKey(m, k));
+      for (const auto& k : m.lastChangedVoxels()) out.changed.push_back(m.answerAt(k));
     }
     if (on_applied) on_applied();
   });

@@ -53,6 +53,11 @@ octotrav_add_test(dds_map_service_change_order_test PREFIX dds
   SOURCES MapServiceChangeOrderTest.cpp
   LIBS octotrav::octotrav_map_service)
 
+# A change's entries are the answers a query gives, flags included, without DDS.
+octotrav_add_test(dds_map_service_change_entries_test PREFIX dds
+  SOURCES MapServiceChangeEntriesTest.cpp
+  LIBS octotrav::octotrav_map_service)
+
 # The second copy of the service's map taking the first's estimates, without DDS.
 octotrav_add_test(dds_map_service_estimate_share_test PREFIX dds
   SOURCES MapServiceEstimateShareTest.cpp

@@ -180,6 +180,9 @@ class TraversabilityMap {
   PredictionMemo::Stats predictionMemoStats() const { return memo_->stats(); }
   /// Same, refusing non-finite input and points outside the octree's range.
   Result<VoxelAnswer> queryChecked(double x, double y, double z) const;
+  /// The answer of the voxel at key as every query gives it when it is a surface voxel; else
+  /// not found, with the voxel's centre (a voxel that stopped being one: a change's entry).
+  VoxelAnswer answerAt(const octomap::OcTreeKey& key) const;
   /// Every surface voxel of the column at (x, y), bottom up.
   std::vector<VoxelAnswer> column(double x, double y) const;
   /// Surface voxels whose centre lies in the box, in canonical order.
@@ -274,6 +277,7 @@ class TraversabilityMap {
   /// The two above: node_of() is called only when the node must change.
   template <typename NodeOf>
   bool writeEstimateWith(IndexedVoxel* v, const VoxelEstimate& e, NodeOf&& node_of);
+  /// The one conversion from an index voxel to an answer (the answer's flags: touched, filled).
   VoxelAnswer answerFrom(const IndexedVoxel& v) const;
   /// A prediction for a column with no voxel near z, through the memo.
   VoxelAnswer predict(const octomap::OcTreeKey& key, double z) const;
