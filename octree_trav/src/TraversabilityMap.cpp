@@ -166,8 +166,9 @@ IndexedVoxel TraversabilityMap::indexedFrom(const octomap::OcTreeKey& key,
 }
 
 uint8_t TraversabilityMap::nodeBits(const TravOcTreeNode& node) {
-  return static_cast<uint8_t>((node.isSurfaceFlag() ? 1 : 0) |
-                              ((node.flags() & TravOcTreeNode::kFlagLocalSupport) ? 2 : 0));
+  return static_cast<uint8_t>(
+      (node.isSurfaceFlag() ? IndexedVoxel::kNodeSurface : 0) |
+      ((node.flags() & TravOcTreeNode::kFlagLocalSupport) ? IndexedVoxel::kNodeLocalSupport : 0));
 }
 
 uint16_t TraversabilityMap::reachOf(const VoxelEstimate& e) const {
@@ -332,7 +333,8 @@ void TraversabilityMap::rebuildIndex() {
     IndexedVoxel* v = updateSurfaceBit(k);
     if (!v) continue;
     const bool surface = v->surface();
-    if (surface && v->node_bits == 3 && v->t_q != TravOcTreeNode::kNoScore) {
+    if (surface && v->node_bits == (IndexedVoxel::kNodeSurface | IndexedVoxel::kNodeLocalSupport) &&
+        v->t_q != TravOcTreeNode::kNoScore) {
       v->reach = footprint_reach_;
     } else if (!surface && v->node_bits == 0 && v->t_q == TravOcTreeNode::kNoScore) {
       v->reach = 0;
@@ -346,7 +348,8 @@ bool TraversabilityMap::writeEstimateWith(IndexedVoxel* v, const VoxelEstimate& 
   const uint16_t reach = reachOf(e);
   // A score whose support stayed at the footprint says so in its node, for a map loaded later.
   const bool local = e.surface && reach <= footprint_reach_;
-  const uint8_t bits = static_cast<uint8_t>((e.surface ? 1 : 0) | (local ? 2 : 0));
+  const uint8_t bits = static_cast<uint8_t>((e.surface ? IndexedVoxel::kNodeSurface : 0) |
+                                            (local ? IndexedVoxel::kNodeLocalSupport : 0));
   // The index entry mirrors what the node holds (set from it when indexed, and on each write
   // here): an estimate that would leave the node as it is needs no tree look-up. About a third
   // of a scan's estimates at 0.05 m come out as they were, half of them non-surface voxels.

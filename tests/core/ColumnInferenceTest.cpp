@@ -151,7 +151,8 @@ VoxelIndex syntheticIndex(std::mt19937& rng, double res) {
     v.kz = static_cast<uint16_t>(std::floor(z / res) + kMid);
     v.z = static_cast<float>(z);
     v.n = static_cast<uint16_t>(u01(rng) < 0.1 ? 0 : 1 + static_cast<int>(u01(rng) * 4));
-    v.flags = static_cast<uint8_t>((surface ? 0x02 : 0) | (u01(rng) < 0.05 ? kFlagFilled : 0));
+    v.flags =
+        static_cast<uint8_t>((surface ? kFlagSurface : 0) | (u01(rng) < 0.05 ? kFlagFilled : 0));
     v.t_q = u01(rng) < 0.05 ? TravOcTreeNode::kNoScore
                             : static_cast<uint16_t>(u01(rng) * u01(rng) * 65534);
     v.sigma2 = 0.01f;

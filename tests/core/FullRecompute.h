@@ -43,8 +43,9 @@ inline void expectEqualToFullRecompute(const TraversabilityMap& inc) {
     ASSERT_NE(n, nullptr);
     ASSERT_EQ(v.t_q, n->scoreQuantized());
     ASSERT_EQ(TravOcTreeNode::quantiseSigma2(v.sigma2), n->sigma2Quantized());
-    ASSERT_EQ((v.node_bits & 1) != 0, n->isSurfaceFlag());
-    ASSERT_EQ((v.node_bits & 2) != 0, (n->flags() & TravOcTreeNode::kFlagLocalSupport) != 0);
+    ASSERT_EQ((v.node_bits & IndexedVoxel::kNodeSurface) != 0, n->isSurfaceFlag());
+    ASSERT_EQ((v.node_bits & IndexedVoxel::kNodeLocalSupport) != 0,
+              (n->flags() & TravOcTreeNode::kFlagLocalSupport) != 0);
     ++mirrored;
   });
   EXPECT_GE(mirrored, surface);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "octree_trav/SparseCellGrid.h"
+#include "octree_trav/VoxelFlags.h"
 
 namespace octotrav {
 
@@ -27,13 +28,15 @@ struct IndexedVoxel {
   uint16_t t_q = 0xFFFF;    ///< quantised score, as in the node
   uint16_t reach = 0xFFFF;  ///< support radius of the last estimate [voxel edges, rounded up]:
                             ///< changes farther away cannot change it (0xFFFF: not estimated)
-  /// The node's own surface flag (bit 0) and local-support flag (bit 1), as the last estimate
-  /// wrote them (with t_q and sigma2, what the node holds: an estimate that leaves them as they
-  /// are is not written).
+  /// The node's own surface flag (kNodeSurface) and local-support flag (kNodeLocalSupport), as
+  /// the last estimate wrote them (with t_q and sigma2, what the node holds: an estimate that
+  /// leaves them as they are is not written). Apart from `flags`, whose kFlagSurface is the
+  /// column as it is now, which the node's may not yet be.
   uint8_t node_bits = 0;
+  static constexpr uint8_t kNodeSurface = 1, kNodeLocalSupport = 2;
   float sigma2 = 0.f;  ///< variance, as in the node (NaN when not a surface voxel)
 
-  bool surface() const { return flags & 0x02; }
+  bool surface() const { return flags & kFlagSurface; }
 
   octomap::OcTreeKey key() const { return octomap::OcTreeKey(kx, ky, kz); }
 };
