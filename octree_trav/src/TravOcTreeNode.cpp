@@ -8,6 +8,9 @@ namespace octotrav {
 
 static_assert(sizeof(TravOcTreeNode) == 24 && sizeof(TravOcTreeNode) == NodePool::kBlockBytes,
               "TravOcTreeNode is meant to be 24 bytes, a NodePool block");
+static_assert(TravOcTreeNode::kStoredFlags == 0x1F &&
+                  !(kFlagInferred & TravOcTreeNode::kStoredFlags),
+              "a node keeps five flag bits beside its height; an answer's inferred bit is not one");
 
 namespace {
 

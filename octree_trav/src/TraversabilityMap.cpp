@@ -156,8 +156,7 @@ IndexedVoxel TraversabilityMap::indexedFrom(const octomap::OcTreeKey& key,
   const double zm = node.hasHeight() ? std::clamp<double>(node.zMean(), c - half, c + half) : c;
   const double q = tree_->getResolution() / 16.0;
   v.z = static_cast<float>(c - half + q * std::round((zm - (c - half)) / q));
-  v.flags =
-      static_cast<uint8_t>(node.flags() & ~(kFlagSurface | TravOcTreeNode::kFlagLocalSupport));
+  v.flags = static_cast<uint8_t>(node.flags() & ~(kFlagSurface | kFlagLocalSupport));
   v.touches = node.touchCount();
   v.t_q = node.scoreQuantized();
   v.sigma2 = node.sigma2();
@@ -168,7 +167,7 @@ IndexedVoxel TraversabilityMap::indexedFrom(const octomap::OcTreeKey& key,
 uint8_t TraversabilityMap::nodeBits(const TravOcTreeNode& node) {
   return static_cast<uint8_t>(
       (node.isSurfaceFlag() ? IndexedVoxel::kNodeSurface : 0) |
-      ((node.flags() & TravOcTreeNode::kFlagLocalSupport) ? IndexedVoxel::kNodeLocalSupport : 0));
+      ((node.flags() & kFlagLocalSupport) ? IndexedVoxel::kNodeLocalSupport : 0));
 }
 
 uint16_t TraversabilityMap::reachOf(const VoxelEstimate& e) const {
@@ -369,8 +368,8 @@ bool TraversabilityMap::writeEstimateWith(IndexedVoxel* v, const VoxelEstimate& 
     node->setScore(e.t);
     node->setSigma2(e.sigma2);
     const uint8_t f = static_cast<uint8_t>(node->flags() | kFlagSurface);
-    node->setFlags(local ? static_cast<uint8_t>(f | TravOcTreeNode::kFlagLocalSupport)
-                         : static_cast<uint8_t>(f & ~TravOcTreeNode::kFlagLocalSupport));
+    node->setFlags(local ? static_cast<uint8_t>(f | kFlagLocalSupport)
+                         : static_cast<uint8_t>(f & ~kFlagLocalSupport));
   } else {
     node->clearTraversability();
   }
@@ -381,7 +380,7 @@ bool TraversabilityMap::writeEstimateWith(IndexedVoxel* v, const VoxelEstimate& 
   const bool same_sigma =
       (std::isnan(old_s) && std::isnan(node->sigma2())) || old_s == node->sigma2();
   // The local-support bit is the map's own bookkeeping, not part of the answer.
-  const uint8_t answer_flags = static_cast<uint8_t>(~TravOcTreeNode::kFlagLocalSupport);
+  const uint8_t answer_flags = static_cast<uint8_t>(~kFlagLocalSupport);
   return old_t != node->scoreQuantized() || !same_sigma ||
          (old_f & answer_flags) != (node->flags() & answer_flags);
 }
@@ -1388,7 +1387,7 @@ VoxelAnswer TraversabilityMap::answerFrom(const IndexedVoxel& v) const {
   a.t = static_cast<float>(TravOcTreeNode::dequantiseScore(v.t_q));
   a.sigma2 = v.sigma2;
   a.state = estimator_.state(a.t, a.sigma2);
-  a.flags = static_cast<uint8_t>(v.flags & (kFlagTouched | kFlagFilled));
+  a.flags = static_cast<uint8_t>(v.flags & kAnswerFlags);
   a.touch_count = v.touches;
   return a;
 }

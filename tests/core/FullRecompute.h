@@ -45,7 +45,7 @@ inline void expectEqualToFullRecompute(const TraversabilityMap& inc) {
     ASSERT_EQ(TravOcTreeNode::quantiseSigma2(v.sigma2), n->sigma2Quantized());
     ASSERT_EQ((v.node_bits & IndexedVoxel::kNodeSurface) != 0, n->isSurfaceFlag());
     ASSERT_EQ((v.node_bits & IndexedVoxel::kNodeLocalSupport) != 0,
-              (n->flags() & TravOcTreeNode::kFlagLocalSupport) != 0);
+              (n->flags() & kFlagLocalSupport) != 0);
     ++mirrored;
   });
   EXPECT_GE(mirrored, surface);

@@ -28,6 +28,38 @@ TEST(TravOcTreeNodeHeight, FollowsTheMeanEarlyThenOnlyBeyondTheTolerance) {
   EXPECT_GT(a.zMean(), 0.53f);
 }
 
+// A node's local-support bit and an answer's inferred bit once shared 0x08: a reader of a
+// node's flags with the answers' names (or the reverse) took one for the other. Each flag now
+// has a bit of its own; the node's five keep their places in .ot files.
+TEST(TravOcTreeNode, EveryFlagHasABitOfItsOwnAndOnlyTheNodesOnesAreStored) {
+  const uint8_t all[] = {kFlagTouched,      kFlagSurface,       kFlagFilled,
+                         kFlagLocalSupport, kFlagSeenFromBelow, kFlagInferred};
+  uint8_t seen = 0;
+  for (const uint8_t f : all) {
+    EXPECT_EQ(f & (f - 1), 0) << "flag " << int(f) << " is one bit";
+    EXPECT_EQ(seen & f, 0) << "flag " << int(f) << " shares a bit";
+    seen = static_cast<uint8_t>(seen | f);
+  }
+  EXPECT_EQ(kFlagInferred & TravOcTreeNode::kStoredFlags, 0);
+  EXPECT_EQ(kFlagLocalSupport & kAnswerFlags, 0);
+  // A node cannot hold the answers' bit: given every bit, it keeps its five.
+  TravOcTreeNode n;
+  n.setFlags(0xFF);
+  EXPECT_EQ(n.flags(), TravOcTreeNode::kStoredFlags);
+  EXPECT_FALSE(n.flags() & kFlagInferred);
+  // The file's flags byte (after value, z, n, z_run, t, sigma2) is as it was: 0x08 is local
+  // support, 0x02 surface.
+  TravOcTreeNode m;
+  m.setFlags(kFlagSurface | kFlagLocalSupport);
+  char buf[TravOcTreeNode::kSerializedBytes];
+  m.writeTo(buf);
+  EXPECT_EQ(static_cast<uint8_t>(buf[4 + 4 + 2 + 2 + 2 + 4]), 0x0A);
+  TravOcTreeNode r;
+  uint32_t last_touch = 0;
+  r.readFrom(buf, last_touch);
+  EXPECT_EQ(r.flags(), kFlagSurface | kFlagLocalSupport);
+}
+
 TEST(TravOcTreeNode, IsSmallAndSerialisesEveryField) {
   EXPECT_EQ(sizeof(TravOcTreeNode), 24u);
   TravOcTreeNode a;
@@ -137,11 +169,11 @@ TEST(TravOcTreeNode, HeightsAreKeptToATenthOfAMillimetre) {
   // Flags share the word with the height and do not disturb it.
   TravOcTreeNode n;
   n.setHeightStats(-1.5f, 2);
-  n.setFlags(kFlagSurface | kFlagFilled | kFlagInferred | kFlagSeenFromBelow);
+  n.setFlags(kFlagSurface | kFlagFilled | kFlagLocalSupport | kFlagSeenFromBelow);
   EXPECT_FLOAT_EQ(n.zMean(), -1.5f);
-  EXPECT_EQ(n.flags(), kFlagSurface | kFlagFilled | kFlagInferred | kFlagSeenFromBelow);
+  EXPECT_EQ(n.flags(), kFlagSurface | kFlagFilled | kFlagLocalSupport | kFlagSeenFromBelow);
   n.setHeightStats(2.5f, 2);
-  EXPECT_EQ(n.flags(), kFlagSurface | kFlagFilled | kFlagInferred | kFlagSeenFromBelow);
+  EXPECT_EQ(n.flags(), kFlagSurface | kFlagFilled | kFlagLocalSupport | kFlagSeenFromBelow);
 }
 
 TEST(TravOcTreeNodeHeight, RunningMeanOfManySamplesStaysNearTheTrueMean) {

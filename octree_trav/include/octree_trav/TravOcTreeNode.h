@@ -38,13 +38,9 @@ class TravOcTreeNode : public octomap::OcTreeNode {
   /// what it uses is never farther than this from the mean.
   static constexpr float kZCommitTolerance = 0.004f;
   static constexpr uint16_t kZFollowPoints = 3;
-  /// The flags a node keeps (the five stored VoxelFlag bits).
-  static constexpr uint8_t kStoredFlags = 0x1F;
-  /// A node's own use of the bit answers give kFlagInferred (no node is inferred): the stored
-  /// score's support stayed at the footprint radius, so no change farther away can alter it. A
-  /// loaded map reads it back as the voxel's reach (docs/traversability.md); answers never carry
-  /// it.
-  static constexpr uint8_t kFlagLocalSupport = 0x08;
+  /// The flags a node keeps (the five stored VoxelFlag bits; never kFlagInferred).
+  static constexpr uint8_t kStoredFlags =
+      kFlagTouched | kFlagSurface | kFlagFilled | kFlagLocalSupport | kFlagSeenFromBelow;
 
   TravOcTreeNode() = default;
 
