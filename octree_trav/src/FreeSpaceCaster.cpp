@@ -5,6 +5,7 @@
 
 #include "octree_trav/ClampedFreeMask.h"
 #include "octree_trav/ParallelFor.h"
+#include "octree_trav/PassOverRule.h"
 
 namespace octotrav {
 
@@ -155,7 +156,6 @@ void FreeSpaceCaster::cast(const octomap::point3d& origin, const octomap::point3
   const int64_t length_fixed = fixed(length);
   int64_t tx = t_max[0], ty = t_max[1], tz = t_max[2];
   const int64_t dtx = t_delta[0], dty = t_delta[1], dtz = t_delta[2];
-  const double pass_margin = 0.25 * res_;
   const int mask = static_cast<int>((1u << shift_) - 1u);
   const uint32_t* spread = spread_.data();
   // The voxel's bit in its block, kept up to date step by step: a step adds +-1 to one axis's
@@ -219,8 +219,7 @@ void FreeSpaceCaster::cast(const octomap::point3d& origin, const octomap::point3
         const double c[3] = {coord(keyAt(0)), coord(keyAt(1)), coord(keyAt(2))};
         const double t = std::clamp(
             ((c[0] - o[0]) * d[0] + (c[1] - o[1]) * d[1] + (c[2] - o[2]) * d[2]) / len2, 0.0, 1.0);
-        // Below the measured surface: evidence against it. Above: the ray passed over it.
-        if (o[2] + t * d[2] < z_surface - pass_margin) blk.freed[w] |= m;
+        if (!passesOver(o[2] + t * d[2], z_surface, res_)) blk.freed[w] |= m;
       }
     }
     // Step to the next voxel.

@@ -17,6 +17,7 @@
 #include "octree_trav/MortonKey.h"
 #include "octree_trav/MortonSort.h"
 #include "octree_trav/ParallelFor.h"
+#include "octree_trav/PassOverRule.h"
 #include "octree_trav/PredictionMemo.h"
 #include "octree_trav/TreePathCursor.h"
 #include "octree_trav/TreeSearchBatch.h"
@@ -1068,17 +1069,15 @@ void TraversabilityMap::insertRaysExact(const octomap::Pointcloud& cloud,
                                         std::vector<octomap::OcTreeKey>& changed) {
   const double max_range = params_.max_range_m;
   // Rays as OctoMap's computeUpdate casts them (to the endpoint, or to max range without an
-  // endpoint), with one difference: a ray that crosses a voxel holding measured surface points
-  // above their mean height passed over that surface, which is no evidence against it. Without
-  // this, rays grazing the ground on their way to farther points wear away the ground voxels
-  // they pass through (the surface lies inside the voxel, the ray above it).
+  // endpoint), with one difference: a ray that passes over a voxel's measured surface
+  // (passesOver) is no evidence against it.
   octomap::KeySet free_cells, occupied_cells;
   // OctoMap's updateNode writes leaves and prunes on its own: no promise of the mask holds.
   scratch_->clamped_free.clear();
   // Each hit's height samples, in cloud order, for its leaf right after its update (below).
   std::unordered_map<octomap::OcTreeKey, std::vector<float>, octomap::OcTreeKey::KeyHash> samples;
   octomap::KeyRay ray;
-  const double half_res = 0.5 * tree_->getResolution();
+  const double res = tree_->getResolution();
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     const octomap::point3d& p = cloud[i];
     octomap::point3d end = p;
@@ -1101,8 +1100,7 @@ void TraversabilityMap::insertRaysExact(const octomap::Pointcloud& cloud,
         const octomap::point3d c = tree_->keyToCoord(key);
         const double t = std::clamp((c - origin).dot(dir) / len2, 0.0, 1.0);
         const double z_ray = origin.z() + t * dir.z();
-        // Measured surface below the ray (within the voxel): the ray passed over it.
-        if (z_ray >= v->z - 0.5 * half_res) continue;
+        if (passesOver(z_ray, v->z, res)) continue;
       }
       free_cells.insert(key);
     }

@@ -13,6 +13,7 @@
 #include "octree_trav/FreeSpaceCaster.h"
 #include "octree_trav/MortonKey.h"
 #include "octree_trav/MortonSort.h"
+#include "octree_trav/PassOverRule.h"
 #include "octree_trav/TravOcTree.h"
 #include "octree_trav/TraversabilityMap.h"
 
@@ -121,6 +122,26 @@ TEST(FreeSpaceCaster, APassOverSurfaceIsFreedOnlyByARayBelowIt) {
   // Level rays through the voxel: above the surface it is passed over, below it is cleared.
   EXPECT_FALSE(freed(octomap::point3d(0.05f, 0.05f, 0.09f), octomap::point3d(4.05f, 0.05f, 0.09f)));
   EXPECT_TRUE(freed(octomap::point3d(0.05f, 0.05f, 0.02f), octomap::point3d(4.05f, 0.05f, 0.02f)));
+  // The rule's edge, a quarter of a voxel below the surface (0.055): a millimetre above it the
+  // ray passes over, a millimetre below it clears the voxel.
+  EXPECT_FALSE(
+      freed(octomap::point3d(0.05f, 0.05f, 0.056f), octomap::point3d(4.05f, 0.05f, 0.056f)));
+  EXPECT_TRUE(
+      freed(octomap::point3d(0.05f, 0.05f, 0.054f), octomap::point3d(4.05f, 0.05f, 0.054f)));
+}
+
+// One rule for both insertions (the exact one asks it per ray key, the caster per crossing).
+TEST(PassOverRule, ARayPassesOverASurfaceUnlessAQuarterOfAVoxelBelowIt) {
+  EXPECT_TRUE(passesOver(0.08, 0.08, 0.1));
+  EXPECT_TRUE(passesOver(0.2, 0.08, 0.1));
+  EXPECT_TRUE(passesOver(0.0551, 0.08, 0.1));
+  EXPECT_FALSE(passesOver(0.0549, 0.08, 0.1));
+  EXPECT_FALSE(passesOver(-0.5, 0.08, 0.1));
+  // At the edge itself it passes over, at any resolution.
+  for (const double res : {0.02, 0.05, 0.1, 0.2}) {
+    EXPECT_TRUE(passesOver(1.0 - 0.25 * res, 1.0, res)) << res;
+    EXPECT_FALSE(passesOver(std::nextafter(1.0 - 0.25 * res, 0.0), 1.0, res)) << res;
+  }
 }
 
 // The rays of a scan split between two casters (as the insertion's threads do) and merged free

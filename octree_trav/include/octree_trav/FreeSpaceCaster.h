@@ -38,11 +38,10 @@ using SurfaceSource = std::function<void(const octomap::OcTreeKey& lo, const oct
 /// allocated as rays reach them; bits inside a block are in Morton order, so the freed voxels
 /// come out already sorted for a batched tree update.
 ///
-/// The pass-over rule of the exact insertion holds per crossing: a voxel holding a measured
-/// surface is freed only by a ray that crosses it below that surface (z of the ray at the voxel
-/// centre below surface - resolution / 4). The surfaces of a block are fetched once, when a ray
-/// first reaches it (one look-up per block, not per voxel), and kept as a bit per voxel plus
-/// the heights in bit order.
+/// The pass-over rule (PassOverRule.h) holds per crossing: a voxel holding a measured surface
+/// is freed only by a ray that crosses it below that surface. The surfaces of a block are fetched
+/// once, when a ray first reaches it (one look-up per block, not per voxel), and kept as a bit per
+/// voxel plus the heights in bit order.
 ///
 /// Freeing is an OR over crossings, so the rays of a scan may be split between casters (one per
 /// thread, nothing shared) begun on the same box and merged afterwards: the result is the same.
