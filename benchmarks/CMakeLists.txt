@@ -12,7 +12,7 @@ if(TARGET octotrav_scenarios)
   octotrav_set_warnings(octotrav_bench_support)
   target_include_directories(octotrav_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(octotrav_bench_support PUBLIC octotrav::octotrav_core
-                        octotrav::octotrav_scenarios octotrav::octotrav_robot)
+                        octotrav::octotrav_scenarios octotrav::octotrav_robot octotrav::octotrav_util)
 
   add_executable(octotrav_bench_make_scans src/make_scans_main.cpp)
   octotrav_set_warnings(octotrav_bench_make_scans)

@@ -1,3 +1,6 @@
+# Status, assertions and atomic files: shared by the core and every part beside it.
+add_subdirectory(util)
+
 # The core: a shared library, so that the TravOcTree registration is never dropped and
 # AbstractOcTree::read finds the type in every program that links it.
 octotrav_library(octotrav_core SHARED SOURCES
@@ -27,7 +30,8 @@ target_include_directories(octotrav_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 find_package(Threads REQUIRED)
-target_link_libraries(octotrav_core PUBLIC octotrav_dep::octomap Eigen3::Eigen Threads::Threads)
+target_link_libraries(octotrav_core PUBLIC octotrav::octotrav_util octotrav_dep::octomap Eigen3::Eigen
+  Threads::Threads)
 # Keep the library even where the linker drops unused shared libraries.
 target_link_options(octotrav_core INTERFACE "LINKER:--no-as-needed")
 install(TARGETS octotrav_core LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -26,7 +26,7 @@ target_include_directories(octotrav_tactile PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(octotrav_tactile
-  PUBLIC octotrav::octotrav_core octotrav::octotrav_robot Eigen3::Eigen
+  PUBLIC octotrav::octotrav_core octotrav::octotrav_robot octotrav::octotrav_util Eigen3::Eigen
   PRIVATE octotrav_dep::cairo)
 install(TARGETS octotrav_tactile LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 

@@ -5,7 +5,7 @@
 #include <fstream>
 
 #include "VoxelColour.h"
-#include "octree_trav/image/AtomicFile.h"
+#include "octree_trav/util/AtomicFile.h"
 
 namespace octotrav::cli {
 
@@ -53,7 +53,7 @@ Result<std::size_t> writeColorOcTree(const TraversabilityMap& map, const std::st
   }
   if (written == 0) return Status::invalid("export --color-ot: the map has no occupied voxel");
   color.updateInnerOccupancy();
-  Status st = image::writeFileAtomically(path, "ColorOcTree", [&color](const std::string& temp) {
+  Status st = util::writeFileAtomically(path, "ColorOcTree", [&color](const std::string& temp) {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
     if (!out || !color.write(out) || !out.flush()) {
       return Status::io("export --color-ot: cannot write '" + temp + "'");

@@ -6,7 +6,7 @@
 #include <pcl/point_types.h>
 
 #include "VoxelColour.h"
-#include "octree_trav/image/AtomicFile.h"
+#include "octree_trav/util/AtomicFile.h"
 
 namespace octotrav::cli {
 
@@ -23,7 +23,7 @@ Result<std::size_t> writeSurfacePly(const TraversabilityMap& map, const std::str
     cloud.push_back(p);
   });
   if (cloud.empty()) return Status::invalid("export --ply: the map has no surface voxel");
-  Status st = image::writeFileAtomically(path, "PLY", [&cloud](const std::string& temp) {
+  Status st = util::writeFileAtomically(path, "PLY", [&cloud](const std::string& temp) {
     pcl::PLYWriter writer;
     if (writer.write(temp, cloud, /*binary=*/true, /*use_camera=*/false) != 0) {
       return Status::io("export --ply: PCL cannot write '" + temp + "'");

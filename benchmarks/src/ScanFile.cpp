@@ -11,6 +11,8 @@
 #include <cstring>
 #include <fstream>
 
+#include "octree_trav/util/AtomicFile.h"
+
 namespace octotrav::bench {
 
 namespace {
@@ -23,10 +25,9 @@ void put(std::ofstream& f, T v) {
 }  // namespace
 
 Status writeScanFile(const std::string& path, const std::vector<RecordedScan>& scans) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) return Status::io("writeScanFile: cannot create '" + tmp + "'");
+  return util::writeFileAtomically(path, "scans", [&scans](const std::string& temp) {
+    std::ofstream f(temp, std::ios::binary | std::ios::trunc);
+    if (!f) return Status::io("writeScanFile: cannot open '" + temp + "'");
     f.write(kMagic, sizeof(kMagic));
     put<uint64_t>(f, scans.size());
     for (const RecordedScan& s : scans) {
@@ -44,12 +45,10 @@ Status writeScanFile(const std::string& path, const std::vector<RecordedScan>& s
         put<float>(f, p.z());
       }
     }
-    if (!f.flush()) return Status::io("writeScanFile: writing '" + tmp + "' failed");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    return Status::io("writeScanFile: cannot rename '" + tmp + "' to '" + path + "'");
-  }
-  return Status::ok();
+    f.close();
+    if (!f) return Status::io("writeScanFile: writing '" + temp + "' failed");
+    return Status::ok();
+  });
 }
 
 namespace {

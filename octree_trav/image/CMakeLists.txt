@@ -4,7 +4,6 @@ octotrav_library(octotrav_image SHARED SOURCES
   src/RgbaImage.cpp
   src/PngWriter.cpp
   src/PngReader.cpp
-  src/AtomicFile.cpp
   src/Canvas.cpp
   src/GridPicture.cpp
 )
@@ -12,6 +11,6 @@ target_include_directories(octotrav_image PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(octotrav_image
-  PUBLIC octotrav::octotrav_core
+  PUBLIC octotrav::octotrav_core octotrav::octotrav_util
   PRIVATE octotrav_dep::png octotrav_dep::cairo)
 install(TARGETS octotrav_image LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -15,6 +15,8 @@
 #include <streambuf>
 #include <vector>
 
+#include "octree_trav/util/AtomicFile.h"
+
 namespace octotrav {
 
 TravOcTree::StaticMemberInitializer TravOcTree::trav_oc_tree_member_init_;
@@ -337,77 +339,44 @@ Result<std::unique_ptr<TravOcTree>> TravOcTree::readFile(const std::string& path
   return readBody(path, id, size, res, buf.position(), file.end());
 }
 
-namespace {
-
-// write(2) all of [data, data + n), through EINTR and short writes; false with errno set.
-bool writeAll(int fd, const char* data, std::size_t n) {
-  while (n > 0) {
-    const ssize_t w = ::write(fd, data, n);
-    if (w < 0) {
-      if (errno == EINTR) continue;
-      return false;
-    }
-    data += w;
-    n -= static_cast<std::size_t>(w);
-  }
-  return true;
-}
-
-}  // namespace
-
 Status TravOcTree::writeFileAtomic(const std::string& path) const {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) {
-    return Status::io("TravOcTree::write: cannot create '" + tmp + "': " + std::strerror(errno));
-  }
-  // The nodes go out through a small buffer as they are serialised: no copy of the whole map in
-  // memory (whose fresh pages cost more than the serialisation).
-  std::vector<char> buf(kWriteChunkBytes);
-  const std::string head = header();
-  int write_errno = 0;
-  bool ok = writeAll(fd, head.data(), head.size());
-  if (!ok) write_errno = errno;
-  if (ok && root) {
-    NodeOut out;
-    out.p = buf.data();
-    out.end = buf.data() + buf.size();
-    out.room = [&](NodeOut& o) {
-      if (ok && !writeAll(fd, buf.data(), static_cast<std::size_t>(o.p - buf.data()))) {
-        ok = false;
-        write_errno = errno;
-      }
-      o.p = buf.data();  // after a failure the rest is dropped; the file is unlinked below
-    };
-    writeNodeRecurs(root, out, rootKey(), 0);
-    out.room(out);
-  }
-  if (!ok) {
-    ::close(fd);
-    ::unlink(tmp.c_str());
-    return Status::io("TravOcTree::write: writing '" + tmp +
-                      "' failed: " + std::strerror(write_errno));
-  }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
-    const std::string err = std::strerror(errno);
-    ::unlink(tmp.c_str());
-    return Status::io("TravOcTree::write: flushing '" + tmp + "' failed: " + err);
-  }
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string err = std::strerror(errno);
-    ::unlink(tmp.c_str());
-    return Status::io("TravOcTree::write: renaming onto '" + path + "' failed: " + err);
-  }
-  // Make the rename itself durable.
-  std::string dir =
-      path.substr(0, path.find_last_of('/') == std::string::npos ? 0 : path.find_last_of('/'));
-  if (dir.empty()) dir = ".";
-  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dfd >= 0) {
-    ::fsync(dfd);
-    ::close(dfd);
-  }
-  return Status::ok();
+  return util::writeFileAtomically(path, "map", [this](const std::string& temp) -> Status {
+    const int fd = ::open(temp.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+    if (fd < 0) {
+      return Status::io("TravOcTree::write: cannot open '" + temp + "': " + std::strerror(errno));
+    }
+    // The nodes go out through a small buffer as they are serialised: no copy of the whole map
+    // in memory (whose fresh pages cost more than the serialisation).
+    std::vector<char> buf(kWriteChunkBytes);
+    const std::string head = header();
+    int write_errno = 0;
+    bool ok = util::writeAll(fd, head.data(), head.size());
+    if (!ok) write_errno = errno;
+    if (ok && root) {
+      NodeOut out;
+      out.p = buf.data();
+      out.end = buf.data() + buf.size();
+      out.room = [&](NodeOut& o) {
+        if (ok && !util::writeAll(fd, buf.data(), static_cast<std::size_t>(o.p - buf.data()))) {
+          ok = false;
+          write_errno = errno;
+        }
+        o.p = buf.data();  // after a failure the rest is dropped; the file is removed
+      };
+      writeNodeRecurs(root, out, rootKey(), 0);
+      out.room(out);
+    }
+    if (!ok) {
+      ::close(fd);
+      return Status::io("TravOcTree::write: writing '" + temp +
+                        "' failed: " + std::strerror(write_errno));
+    }
+    if (::close(fd) != 0) {
+      return Status::io("TravOcTree::write: closing '" + temp +
+                        "' failed: " + std::strerror(errno));
+    }
+    return Status::ok();
+  });
 }
 
 }  // namespace octotrav

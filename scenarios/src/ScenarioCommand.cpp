@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "octree_trav/image/AtomicFile.h"
 #include "octree_trav/robot/RobotConfig.h"
+#include "octree_trav/util/AtomicFile.h"
 #include "scenarios/ScenarioReport.h"
 #include "scenarios/ScenarioRunner.h"
 #include "scenarios/SceneFiles.h"
@@ -232,7 +232,7 @@ int generateCommand(const std::vector<std::string>& args) {
       return 2;
     }
     const std::string path = (fs::path(out) / f.file_name).string();
-    const Status st = image::writeFileAtomically(path, "scene", [&](const std::string& tmp) {
+    const Status st = util::writeFileAtomically(path, "scene", [&](const std::string& tmp) {
       std::ofstream o(tmp, std::ios::binary);
       o << f.yaml;
       o.close();

@@ -8,9 +8,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "octree_trav/image/AtomicFile.h"
 #include "octree_trav/image/GridPicture.h"
 #include "octree_trav/image/PngWriter.h"
+#include "octree_trav/util/AtomicFile.h"
 
 namespace octotrav::scenarios {
 
@@ -67,7 +67,7 @@ std::string jsonScores(const ScoreSet& s) {
 }
 
 Status writeText(const std::string& path, const std::string& text) {
-  return image::writeFileAtomically(path, "JSON", [&](const std::string& tmp) {
+  return util::writeFileAtomically(path, "JSON", [&](const std::string& tmp) {
     std::ofstream out(tmp, std::ios::binary);
     out << text;
     out.close();

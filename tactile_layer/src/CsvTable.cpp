@@ -10,6 +10,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "octree_trav/util/AtomicFile.h"
+
 namespace octotrav::tactile {
 namespace {
 
@@ -80,23 +82,7 @@ Result<double> parseNumber(const std::string& cell, const std::string& where) {
 }
 
 Status writeFileAtomic(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) return Status::io("writeFileAtomic: cannot create '" + tmp + "'");
-    f << text;
-    f.flush();
-    if (!f) {
-      std::remove(tmp.c_str());
-      return Status::io("writeFileAtomic: cannot write '" + tmp + "'");
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string err = std::strerror(errno);
-    std::remove(tmp.c_str());
-    return Status::io("writeFileAtomic: cannot rename to '" + path + "': " + err);
-  }
-  return Status::ok();
+  return util::writeFileAtomically(path, "CSV", text);
 }
 
 }  // namespace octotrav::tactile

@@ -25,7 +25,7 @@ struct CsvTable {
 /// Parses a finite decimal; the message names the file, line and column.
 Result<double> parseNumber(const std::string& cell, const std::string& where);
 
-/// Writes text to path through a temporary file and a rename, so readers never see half a file.
+/// Writes a CSV text to path atomically (util::writeFileAtomically).
 Status writeFileAtomic(const std::string& path, const std::string& text);
 
 }  // namespace octotrav::tactile

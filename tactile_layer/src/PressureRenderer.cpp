@@ -11,6 +11,8 @@
 #include <limits>
 #include <memory>
 
+#include "octree_trav/util/AtomicFile.h"
+
 namespace octotrav::tactile {
 namespace {
 
@@ -50,19 +52,12 @@ std::string tick(double v) {
 
 Status writeSurface(cairo_surface_t* s, const std::string& path) {
   cairo_surface_flush(s);
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  const cairo_status_t st = cairo_surface_write_to_png(s, tmp.c_str());
-  if (st != CAIRO_STATUS_SUCCESS) {
-    std::remove(tmp.c_str());
+  return util::writeFileAtomically(path, "PNG", [s, &path](const std::string& temp) {
+    const cairo_status_t st = cairo_surface_write_to_png(s, temp.c_str());
+    if (st == CAIRO_STATUS_SUCCESS) return Status::ok();
     return Status::io("PressureRenderer: cannot write '" + path +
                       "': " + cairo_status_to_string(st));
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string err = std::strerror(errno);
-    std::remove(tmp.c_str());
-    return Status::io("PressureRenderer: cannot rename to '" + path + "': " + err);
-  }
-  return Status::ok();
+  });
 }
 
 }  // namespace

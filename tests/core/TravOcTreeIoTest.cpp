@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <random>
@@ -198,7 +199,11 @@ TEST(TravOcTreeIo, AtomicWriteLeavesNoTemporaryAndReplacesOldFile) {
   { std::ofstream(path) << "old"; }
   ASSERT_TRUE(tree->writeFileAtomic(path).isOk());
   EXPECT_TRUE(TravOcTree::readFile(path).isOk());
-  EXPECT_NE(access((path + ".tmp." + std::to_string(::getpid())).c_str(), F_OK), 0);
+  const std::filesystem::path written(path);
+  for (const auto& e : std::filesystem::directory_iterator(written.parent_path())) {
+    EXPECT_NE(e.path().filename().string().rfind(written.filename().string() + ".tmp", 0), 0u)
+        << "left behind: " << e.path();
+  }
   EXPECT_FALSE(tree->writeFileAtomic("/nonexistent_dir_octotrav/x.ot").isOk());
   std::remove(path.c_str());
 }

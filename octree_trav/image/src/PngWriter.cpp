@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "octree_trav/image/AtomicFile.h"
+#include "octree_trav/util/AtomicFile.h"
 
 namespace octotrav::image {
 
@@ -50,8 +50,8 @@ Status writePngFile(const RgbaImage& img, const std::string& path) {
 
 Status writePng(const RgbaImage& img, const std::string& path) {
   if (img.empty()) return Status::invalid("writePng: the image for '" + path + "' is empty");
-  return writeFileAtomically(path, "PNG",
-                             [&img](const std::string& temp) { return writePngFile(img, temp); });
+  return util::writeFileAtomically(
+      path, "PNG", [&img](const std::string& temp) { return writePngFile(img, temp); });
 }
 
 }  // namespace octotrav::image

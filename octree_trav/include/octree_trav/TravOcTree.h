@@ -90,8 +90,8 @@ class TravOcTree : public octomap::OccupancyOcTreeBase<TravOcTreeNode> {
   static Result<std::unique_ptr<TravOcTree>> readFile(const std::string& path);
   static Result<std::unique_ptr<TravOcTree>> readStream(std::istream& s, const std::string& name);
 
-  /// Writes a .ot file through a temporary file in the same folder, fsync and rename, so that a
-  /// crash never leaves a half-written map under `path`.
+  /// Writes a .ot file atomically (util::writeFileAtomically), so that a crash never leaves a
+  /// half-written map under `path`.
   Status writeFileAtomic(const std::string& path) const;
 
   /// Counts a touch at stamp_s on the node that holds `key` (the deepest one on its path) and
