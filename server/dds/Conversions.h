@@ -5,13 +5,14 @@
 
 #include "OctoTravMsgs.h"
 #include "OctoTravSrvs.h"
+#include "octotrav_wire/Borrow.h"
 #include "server/service/MapServiceTypes.h"
 
 namespace octotrav::dds {
 
 /// IDL samples <-> the service's plain types. The only place that knows both sides. Outgoing
-/// samples borrow the memory of the vectors and strings they are filled from: keep those alive
-/// until the sample has been written.
+/// samples borrow the memory of the vectors and strings they are filled from (Borrow.h): keep
+/// those alive until the sample has been written.
 
 double toSeconds(const builtin_interfaces_msg_dds__Time_& t);
 builtin_interfaces_msg_dds__Time_ nowStamp();
@@ -26,18 +27,6 @@ std::vector<std::array<double, 3>> toPoints(const dds_sequence_geometry_msgs_msg
 
 octotrav_msgs_msg_dds__Voxel_ toVoxel(const VoxelAnswer& a);
 std::vector<octotrav_msgs_msg_dds__Voxel_> toVoxels(const std::vector<VoxelAnswer>& answers);
-
-/// Points a sequence at a vector's elements (no copy, not released by DDS).
-template <typename Seq, typename T>
-void borrow(Seq& seq, std::vector<T>& v) {
-  seq._maximum = static_cast<uint32_t>(v.size());
-  seq._length = static_cast<uint32_t>(v.size());
-  seq._buffer = v.empty() ? nullptr : v.data();
-  seq._release = false;
-}
-
-/// Points a string member at a std::string (no copy).
-inline char* borrow(const std::string& s) { return const_cast<char*>(s.c_str()); }
 
 /// The status sample and the storage its sequences and strings point into.
 struct StatusSample {

@@ -9,6 +9,7 @@
 #include "OctoTravMsgs.h"
 #include "OctoTravSrvs.h"
 #include "ServiceCaller.h"
+#include "octotrav_wire/Borrow.h"
 #include "octotrav_wire/DdsError.h"
 #include "octotrav_wire/Names.h"
 #include "octotrav_wire/QosProfiles.h"
@@ -17,18 +18,9 @@
 namespace octotrav::client {
 namespace {
 
+using dds::borrow;
 using dds::ddsCheck;
 using dds::DdsEntity;
-
-template <typename Seq, typename T>
-void borrow(Seq& seq, std::vector<T>& v) {
-  seq._maximum = static_cast<uint32_t>(v.size());
-  seq._length = static_cast<uint32_t>(v.size());
-  seq._buffer = v.empty() ? nullptr : v.data();
-  seq._release = false;
-}
-
-char* borrow(const std::string& s) { return const_cast<char*>(s.c_str()); }
 
 builtin_interfaces_msg_dds__Time_ toTime(double stamp_s) {
   builtin_interfaces_msg_dds__Time_ t{};
