@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <thread>
+#include <utility>
 
 #include "OctoTravMsgs.h"
 #include "OctoTravSrvs.h"
@@ -256,23 +257,11 @@ struct Client::Impl {
   }
 };
 
-namespace {
-
-/// Checks a reply's status after the loan is returned: throws ServiceError when not ok.
-struct ReplyStatus {
-  int32_t status = 0;
-  std::string message;
-  template <typename Rsp>
-  void take(const Rsp& rsp) {
-    status = rsp.status_;
-    message = rsp.message_ ? rsp.message_ : "";
-  }
-  void check() const {
-    if (status != 0) throw ServiceError(status, message);
-  }
-};
-
-}  // namespace
+template <typename Service, typename Req, typename Read>
+void Client::request(Service& service, Req& req, Read&& read) {
+  service.request(req, guid_, takeSequenceNumber(), timeout_s_, last_revision_,
+                  std::forward<Read>(read));
+}
 
 Client::Client(ClientOptions options)
     : impl_(std::make_unique<Impl>(options)), timeout_s_(options.timeout_s) {
@@ -297,13 +286,7 @@ std::vector<Voxel> Client::queryPoints(const std::vector<Point>& points) {
   octotrav_msgs_srv_dds__QueryPoints_Request_ req{};
   borrow(req.points_, pts);
   std::vector<Voxel> out;
-  ReplyStatus st;
-  impl_->query_points->call(req, guid_, takeSequenceNumber(), timeout_s_, [&](const auto& rsp) {
-    st.take(rsp);
-    last_revision_ = rsp.revision_;
-    out = fromVoxels(rsp.voxels_);
-  });
-  st.check();
+  request(*impl_->query_points, req, [&](const auto& rsp) { out = fromVoxels(rsp.voxels_); });
   return out;
 }
 
@@ -312,13 +295,7 @@ std::vector<Voxel> Client::queryColumn(double x, double y) {
   req.x_ = x;
   req.y_ = y;
   std::vector<Voxel> out;
-  ReplyStatus st;
-  impl_->query_column->call(req, guid_, takeSequenceNumber(), timeout_s_, [&](const auto& rsp) {
-    st.take(rsp);
-    last_revision_ = rsp.revision_;
-    out = fromVoxels(rsp.voxels_);
-  });
-  st.check();
+  request(*impl_->query_column, req, [&](const auto& rsp) { out = fromVoxels(rsp.voxels_); });
   return out;
 }
 
@@ -329,16 +306,13 @@ BoxPage Client::queryBox(const Point& lo, const Point& hi, uint32_t offset, uint
   req.offset_ = offset;
   req.limit_ = limit;
   BoxPage out;
-  ReplyStatus st;
-  impl_->query_box->call(req, guid_, takeSequenceNumber(), timeout_s_, [&](const auto& rsp) {
-    st.take(rsp);
-    out.revision = last_revision_ = rsp.revision_;
+  request(*impl_->query_box, req, [&](const auto& rsp) {
+    out.revision = rsp.revision_;
     out.voxels = fromVoxels(rsp.voxels_);
     out.total = rsp.total_;
     out.next_offset = rsp.next_offset_;
     out.more = rsp.more_;
   });
-  st.check();
   return out;
 }
 
@@ -347,10 +321,8 @@ PathCost Client::pathCost(const std::vector<Point>& polyline) {
   octotrav_msgs_srv_dds__PathCost_Request_ req{};
   borrow(req.polyline_, pts);
   PathCost out;
-  ReplyStatus st;
-  impl_->path_cost->call(req, guid_, takeSequenceNumber(), timeout_s_, [&](const auto& rsp) {
-    st.take(rsp);
-    out.revision = last_revision_ = rsp.revision_;
+  request(*impl_->path_cost, req, [&](const auto& rsp) {
+    out.revision = rsp.revision_;
     out.cost = rsp.cost_;
     out.max_t = rsp.max_t_;
     out.blocked = rsp.blocked_;
@@ -359,7 +331,6 @@ PathCost Client::pathCost(const std::vector<Point>& polyline) {
     out.length = rsp.length_;
     out.samples = rsp.samples_;
   });
-  st.check();
   return out;
 }
 
@@ -374,10 +345,8 @@ Grid Client::grid2d(double height, const std::optional<std::array<double, 4>>& b
     req.max_y_ = (*bounds)[3];
   }
   Grid out;
-  ReplyStatus st;
-  impl_->grid2d->call(req, guid_, takeSequenceNumber(), timeout_s_, [&](const auto& rsp) {
-    st.take(rsp);
-    out.revision = last_revision_ = rsp.revision_;
+  request(*impl_->grid2d, req, [&](const auto& rsp) {
+    out.revision = rsp.revision_;
     out.resolution = rsp.resolution_;
     out.origin_x = rsp.origin_.x_;
     out.origin_y = rsp.origin_.y_;
@@ -386,7 +355,6 @@ Grid Client::grid2d(double height, const std::optional<std::array<double, 4>>& b
     out.rows = rsp.rows_;
     out.data.assign(rsp.data_._buffer, rsp.data_._buffer + rsp.data_._length);
   });
-  st.check();
   return out;
 }
 
@@ -394,13 +362,7 @@ std::string Client::save(const std::string& path) {
   octotrav_msgs_srv_dds__Save_Request_ req{};
   req.path_ = borrow(path);
   std::string out;
-  ReplyStatus st;
-  impl_->save->call(req, guid_, takeSequenceNumber(), timeout_s_, [&](const auto& rsp) {
-    st.take(rsp);
-    last_revision_ = rsp.revision_;
-    out = rsp.path_ ? rsp.path_ : "";
-  });
-  st.check();
+  request(*impl_->save, req, [&](const auto& rsp) { out = rsp.path_ ? rsp.path_ : ""; });
   return out;
 }
 
@@ -408,36 +370,19 @@ uint64_t Client::load(const std::string& path) {
   octotrav_msgs_srv_dds__Load_Request_ req{};
   req.path_ = borrow(path);
   uint64_t out = 0;
-  ReplyStatus st;
-  impl_->load->call(req, guid_, takeSequenceNumber(), timeout_s_, [&](const auto& rsp) {
-    st.take(rsp);
-    last_revision_ = rsp.revision_;
-    out = rsp.surface_voxels_;
-  });
-  st.check();
+  request(*impl_->load, req, [&](const auto& rsp) { out = rsp.surface_voxels_; });
   return out;
 }
 
 void Client::clear() {
   octotrav_msgs_srv_dds__Clear_Request_ req{};
-  ReplyStatus st;
-  impl_->clear->call(req, guid_, takeSequenceNumber(), timeout_s_, [&](const auto& rsp) {
-    st.take(rsp);
-    last_revision_ = rsp.revision_;
-  });
-  st.check();
+  request(*impl_->clear, req, [](const auto&) {});
 }
 
 Stats Client::stats() {
   octotrav_msgs_srv_dds__Stats_Request_ req{};
   Stats out;
-  ReplyStatus st;
-  impl_->stats->call(req, guid_, takeSequenceNumber(), timeout_s_, [&](const auto& rsp) {
-    st.take(rsp);
-    last_revision_ = rsp.revision_;
-    out = fromStatus(rsp.stats_);
-  });
-  st.check();
+  request(*impl_->stats, req, [&](const auto& rsp) { out = fromStatus(rsp.stats_); });
   return out;
 }
 

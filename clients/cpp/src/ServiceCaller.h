@@ -124,6 +124,23 @@ class ServiceCaller {
     }
   }
 
+  /// call() for our services' replies, which all carry status_, message_ and revision_: the
+  /// revision goes to `revision` and read(const Rsp&) takes the rest; a status other than 0
+  /// throws ServiceError with the server's message, once the reply's loan is returned.
+  template <typename Read>
+  void request(Req& req, uint64_t guid, int64_t seq, double timeout_s, uint64_t& revision,
+               Read&& read) {
+    int32_t status = 0;
+    std::string message;
+    call(req, guid, seq, timeout_s, [&](const Rsp& rsp) {
+      status = rsp.status_;
+      message = rsp.message_ ? rsp.message_ : "";
+      revision = rsp.revision_;
+      read(rsp);
+    });
+    if (status != 0) throw ServiceError(status, message);
+  }
+
  private:
   std::string name_;
   dds::DdsEntity req_topic_, rsp_topic_, writer_, reader_, ready_, waitset_;

@@ -77,6 +77,10 @@ class Client {
 
  private:
   int64_t takeSequenceNumber() { return next_seq_++; }
+  /// One call of a service under this client's id and the next sequence number: every public
+  /// service call is one line of it (Client.cpp; ServiceCaller::request).
+  template <typename Service, typename Req, typename Read>
+  void request(Service& service, Req& req, Read&& read);
 
   std::unique_ptr<Impl> impl_;
   uint64_t guid_ = 0;
