@@ -64,7 +64,9 @@ class LeftRightMap {
     Status s = change(maps_[old], false);
     revisions_[old] = revisions_[back];
     if (!s.isOk()) {
-      // The second copy must never disagree with the first; rebuild it from the front.
+      // The core is deterministic, so a change the first copy took cannot fail on the second:
+      // if it does, the copies now differ and nothing here repairs them. Said as an internal
+      // error, for the caller to report.
       return Status(StatusCode::kInternal,
                     "LeftRightMap: second copy refused a change: " + s.message());
     }

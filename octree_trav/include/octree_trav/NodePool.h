@@ -9,12 +9,13 @@ namespace octotrav {
 /// read, malloc's bookkeeping costs more than parsing the file. Here a node costs its 24 bytes,
 /// and allocating or freeing one is a pop or a push on the calling thread's free list.
 ///
-/// Blocks come from 1 MiB chunks that are never given back to the system: freed blocks are
-/// reused by later nodes, of any tree, in any thread (a thread that ends hands its free blocks
-/// to the others). Thread-safe.
+/// Blocks come from chunks of kChunkBytes that are never given back to the system: freed blocks
+/// are reused by later nodes, of any tree, in any thread (a thread that ends hands its free
+/// blocks to the others). Thread-safe.
 class NodePool {
  public:
   static constexpr std::size_t kBlockBytes = 24;
+  /// 2 MiB, a transparent huge page: each chunk is aligned to it and asks the kernel for one.
   static constexpr std::size_t kChunkBytes = std::size_t{1} << 21;
 
   /// A block of kBlockBytes, aligned for any node; throws std::bad_alloc when out of memory.
