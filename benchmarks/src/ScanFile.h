@@ -27,7 +27,7 @@ Result<std::vector<RecordedScan>> readScanFile(const std::string& path);
 
 /// A scan file mapped into memory and checked whole when opened, its scans then copied out one
 /// at a time into a scan the caller reuses. Reading the whole file into point clouds first cost
-/// both engines of a comparison the same 0.07 s, mostly page faults of 60 MB of fresh memory.
+/// both engines of a comparison the same time, mostly page faults of fresh memory.
 class ScanFileReader {
  public:
   /// Refuses a file that is not a scan file, and one whose scans end early or claim more

@@ -33,9 +33,9 @@ struct TravOcTree::BatchPlan {
 namespace {
 // Fewer updates than this are not worth a second thread.
 constexpr std::ptrdiff_t kMinUpdatesPerThread = 2048;
-// Tasks per thread: enough that the threads end together whatever the subtrees cost (two
-// fixed halves left one thread waiting 0.9 ms a scan for the other at 0.1 m), few enough that
-// each stays a long run of neighbouring keys.
+// Tasks per thread: enough that the threads end together whatever the subtrees cost (with two
+// fixed halves one thread waited for the other), few enough that each stays a long run of
+// neighbouring keys.
 constexpr std::ptrdiff_t kTasksPerThread = 8;
 
 struct Run {

@@ -351,8 +351,8 @@ bool TraversabilityMap::writeEstimateWith(IndexedVoxel* v, const VoxelEstimate& 
   const uint8_t bits = static_cast<uint8_t>((e.surface ? IndexedVoxel::kNodeSurface : 0) |
                                             (local ? IndexedVoxel::kNodeLocalSupport : 0));
   // The index entry mirrors what the node holds (set from it when indexed, and on each write
-  // here): an estimate that would leave the node as it is needs no tree look-up. About a third
-  // of a scan's estimates at 0.05 m come out as they were, half of them non-surface voxels.
+  // here): an estimate that would leave the node as it is needs no tree look-up (many of a
+  // scan's do: a wall's voxels, ground re-measured).
   const uint16_t t_q = e.surface ? TravOcTreeNode::quantiseScore(e.t) : TravOcTreeNode::kNoScore;
   const uint16_t s_q =
       e.surface ? TravOcTreeNode::quantiseSigma2(e.sigma2) : TravOcTreeNode::kNoSigma2;
@@ -553,7 +553,7 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
     return o;
   };
   std::vector<uint8_t> answer_changed(todo.size(), 0);
-  // An estimate that leaves its node as it is (about a third at 0.05 m) is settled at once; the
+  // An estimate that leaves its node as it is is settled at once; the
   // others wait for the end of their window of items, whose nodes each thread then finds all
   // at once (their cache misses overlap). The threads take windows whole (the grain below is
   // one window), so a window's items are all its thread's.
@@ -843,7 +843,7 @@ void TraversabilityMap::indexChanges(const std::vector<octomap::OcTreeKey>& keys
     } else {
       // Not occupied, before or now (a hit that left a free voxel free, as where rays pass
       // through a doorway or the ground's edge): estimates read occupied voxels only, so nothing
-      // depends on it. On the two_storey scans at 0.05 m, up to half of a scan's keys.
+      // depends on it.
       changed.pop_back();
       ++last_unchanged_;
     }
@@ -1292,8 +1292,8 @@ void TraversabilityMap::insertRaysFast(const ScanPoints& scan, ScanInsertStats& 
   // not freed by it (occupied wins).
   s.changed_leaves.clear();
   s.clamped.clear();
-  // Misses into leaves an earlier batch left clamped free would change nothing (68-78% of the
-  // voxels a scan frees on the two_storey scans): left out. A voxel hit now is unmarked first
+  // Misses into leaves an earlier batch left clamped free would change nothing (most of the
+  // voxels a scan frees): left out. A voxel hit now is unmarked first
   // (it is not freed by this batch, and will not be clamped free after it).
   for (const KeyUpdate& h : hit_updates) s.clamped_free.unset(h.morton);
   st.misses_left_out = caster.dropMarked(s.clamped_free);

@@ -68,9 +68,9 @@ void WorkerPool::helperLoop() {
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {
     if (jobs_.empty()) {
-      // A scan's parallel loops come a fraction of a millisecond apart: waiting for the next
-      // one awake for a moment spares the wake-up from sleep (about 50 us on a virtual machine)
-      // that each would otherwise start with.
+      // A scan's parallel loops come close after each other: waiting for the next one awake
+      // for a moment spares the wake-up from sleep that each would otherwise start with
+      // (benchmarks/README.md, "Measurements behind choices in the code").
       const unsigned seen = posted_.load(std::memory_order_relaxed);
       lock.unlock();
       const auto until = std::chrono::steady_clock::now() + kAwake;

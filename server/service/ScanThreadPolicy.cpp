@@ -37,8 +37,8 @@ unsigned ScanThreadPolicy::threadsFor(int64_t arrival_ns) {
 void ScanThreadPolicy::finished(unsigned threads, int64_t busy_ns) {
   if (busy_ns <= 0) return;
   std::lock_guard<std::mutex> lock(mutex_);
-  // The first scan is no measure of the others: its insertion meets cold caches (13 ms against
-  // 5 ms on the benchmark's 0.1 m map), and after a load the voxels whose support grew have no
+  // The first scan is no measure of the others: its insertion meets cold caches, and after a
+  // load the voxels whose support grew have no
   // known reach, so its update recomputes those within the largest radius of a change.
   if (!first_skipped_) {
     first_skipped_ = true;

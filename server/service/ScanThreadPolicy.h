@@ -17,8 +17,8 @@ namespace octotrav::server {
 /// before anything is known takes one thread. Thread-safe.
 class ScanThreadPolicy {
  public:
-  /// The two-thread speedup of a scan's insertion and update, as measured (user / real time of
-  /// the 0.05 m ingestion benchmark on two cores: 1.8).
+  /// The two-thread speedup of a scan's insertion and update, as measured (benchmarks/README.md,
+  /// "Measurements behind choices in the code").
   static constexpr double kSpeedup = 1.8;
   /// One thread's share of the time between scans above which a scan takes every thread, and
   /// below which it goes back to one.

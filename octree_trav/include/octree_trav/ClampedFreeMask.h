@@ -13,8 +13,7 @@ namespace octotrav {
 /// leaf nor is reported, and the leaf's parent was finished after it, so the miss can be left
 /// out of the batch. A set bit is a promise about the tree: whoever writes a leaf by any other
 /// path unsets the bits of its parent's eight leaves (unsetSiblings) or clears the whole mask.
-/// It is not part of the tree's memoryUsage(): 64 bytes a block, under 1 MB on the two_storey
-/// scans at 0.05 m.
+/// It is not part of the tree's memoryUsage(): 64 bytes a block.
 class ClampedFreeMask {
  public:
   static constexpr unsigned kBlockBits = 9;  ///< Morton bits inside a block (8^3 voxels)

@@ -12,8 +12,8 @@ namespace octotrav {
 /// The index cells (8 x 8 columns, (cx, cy) in [0, 2^13)^2) an update must look at, each with
 /// the kz range that may depend on a change and a lower bound of its distance to one. Each
 /// changed cell marks the few hundred cells within reach of it, so the marks go into dense
-/// tiles of 64 x 64 cells (no hashing per mark; 48 KiB a tile, a scan's changes meet 9 to 16 of
-/// them at 0.05 m); the tiles are kept for the next update.
+/// tiles of 64 x 64 cells (no hashing per mark; a scan's changes meet a few tiles); the tiles
+/// are kept for the next update.
 class DirtyCells {
  public:
   struct Range {

@@ -14,7 +14,7 @@ namespace octotrav {
 /// Helper threads kept for the library's parallel loops, shared by every map of the process.
 /// A scan runs several parallel loops (the ray casting, the tree's batch, the dirty collection,
 /// the estimates); starting a thread for each cost a clone, a fresh stack and fresh
-/// thread-local scratch every time, about 800 thread starts over 207 scans.
+/// thread-local scratch every time.
 ///
 /// run() never waits for a helper to become free: a helper busy with another caller's loop (the
 /// server's request thread and its ingestion thread both use it), or a loop nested in a loop,
