@@ -287,12 +287,12 @@ Result<MapChange> MapService::insertTactile(const TactileIn& frame) {
     }
   }
   if (Status s = tactile_->availability(); !s.isOk()) {
-    return refuse(s.message() == "tactile layer not built" ? "tactile_layer_not_built"
-                                                           : "tactile_unavailable",
-                  s);
+    return refuse(TactileInput::built() ? "tactile_unavailable" : "tactile_layer_not_built", s);
   }
-  // A frame with no contact above the threshold leaves the map as it is: no new revision.
-  static const std::string kNoChange = "tactile: no contact to fuse";
+  // A frame with no contact above the threshold leaves the map as it is: no new revision. The
+  // change declines on the first copy (so that no copy takes a revision) and says so here, not
+  // in its message; a second copy declining what the first took is LeftRightMap's error.
+  bool no_contact = false;
   TactileOutcome outcome;
   auto r = applyChange(
       [&](std::unique_ptr<TraversabilityMap>& map, bool first) {
@@ -301,12 +301,15 @@ Result<MapChange> MapService::insertTactile(const TactileIn& frame) {
         if (!o) return o.status();
         if (first) outcome = o.value();
         if (o->refused > 0 && o->touches == 0) return Status::invalid("tactile: " + o->refusal);
-        if (o->touches == 0) return Status(StatusCode::kNotFound, kNoChange);
+        if (o->touches == 0) {
+          no_contact = first;
+          return Status(StatusCode::kNotFound, "tactile: no contact to fuse");
+        }
         return Status::ok();
       },
       false, [&] { counters_.accepted(InputCounters::kTactile); });
   if (!r) {
-    if (r.status().message() == kNoChange) {
+    if (no_contact) {
       counters_.accepted(InputCounters::kTactile);
       MapChange none;
       none.revision = map_.revision();
@@ -474,17 +477,21 @@ Result<GridAnswer> MapService::grid2d(double height,
 }
 
 Result<std::optional<MapChange>> MapService::refreshPending() {
-  static const std::string kNothingPending = "refresh: no scan pending";
+  // Nothing pending: the change declines on the first copy (no revision) and says so here.
+  bool nothing_pending = false;
   auto r = applyChange(
-      [](std::unique_ptr<TraversabilityMap>& map, bool) {
+      [&](std::unique_ptr<TraversabilityMap>& map, bool first) {
         // Both copies hold the same scans: both decide alike.
-        if (!map->traversabilityPending()) return Status(StatusCode::kNotFound, kNothingPending);
+        if (!map->traversabilityPending()) {
+          nothing_pending = first;
+          return Status(StatusCode::kNotFound, "refresh: no scan pending");
+        }
         map->refreshTraversability();
         return Status::ok();
       },
       false, {}, true);
   if (!r) {
-    if (r.status().message() == kNothingPending) return std::optional<MapChange>();
+    if (nothing_pending) return std::optional<MapChange>();
     return r.status();
   }
   return std::optional<MapChange>(std::move(r.value()));

@@ -71,6 +71,8 @@ Result<TactileOutcome> TactileInput::fuse(const TactileIn& frame, Traversability
   return out;
 }
 
+bool TactileInput::built() { return true; }
+
 #else
 
 struct TactileInput::Impl {};
@@ -82,6 +84,7 @@ void TactileInput::addFlippers(const FlippersIn&) {}
 Result<TactileOutcome> TactileInput::fuse(const TactileIn&, TraversabilityMap&, bool) {
   return availability_;
 }
+bool TactileInput::built() { return false; }
 
 #endif
 

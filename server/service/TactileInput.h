@@ -32,6 +32,8 @@ class TactileInput {
 
   /// Ok when frames can be fused; otherwise why not.
   const Status& availability() const { return availability_; }
+  /// Whether this build has the tactile layer (without it availability() is never ok).
+  static bool built();
   void addPose(const PoseStampedIn& pose);
   void addFlippers(const FlippersIn& flippers);
   /// Fuses one frame into map; `first` names the copy (see LeftRightMap).

@@ -58,6 +58,11 @@ octotrav_add_test(dds_map_service_change_entries_test PREFIX dds
   SOURCES MapServiceChangeEntriesTest.cpp
   LIBS octotrav::octotrav_map_service)
 
+# The service's tactile input: no contact, contacts, a build without the layer; without DDS.
+octotrav_add_test(dds_map_service_tactile_test PREFIX dds
+  SOURCES MapServiceTactileTest.cpp
+  LIBS octotrav::octotrav_map_service octotrav::octotrav_robot)
+
 # The second copy of the service's map taking the first's estimates, without DDS.
 octotrav_add_test(dds_map_service_estimate_share_test PREFIX dds
   SOURCES MapServiceEstimateShareTest.cpp
