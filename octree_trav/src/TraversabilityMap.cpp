@@ -17,6 +17,7 @@
 #include "octree_trav/MortonKey.h"
 #include "octree_trav/MortonSort.h"
 #include "octree_trav/ParallelFor.h"
+#include "octree_trav/PassOverRule.h"
 #include "octree_trav/PredictionMemo.h"
 #include "octree_trav/TreePathCursor.h"
 #include "octree_trav/TreeSearchBatch.h"
@@ -156,8 +157,7 @@ IndexedVoxel TraversabilityMap::indexedFrom(const octomap::OcTreeKey& key,
   const double zm = node.hasHeight() ? std::clamp<double>(node.zMean(), c - half, c + half) : c;
   const double q = tree_->getResolution() / 16.0;
   v.z = static_cast<float>(c - half + q * std::round((zm - (c - half)) / q));
-  v.flags =
-      static_cast<uint8_t>(node.flags() & ~(kFlagSurface | TravOcTreeNode::kFlagLocalSupport));
+  v.flags = static_cast<uint8_t>(node.flags() & ~(kFlagSurface | kFlagLocalSupport));
   v.touches = node.touchCount();
   v.t_q = node.scoreQuantized();
   v.sigma2 = node.sigma2();
@@ -166,8 +166,9 @@ IndexedVoxel TraversabilityMap::indexedFrom(const octomap::OcTreeKey& key,
 }
 
 uint8_t TraversabilityMap::nodeBits(const TravOcTreeNode& node) {
-  return static_cast<uint8_t>((node.isSurfaceFlag() ? 1 : 0) |
-                              ((node.flags() & TravOcTreeNode::kFlagLocalSupport) ? 2 : 0));
+  return static_cast<uint8_t>(
+      (node.isSurfaceFlag() ? IndexedVoxel::kNodeSurface : 0) |
+      ((node.flags() & kFlagLocalSupport) ? IndexedVoxel::kNodeLocalSupport : 0));
 }
 
 uint16_t TraversabilityMap::reachOf(const VoxelEstimate& e) const {
@@ -332,7 +333,8 @@ void TraversabilityMap::rebuildIndex() {
     IndexedVoxel* v = updateSurfaceBit(k);
     if (!v) continue;
     const bool surface = v->surface();
-    if (surface && v->node_bits == 3 && v->t_q != TravOcTreeNode::kNoScore) {
+    if (surface && v->node_bits == (IndexedVoxel::kNodeSurface | IndexedVoxel::kNodeLocalSupport) &&
+        v->t_q != TravOcTreeNode::kNoScore) {
       v->reach = footprint_reach_;
     } else if (!surface && v->node_bits == 0 && v->t_q == TravOcTreeNode::kNoScore) {
       v->reach = 0;
@@ -346,10 +348,11 @@ bool TraversabilityMap::writeEstimateWith(IndexedVoxel* v, const VoxelEstimate& 
   const uint16_t reach = reachOf(e);
   // A score whose support stayed at the footprint says so in its node, for a map loaded later.
   const bool local = e.surface && reach <= footprint_reach_;
-  const uint8_t bits = static_cast<uint8_t>((e.surface ? 1 : 0) | (local ? 2 : 0));
+  const uint8_t bits = static_cast<uint8_t>((e.surface ? IndexedVoxel::kNodeSurface : 0) |
+                                            (local ? IndexedVoxel::kNodeLocalSupport : 0));
   // The index entry mirrors what the node holds (set from it when indexed, and on each write
-  // here): an estimate that would leave the node as it is needs no tree look-up. About a third
-  // of a scan's estimates at 0.05 m come out as they were, half of them non-surface voxels.
+  // here): an estimate that would leave the node as it is needs no tree look-up (many of a
+  // scan's do: a wall's voxels, ground re-measured).
   const uint16_t t_q = e.surface ? TravOcTreeNode::quantiseScore(e.t) : TravOcTreeNode::kNoScore;
   const uint16_t s_q =
       e.surface ? TravOcTreeNode::quantiseSigma2(e.sigma2) : TravOcTreeNode::kNoSigma2;
@@ -366,8 +369,8 @@ bool TraversabilityMap::writeEstimateWith(IndexedVoxel* v, const VoxelEstimate& 
     node->setScore(e.t);
     node->setSigma2(e.sigma2);
     const uint8_t f = static_cast<uint8_t>(node->flags() | kFlagSurface);
-    node->setFlags(local ? static_cast<uint8_t>(f | TravOcTreeNode::kFlagLocalSupport)
-                         : static_cast<uint8_t>(f & ~TravOcTreeNode::kFlagLocalSupport));
+    node->setFlags(local ? static_cast<uint8_t>(f | kFlagLocalSupport)
+                         : static_cast<uint8_t>(f & ~kFlagLocalSupport));
   } else {
     node->clearTraversability();
   }
@@ -378,7 +381,7 @@ bool TraversabilityMap::writeEstimateWith(IndexedVoxel* v, const VoxelEstimate& 
   const bool same_sigma =
       (std::isnan(old_s) && std::isnan(node->sigma2())) || old_s == node->sigma2();
   // The local-support bit is the map's own bookkeeping, not part of the answer.
-  const uint8_t answer_flags = static_cast<uint8_t>(~TravOcTreeNode::kFlagLocalSupport);
+  const uint8_t answer_flags = static_cast<uint8_t>(~kFlagLocalSupport);
   return old_t != node->scoreQuantized() || !same_sigma ||
          (old_f & answer_flags) != (node->flags() & answer_flags);
 }
@@ -550,7 +553,7 @@ std::size_t TraversabilityMap::recomputeDirty(const std::vector<octomap::OcTreeK
     return o;
   };
   std::vector<uint8_t> answer_changed(todo.size(), 0);
-  // An estimate that leaves its node as it is (about a third at 0.05 m) is settled at once; the
+  // An estimate that leaves its node as it is is settled at once; the
   // others wait for the end of their window of items, whose nodes each thread then finds all
   // at once (their cache misses overlap). The threads take windows whole (the grain below is
   // one window), so a window's items are all its thread's.
@@ -840,7 +843,7 @@ void TraversabilityMap::indexChanges(const std::vector<octomap::OcTreeKey>& keys
     } else {
       // Not occupied, before or now (a hit that left a free voxel free, as where rays pass
       // through a doorway or the ground's edge): estimates read occupied voxels only, so nothing
-      // depends on it. On the two_storey scans at 0.05 m, up to half of a scan's keys.
+      // depends on it.
       changed.pop_back();
       ++last_unchanged_;
     }
@@ -1066,17 +1069,15 @@ void TraversabilityMap::insertRaysExact(const octomap::Pointcloud& cloud,
                                         std::vector<octomap::OcTreeKey>& changed) {
   const double max_range = params_.max_range_m;
   // Rays as OctoMap's computeUpdate casts them (to the endpoint, or to max range without an
-  // endpoint), with one difference: a ray that crosses a voxel holding measured surface points
-  // above their mean height passed over that surface, which is no evidence against it. Without
-  // this, rays grazing the ground on their way to farther points wear away the ground voxels
-  // they pass through (the surface lies inside the voxel, the ray above it).
+  // endpoint), with one difference: a ray that passes over a voxel's measured surface
+  // (passesOver) is no evidence against it.
   octomap::KeySet free_cells, occupied_cells;
   // OctoMap's updateNode writes leaves and prunes on its own: no promise of the mask holds.
   scratch_->clamped_free.clear();
   // Each hit's height samples, in cloud order, for its leaf right after its update (below).
   std::unordered_map<octomap::OcTreeKey, std::vector<float>, octomap::OcTreeKey::KeyHash> samples;
   octomap::KeyRay ray;
-  const double half_res = 0.5 * tree_->getResolution();
+  const double res = tree_->getResolution();
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     const octomap::point3d& p = cloud[i];
     octomap::point3d end = p;
@@ -1099,8 +1100,7 @@ void TraversabilityMap::insertRaysExact(const octomap::Pointcloud& cloud,
         const octomap::point3d c = tree_->keyToCoord(key);
         const double t = std::clamp((c - origin).dot(dir) / len2, 0.0, 1.0);
         const double z_ray = origin.z() + t * dir.z();
-        // Measured surface below the ray (within the voxel): the ray passed over it.
-        if (z_ray >= v->z - 0.5 * half_res) continue;
+        if (passesOver(z_ray, v->z, res)) continue;
       }
       free_cells.insert(key);
     }
@@ -1292,8 +1292,8 @@ void TraversabilityMap::insertRaysFast(const ScanPoints& scan, ScanInsertStats& 
   // not freed by it (occupied wins).
   s.changed_leaves.clear();
   s.clamped.clear();
-  // Misses into leaves an earlier batch left clamped free would change nothing (68-78% of the
-  // voxels a scan frees on the two_storey scans): left out. A voxel hit now is unmarked first
+  // Misses into leaves an earlier batch left clamped free would change nothing (most of the
+  // voxels a scan frees): left out. A voxel hit now is unmarked first
   // (it is not freed by this batch, and will not be clamped free after it).
   for (const KeyUpdate& h : hit_updates) s.clamped_free.unset(h.morton);
   st.misses_left_out = caster.dropMarked(s.clamped_free);
@@ -1382,12 +1382,23 @@ VoxelAnswer TraversabilityMap::answerFrom(const IndexedVoxel& v) const {
   a.x = c[0];
   a.y = c[1];
   a.z = c[2];
-  a.t = v.t_q == TravOcTreeNode::kNoScore ? std::numeric_limits<float>::quiet_NaN()
-                                          : static_cast<float>(v.t_q) / 65534.f;
+  a.t = static_cast<float>(TravOcTreeNode::dequantiseScore(v.t_q));
   a.sigma2 = v.sigma2;
   a.state = estimator_.state(a.t, a.sigma2);
-  a.flags = static_cast<uint8_t>(v.flags & (kFlagTouched | kFlagFilled));
+  a.flags = static_cast<uint8_t>(v.flags & kAnswerFlags);
   a.touch_count = v.touches;
+  return a;
+}
+
+VoxelAnswer TraversabilityMap::answerAt(const octomap::OcTreeKey& key) const {
+  const IndexedVoxel* v = index_.find(key);
+  if (v != nullptr && v->surface()) return answerFrom(*v);
+  VoxelAnswer a;
+  a.key = key;
+  const std::array<double, 3> c = voxelCentre(key);
+  a.x = c[0];
+  a.y = c[1];
+  a.z = c[2];
   return a;
 }
 

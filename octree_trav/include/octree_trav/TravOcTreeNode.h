@@ -10,21 +10,9 @@
 #include <ostream>
 
 #include "octree_trav/NodePool.h"
+#include "octree_trav/VoxelFlags.h"
 
 namespace octotrav {
-
-/// Voxel flags. kTouched is public (the wire's and the CLI's `touched`); the others describe how
-/// a voxel came to be.
-enum VoxelFlag : uint8_t {
-  kFlagTouched = 0x01,   ///< a tactile contact above threshold verified this voxel
-  kFlagSurface = 0x02,   ///< occupied with the voxel above not occupied (cached by the estimator)
-  kFlagFilled = 0x04,    ///< created by tactile fill where the LiDAR never saw the ground
-  kFlagInferred = 0x08,  ///< answers only: predicted for a column with no voxel (between rings)
-  /// Every LiDAR endpoint in the voxel came from a sensor below it: a face seen only from below
-  /// (the underside of a deck or a table, a ceiling), never ground. A hit from above or a touch
-  /// clears it.
-  kFlagSeenFromBelow = 0x10,
-};
 
 /// An OctoMap occupancy node that also carries the height of the LiDAR endpoints, the
 /// traversability score t in [0, 1], its variance sigma2, flags and a touch count, quantised into
@@ -50,13 +38,9 @@ class TravOcTreeNode : public octomap::OcTreeNode {
   /// what it uses is never farther than this from the mean.
   static constexpr float kZCommitTolerance = 0.004f;
   static constexpr uint16_t kZFollowPoints = 3;
-  /// The flags a node keeps (the five stored VoxelFlag bits).
-  static constexpr uint8_t kStoredFlags = 0x1F;
-  /// A node's own use of the bit answers give kFlagInferred (no node is inferred): the stored
-  /// score's support stayed at the footprint radius, so no change farther away can alter it. A
-  /// loaded map reads it back as the voxel's reach (docs/traversability.md); answers never carry
-  /// it.
-  static constexpr uint8_t kFlagLocalSupport = 0x08;
+  /// The flags a node keeps (the five stored VoxelFlag bits; never kFlagInferred).
+  static constexpr uint8_t kStoredFlags =
+      kFlagTouched | kFlagSurface | kFlagFilled | kFlagLocalSupport | kFlagSeenFromBelow;
 
   TravOcTreeNode() = default;
 
@@ -131,14 +115,18 @@ class TravOcTreeNode : public octomap::OcTreeNode {
 
   // --- traversability -----------------------------------------------------------------------
   /// Score t in [0, 1], NaN when the voxel is not a scored surface voxel.
-  float score() const {
-    return t_q_ == kNoScore ? std::numeric_limits<float>::quiet_NaN()
-                            : static_cast<float>(t_q_) / 65534.f;
-  }
+  float score() const { return static_cast<float>(dequantiseScore(t_q_)); }
   uint16_t scoreQuantized() const { return t_q_; }
   void setScore(float t) { t_q_ = quantiseScore(t); }
   /// t's 16-bit code: t clamped to [0, 1] in steps of 1/65534, kNoScore for NaN.
   static uint16_t quantiseScore(float t);
+  /// The score a code stands for (NaN for kNoScore): the one reading of a code, wherever it is
+  /// kept (node, index entry, kernel candidate). In double for the sums that weigh many codes;
+  /// its float is the float nearest to code / 65534, as a float division would give.
+  static double dequantiseScore(uint16_t q) {
+    return q == kNoScore ? std::numeric_limits<double>::quiet_NaN()
+                         : static_cast<double>(q) / 65534.0;
+  }
   /// Variance of t as stored (see quantiseSigma2); NaN when not a surface voxel.
   float sigma2() const { return dequantiseSigma2(sigma2_q_); }
   void setSigma2(float v) { sigma2_q_ = quantiseSigma2(v); }
