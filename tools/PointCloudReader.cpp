@@ -115,7 +115,7 @@ Status checkPlyHeader(const std::string& path, std::size_t file_size) {
   return Status::badFile("'" + path + "': PLY header has no end_header");
 }
 
-// KITTI's Velodyne format (DESIGN section 7): float32 x, y, z, remission per point, little
+// KITTI's Velodyne format (docs/design.md section 7): float32 x, y, z, remission per point, little
 // endian, no header. The reflectance is not used.
 constexpr std::size_t kKittiPointBytes = 16;
 

@@ -18,7 +18,7 @@ struct SequenceEntry {
   Status problem;         ///< not ok when the row could not be used (bad number, quaternion)
 };
 
-/// The header poses.csv must start with (DESIGN.md section 5).
+/// The header poses.csv must start with (docs/design.md section 5).
 constexpr const char* kPosesHeader = "file,stamp,x,y,z,qw,qx,qy,qz";
 
 /// Reads <folder>/poses.csv. A missing file or a wrong header fails the whole read; a bad row is

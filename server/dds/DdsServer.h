@@ -13,7 +13,7 @@
 namespace octotrav::dds {
 
 /// The DDS side of octotrav-server: one participant, the input readers, the update and status
-/// writers and the service endpoints (DESIGN.md section 4), and the ROS 2 standard messages
+/// writers and the service endpoints (docs/design.md section 4), and the ROS 2 standard messages
 /// (Ros2Bridge). Three threads: one folds inputs into the map, one answers requests, so that
 /// queries are answered while a scan is folded in, one publishes grids and markers.
 /// Every request is answered, with its result or a status and message; a malformed sample is

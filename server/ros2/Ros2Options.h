@@ -8,7 +8,7 @@
 
 namespace octotrav::ros2 {
 
-/// What the server does for ROS 2 robots (DESIGN.md section 5 and docs/ros2.md).
+/// What the server does for ROS 2 robots (docs/design.md section 5 and docs/ros2.md).
 struct Ros2Options {
   std::string cloud_topic;  ///< --cloud-topic: PointCloud2 input (ROS name); empty: none
   std::string pose_topic;   ///< --pose-topic: PoseStamped of pose_frame; empty: none

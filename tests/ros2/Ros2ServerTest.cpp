@@ -114,7 +114,7 @@ TEST(Ros2Server, CloudWithTfBecomesGridAndMarkers) {
   EXPECT_DOUBLE_EQ(expected.origin_y, g.info_.origin_.position_.y_);
   EXPECT_EQ(0, std::memcmp(expected.data.data(), g.data_._buffer, expected.data.size()));
 
-  // The values are DESIGN.md section 2's: round(100 t) where known, -1 elsewhere.
+  // The values are docs/design.md section 2's: round(100 t) where known, -1 elsewhere.
   const auto answers = s.client->queryPoints({{0.5, 0.0, 0.0}, {1.5, 1.0, 0.0}, {10, 10, 0}});
   int known = 0;
   for (const auto& a : answers) {

@@ -9,7 +9,7 @@ import numpy as np
 
 from octotrav import _core
 
-#: Traversability states (DESIGN.md section 2), as in the ``state`` field.
+#: Traversability states (docs/design.md section 2), as in the ``state`` field.
 TRAVERSABLE = 0
 NON_TRAVERSABLE = 1
 UNKNOWN = 2

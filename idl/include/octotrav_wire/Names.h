@@ -4,7 +4,7 @@
 
 namespace octotrav::dds {
 
-/// Topic and service names as ROS 2 maps them onto DDS (DESIGN.md section 4).
+/// Topic and service names as ROS 2 maps them onto DDS (docs/design.md section 4).
 struct Names {
   static constexpr const char* kScan = "rt/octotrav/scan";
   static constexpr const char* kPose = "rt/octotrav/pose";

@@ -111,7 +111,7 @@ class TraversabilityEstimator {
   int upKeys() const { return up_k_; }
   const RobotParams& params() const { return p_; }
 
-  /// States of DESIGN.md section 2 from t and sigma2.
+  /// States of docs/design.md section 2 from t and sigma2.
   TravState state(float t, float sigma2) const;
 
  private:

@@ -141,14 +141,14 @@ class TraversabilityMap {
   /// Whether changes wait for the traversability update (save() refuses until it ran).
   bool traversabilityPending() const { return !pending_.empty() || !pending_depth_.empty(); }
 
-  /// Folds tactile contacts in (DESIGN.md section 3): touched flags and counts, blind-spot fill,
+  /// Folds tactile contacts in (docs/design.md section 3): touched flags and counts, blind-spot fill,
   /// then the neighbourhood recomputed.
   Result<TouchStats> applyTouches(const std::vector<TouchObservation>& contacts);
 
   /// Recomputes every voxel from scratch; returns how many were computed.
   std::size_t recomputeAll();
 
-  /// The surface voxel answering for ground point (x, y, z) (DESIGN.md section 5, query).
+  /// The surface voxel answering for ground point (x, y, z) (docs/design.md section 5, query).
   VoxelAnswer query(double x, double y, double z) const;
   /// query() for many points at once, the answers in input order and each equal to query()'s:
   /// each point reads its own column, and the predictions (points with no voxel near their

@@ -5,7 +5,7 @@
 
 namespace octotrav {
 
-/// Traversability state of a place on the ground (DESIGN.md section 2). The numbers are the
+/// Traversability state of a place on the ground (docs/design.md section 2). The numbers are the
 /// wire's and the Python module's.
 enum class TravState : int8_t {
   kTraversable = 0,

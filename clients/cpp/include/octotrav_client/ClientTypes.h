@@ -9,7 +9,7 @@
 
 namespace octotrav::client {
 
-/// Traversability states as on the wire (DESIGN.md section 2).
+/// Traversability states as on the wire (docs/design.md section 2).
 enum class State : int8_t { kTraversable = 0, kNonTraversable = 1, kUnknown = 2 };
 /// Voxel flag bits as on the wire.
 constexpr uint8_t kFlagTouched = 0x01;
