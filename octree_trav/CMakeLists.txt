@@ -24,6 +24,7 @@ octotrav_library(octotrav_core SHARED SOURCES
   src/ColumnInference.cpp
   src/PredictionMemo.cpp
   src/TreeSearchBatch.cpp
+  src/query/PathCost.cpp
   src/TraversabilityMap.cpp
 )
 target_include_directories(octotrav_core PUBLIC

@@ -347,13 +347,14 @@ struct DdsServer::Impl {
       if (!r) return path_cost->replyError(info, req, code(r.status()), r.status().message());
       octotrav_msgs_srv_dds__PathCost_Response_ rsp{};
       rsp.revision_ = r->revision;
-      rsp.cost_ = r->cost;
-      rsp.max_t_ = r->max_t;
-      rsp.blocked_ = r->blocked;
-      rsp.first_blocked_ = {r->first_blocked[0], r->first_blocked[1], r->first_blocked[2]};
-      rsp.touched_share_ = r->touched_share;
-      rsp.length_ = r->length;
-      rsp.samples_ = r->samples;
+      rsp.cost_ = r->path.cost;
+      rsp.max_t_ = r->path.max_t;
+      rsp.blocked_ = r->path.blocked;
+      const auto& fb = r->path.first_blocked;
+      rsp.first_blocked_ = {fb[0], fb[1], fb[2]};
+      rsp.touched_share_ = r->path.touched_share;
+      rsp.length_ = r->path.length;
+      rsp.samples_ = r->path.samples;
       path_cost->reply(info, rsp, req);
     });
     serveGuarded(*grid2d, [&](const auto& req, const dds_sample_info_t& info) {

@@ -6,16 +6,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
 namespace octotrav::server {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr std::size_t kMaxPathSamples = 2000000;
 
 bool finite3(double x, double y, double z) {
   return std::isfinite(x) && std::isfinite(y) && std::isfinite(z);
@@ -386,65 +382,17 @@ Result<BoxPage> MapService::queryBox(const std::array<double, 3>& lo,
   });
 }
 
-Result<PathCost> MapService::pathCost(const std::vector<std::array<double, 3>>& polyline) const {
-  if (polyline.empty()) {
-    return refuse("bad_path", Status::invalid("path_cost: the polyline has no points"));
-  }
-  return map_.read([&](const TraversabilityMap& m, uint64_t revision) -> Result<PathCost> {
+Result<PathAnswer> MapService::pathCost(const std::vector<std::array<double, 3>>& polyline) const {
+  return map_.read([&](const TraversabilityMap& m, uint64_t revision) -> Result<PathAnswer> {
+    // The vertices first, refused under the reasons every query's points are.
     for (std::size_t i = 0; i < polyline.size(); ++i) {
       const auto& p = polyline[i];
       const std::string what = "path_cost: vertex " + std::to_string(i);
       if (Status s = checkPoint(m, p[0], p[1], p[2], what.c_str()); !s.isOk()) return s;
     }
-    const double res = m.resolution();
-    PathCost out;
-    out.revision = revision;
-    out.max_t = kNaN;
-    out.first_blocked = {kNaN, kNaN, kNaN};
-    double total = 0;
-    for (std::size_t i = 1; i < polyline.size(); ++i) {
-      const auto& a = polyline[i - 1];
-      const auto& b = polyline[i];
-      total += std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) +
-                         (b[2] - a[2]) * (b[2] - a[2]));
-    }
-    if (total / res > kMaxPathSamples) {
-      return refuse("bad_path",
-                    Status::invalid("path_cost: the polyline is " + fmt(total) +
-                                    " m long, too long to sample at " + fmt(res) + " m"));
-    }
-    out.length = total;
-    std::size_t touched = 0;
-    auto sample = [&](double x, double y, double z, double step) {
-      const VoxelAnswer v = m.query(x, y, z);
-      ++out.samples;
-      const bool known = v.found && v.state != TravState::kUnknown && std::isfinite(v.t);
-      if (known) out.max_t = std::isnan(out.max_t) ? v.t : std::max<double>(out.max_t, v.t);
-      // Unknown ground costs as much as an obstacle: a planner should not prefer it.
-      out.cost += (known ? v.t : 1.0) * step;
-      if (v.flags & kFlagTouched) ++touched;
-      if (v.state != TravState::kTraversable && !out.blocked) {
-        out.blocked = true;
-        out.first_blocked = {x, y, z};
-      }
-    };
-    const auto& p0 = polyline.front();
-    sample(p0[0], p0[1], p0[2], 0.0);
-    for (std::size_t i = 1; i < polyline.size(); ++i) {
-      const auto& a = polyline[i - 1];
-      const auto& b = polyline[i];
-      const double len = std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) +
-                                   (b[2] - a[2]) * (b[2] - a[2]));
-      const std::size_t n =
-          std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(len / res)));
-      for (std::size_t k = 1; k <= n; ++k) {
-        const double f = static_cast<double>(k) / static_cast<double>(n);
-        sample(a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]), a[2] + f * (b[2] - a[2]),
-               len / static_cast<double>(n));
-      }
-    }
-    out.touched_share = static_cast<double>(touched) / static_cast<double>(out.samples);
-    return out;
+    auto cost = octotrav::pathCost(m, polyline);
+    if (!cost) return refuse("bad_path", cost.status());
+    return PathAnswer{revision, *cost};
   });
 }
 

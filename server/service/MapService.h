@@ -49,7 +49,7 @@ class MapService {
   Result<VoxelList> queryColumn(double x, double y) const;
   Result<BoxPage> queryBox(const std::array<double, 3>& lo, const std::array<double, 3>& hi,
                            uint32_t offset, uint32_t limit) const;
-  Result<PathCost> pathCost(const std::vector<std::array<double, 3>>& polyline) const;
+  Result<PathAnswer> pathCost(const std::vector<std::array<double, 3>>& polyline) const;
   Result<GridAnswer> grid2d(double height,
                             const std::optional<std::array<double, 4>>& bounds) const;
 

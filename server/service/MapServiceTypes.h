@@ -9,6 +9,7 @@
 #include "octree_trav/Grid2D.h"
 #include "octree_trav/TraversabilityMap.h"
 #include "octree_trav/VoxelAnswer.h"
+#include "octree_trav/query/PathCost.h"
 
 namespace octotrav::server {
 
@@ -65,15 +66,10 @@ struct BoxPage {
   bool more = false;
 };
 
-struct PathCost {
+/// The core's path cost (octree_trav/query/PathCost.h) and the revision that answered.
+struct PathAnswer {
   uint64_t revision = 0;
-  double cost = 0;       ///< sum of t * step length [m]; unknown samples count as t = 1
-  double max_t = 0;      ///< NaN when no sample was known
-  bool blocked = false;  ///< some sample is not traversable (unknown counts)
-  std::array<double, 3> first_blocked{};  ///< NaN when not blocked
-  double touched_share = 0;               ///< share of samples on touched voxels
-  double length = 0;                      ///< polyline length [m]
-  uint32_t samples = 0;
+  PathCost path;
 };
 
 struct GridAnswer {

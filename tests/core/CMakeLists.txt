@@ -9,6 +9,7 @@ octotrav_add_test(core_tests PREFIX core
           TravOcTreeTouchTest.cpp NodePoolTest.cpp EstimateLogTest.cpp TreePathCursorTest.cpp DirtyCellsTest.cpp
           WorkerPoolTest.cpp PredictionMemoTest.cpp FoldChangesTest.cpp SymmetricEigen3Test.cpp
           ChangedColumnsTest.cpp ClampedFreeMaskTest.cpp SlabTest.cpp AtomicFileTest.cpp
+          PathCostTest.cpp
   LIBS octotrav::octotrav_core)
 target_compile_definitions(core_tests PRIVATE
   OCTOTRAV_REGISTRY_READER="$<TARGET_FILE:octotrav_registry_reader>")
