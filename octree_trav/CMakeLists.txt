@@ -12,7 +12,9 @@ octotrav_library(octotrav_core SHARED SOURCES
   src/TravOcTreeBatchUpdate.cpp
   src/TravOcTreeBuffer.cpp
   src/FreeSpaceCaster.cpp
-  src/ClampedFreeMask.cpp
+  src/insertion/ClampedFreeMask.cpp
+  src/insertion/ScanPoints.cpp
+  src/insertion/ScanInserter.cpp
   src/ChangedColumns.cpp
   src/ChangedVoxels.cpp
   src/FootprintStateCache.cpp

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <array>
 
-#include "octree_trav/ClampedFreeMask.h"
 #include "octree_trav/ParallelFor.h"
 #include "octree_trav/PassOverRule.h"
+#include "octree_trav/insertion/ClampedFreeMask.h"
 
 namespace octotrav {
 

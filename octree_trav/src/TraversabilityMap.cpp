@@ -13,9 +13,7 @@
 
 #include "octree_trav/ChangedColumns.h"
 #include "octree_trav/ColumnInference.h"
-#include "octree_trav/FreeSpaceCaster.h"
 #include "octree_trav/MortonKey.h"
-#include "octree_trav/MortonSort.h"
 #include "octree_trav/ParallelFor.h"
 #include "octree_trav/PassOverRule.h"
 #include "octree_trav/PredictionMemo.h"
@@ -79,7 +77,7 @@ TraversabilityMap::TraversabilityMap(const RobotParams& params)
       tree_(makeTree(params)),
       estimator_(params, params.resolution_m),
       free_depth_(std::make_unique<ColumnFreeDepth>()),
-      scratch_(std::make_unique<FastInsertScratch>(tree_->getResolution())),
+      inserter_(tree_->getResolution()),
       memo_(std::make_unique<PredictionMemo>(estimator_.readRadiusVoxels(), tree_->getResolution(),
                                              params_.clearance_height_m)) {
   estimator_.setFreeSpace(free_depth_.get(), tree_.get());
@@ -91,7 +89,7 @@ TraversabilityMap::TraversabilityMap(const RobotParams& params, std::unique_ptr<
       tree_(std::move(tree)),
       estimator_(params_, params_.resolution_m),
       free_depth_(std::make_unique<ColumnFreeDepth>()),
-      scratch_(std::make_unique<FastInsertScratch>(tree_->getResolution())),
+      inserter_(tree_->getResolution()),
       memo_(std::make_unique<PredictionMemo>(estimator_.readRadiusVoxels(), tree_->getResolution(),
                                              params_.clearance_height_m)) {
   estimator_.setFreeSpace(free_depth_.get(), tree_.get());
@@ -124,7 +122,7 @@ Status TraversabilityMap::save(const std::string& path) const {
 }
 
 TravOcTree& TraversabilityMap::mutableTree() {
-  scratch_->clamped_free.clear();
+  inserter_.onExternalWrite(TreeWrite::anywhere());
   return *tree_;
 }
 
@@ -132,7 +130,7 @@ void TraversabilityMap::clear() {
   tree_->clear();
   free_depth_->clear();
   pending_depth_.clear();
-  scratch_->clamped_free.clear();
+  inserter_.onExternalWrite(TreeWrite::anywhere());
   index_.clear();
   memo_->clear();
   forgetFootprints();
@@ -295,7 +293,7 @@ void TraversabilityMap::rebuildFreeDepth() {
 }
 
 void TraversabilityMap::rebuildIndex() {
-  scratch_->clamped_free.clear();  // a tree the batches did not make
+  inserter_.onExternalWrite(TreeWrite::anywhere());  // a tree the batches did not make
   rebuildFreeDepth();
   index_.clear();
   memo_->clear();
@@ -837,7 +835,7 @@ void TraversabilityMap::indexChanges(const std::vector<octomap::OcTreeKey>& keys
         leaf->clearHeightStats();
         // With its payload gone the leaf's parent may merge, which a miss into any of its
         // leaves would do: none of them may be left out of a batch.
-        scratch_->clamped_free.unsetSiblings(mortonOf(k));
+        inserter_.onExternalWrite(TreeWrite::leaf(k));
         if (was_scored) last_changed_.push_back(k);
       }
     } else {
@@ -971,44 +969,6 @@ Result<ScanInsertStats> TraversabilityMap::insertScan(const octomap::Pointcloud&
   return insertPoints(ScanPoints{points_sensor, R, tr});
 }
 
-bool TraversabilityMap::admitPoint(const ScanPoints& scan, std::size_t i, ScanInsertStats& st,
-                                   octomap::point3d& world, octomap::OcTreeKey& key) const {
-  const octomap::point3d& p = scan.points[i];
-  if (scan.rotation) {
-    // In the sensor frame: a point at the sensor itself is a beam with no return.
-    if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z())) {
-      ++st.dropped_nonfinite;
-      return false;
-    }
-    if (p.x() == 0.f && p.y() == 0.f && p.z() == 0.f) {
-      ++st.dropped_no_return;
-      return false;
-    }
-    const double(*R)[3] = scan.rotation;
-    const double px = p.x(), py = p.y(), pz = p.z();
-    const octomap::point3d& t = scan.origin;
-    world =
-        octomap::point3d(static_cast<float>(R[0][0] * px + R[0][1] * py + R[0][2] * pz + t.x()),
-                         static_cast<float>(R[1][0] * px + R[1][1] * py + R[1][2] * pz + t.y()),
-                         static_cast<float>(R[2][0] * px + R[2][1] * py + R[2][2] * pz + t.z()));
-  } else {
-    world = p;
-  }
-  if (!std::isfinite(world.x()) || !std::isfinite(world.y()) || !std::isfinite(world.z())) {
-    ++st.dropped_nonfinite;
-    return false;
-  }
-  if (world == scan.origin) {
-    ++st.dropped_no_return;
-    return false;
-  }
-  if (!tree_->coordToKeyChecked(world, key)) {
-    ++st.refused_out_of_range;
-    return false;
-  }
-  return true;
-}
-
 Result<ScanInsertStats> TraversabilityMap::insertScanWorld(const octomap::Pointcloud& points_world,
                                                            const octomap::point3d& origin) {
   return insertPoints(ScanPoints{points_world, nullptr, origin});
@@ -1035,21 +995,23 @@ Result<ScanInsertStats> TraversabilityMap::insertPoints(const ScanPoints& scan) 
     octomap::point3d p;
     octomap::OcTreeKey k;
     for (std::size_t i = 0; i < scan.points.size(); ++i) {
-      if (!admitPoint(scan, i, st, p, k)) continue;
+      if (!admitPoint(scan, i, *tree_, st, p, k)) continue;
       if ((p - origin).norm() > max_range) ++st.beyond_max_range;
       cloud.push_back(p);
     }
     st.points_used = cloud.size();
     insertRaysExact(cloud, origin, changed);
   } else {
-    insertRaysFast(scan, st, changed);
+    inserter_.insert(scan, params_.max_range_m, threads_, *tree_, index_, st, changed);
+    for (const uint64_t code : inserter_.createdFree()) noteFree(keyOfMorton(code));
+    for (const uint64_t code : inserter_.createdFree()) noteFirstSeen(keyOfMorton(code));
   }
   st.seconds_insert = secondsSince(t0);
 
   const auto t1 = Clock::now();
   last_changed_.clear();
   st.voxels_changed = changed.size();
-  indexChanges(changed, mode_ == InsertionMode::kExact ? nullptr : &scratch_->changed_leaves);
+  indexChanges(changed, mode_ == InsertionMode::kExact ? nullptr : &inserter_.changedLeaves());
   if (refresh_every_ > 0 && ++pending_scans_ >= refresh_every_) {
     st.voxels_recomputed = updatePending();
     st.recomputed_footprint = last_footprint_;
@@ -1073,7 +1035,7 @@ void TraversabilityMap::insertRaysExact(const octomap::Pointcloud& cloud,
   // (passesOver) is no evidence against it.
   octomap::KeySet free_cells, occupied_cells;
   // OctoMap's updateNode writes leaves and prunes on its own: no promise of the mask holds.
-  scratch_->clamped_free.clear();
+  inserter_.onExternalWrite(TreeWrite::anywhere());
   // Each hit's height samples, in cloud order, for its leaf right after its update (below).
   std::unordered_map<octomap::OcTreeKey, std::vector<float>, octomap::OcTreeKey::KeyHash> samples;
   octomap::KeyRay ray;
@@ -1137,177 +1099,6 @@ void TraversabilityMap::insertRaysExact(const octomap::Pointcloud& cloud,
   }
 }
 
-void TraversabilityMap::insertRaysFast(const ScanPoints& scan, ScanInsertStats& st,
-                                       std::vector<octomap::OcTreeKey>& changed) {
-  const double max_range = params_.max_range_m;
-  const octomap::point3d& origin = scan.origin;
-  FastInsertScratch& s = *scratch_;
-  // Endpoints by voxel (Morton order, then point order): each occupied voxel is hit once and
-  // keeps every height sample, and one ray per voxel stands for the rays that end in it. The
-  // points are checked, moved to the map frame and keyed by the threads, each a contiguous
-  // share into lists of its own: joined in share order, the lists are in point order.
-  const std::size_t n_points = scan.points.size();
-  constexpr std::size_t kMinPointsPerShare = 4096;
-  const std::size_t shares =
-      std::max<std::size_t>(1, std::min<std::size_t>(threads_, n_points / kMinPointsPerShare));
-  if (s.world.size() < n_points) s.world.resize(n_points);
-  s.share_hits.resize(shares);
-  s.share_far_ends.resize(shares);
-  std::vector<ScanInsertStats> share_st(shares);
-  std::vector<std::array<octomap::OcTreeKey, 2>> share_box(shares);
-  parallelFor(
-      shares, static_cast<unsigned>(shares),
-      [&](std::size_t t) {
-        auto& hits = t == 0 ? s.hits : s.share_hits[t];
-        auto& far_ends = t == 0 ? s.far_ends : s.share_far_ends[t];
-        hits.clear();
-        far_ends.clear();
-        ScanInsertStats c;  // on the stack: the threads' counts would share cache lines
-        octomap::OcTreeKey key, lo, hi;
-        tree_->coordToKeyChecked(origin, key);
-        lo = hi = key;
-        octomap::point3d p;
-        const std::size_t a = n_points * t / shares, b = n_points * (t + 1) / shares;
-        for (std::size_t i = a; i < b; ++i) {
-          if (!admitPoint(scan, i, c, p, key)) continue;
-          ++c.points_used;
-          if ((p - origin).norm() <= max_range) {
-            s.world[i] = p;
-            hits.emplace_back(mortonOf(key), static_cast<uint32_t>(i));
-          } else {
-            ++c.beyond_max_range;
-            const octomap::point3d end =
-                origin + (p - origin).normalized() * static_cast<float>(max_range);
-            if (!tree_->coordToKeyChecked(end, key)) continue;
-            s.world[i] = end;
-            far_ends.emplace_back(mortonOf(key), static_cast<uint32_t>(i));
-          }
-          for (int k = 0; k < 3; ++k) {
-            lo[k] = std::min(lo[k], key[k]);
-            hi[k] = std::max(hi[k], key[k]);
-          }
-        }
-        share_st[t] = c;
-        share_box[t] = {lo, hi};
-      },
-      1);
-  auto& hits = s.hits;
-  auto& far_ends = s.far_ends;
-  octomap::OcTreeKey lo = share_box[0][0], hi = share_box[0][1];
-  for (std::size_t t = 0; t < shares; ++t) {
-    const ScanInsertStats& c = share_st[t];
-    st.dropped_nonfinite += c.dropped_nonfinite;
-    st.dropped_no_return += c.dropped_no_return;
-    st.refused_out_of_range += c.refused_out_of_range;
-    st.beyond_max_range += c.beyond_max_range;
-    st.points_used += c.points_used;
-    for (int k = 0; k < 3; ++k) {
-      lo[k] = std::min(lo[k], share_box[t][0][k]);
-      hi[k] = std::max(hi[k], share_box[t][1][k]);
-    }
-    if (t == 0) continue;
-    hits.insert(hits.end(), s.share_hits[t].begin(), s.share_hits[t].end());
-    far_ends.insert(far_ends.end(), s.share_far_ends[t].begin(), s.share_far_ends[t].end());
-  }
-  sortByMorton(hits, s.sort_tmp);
-  sortByMorton(far_ends, s.sort_tmp);
-
-  // The rays to cast, with the running sum of their lengths to share them out.
-  auto& hit_updates = s.hit_updates;
-  auto& heights = s.heights;
-  auto& ray_ends = s.ray_ends;
-  auto& ray_cost = s.ray_cost;
-  hit_updates.clear();
-  heights.clear();
-  ray_ends.clear();
-  ray_cost.clear();
-  double cost = 0.0;
-  const auto addRay = [&](const octomap::point3d& end) {
-    ray_ends.push_back(end);
-    cost += (end - origin).norm();
-    ray_cost.push_back(cost);
-  };
-  for (std::size_t i = 0; i < hits.size();) {
-    std::size_t j = i;
-    KeyUpdate u;
-    u.morton = hits[i].first;
-    u.key = keyOfMorton(u.morton);
-    u.hit = true;
-    u.sample_begin = static_cast<uint32_t>(heights.size());
-    for (; j < hits.size() && hits[j].first == hits[i].first; ++j) {
-      heights.push_back(s.world[hits[j].second].z());
-    }
-    u.sample_count = static_cast<uint32_t>(j - i);
-    addRay(s.world[hits[i].second]);
-    hit_updates.push_back(u);
-    i = j;
-  }
-  for (std::size_t i = 0; i < far_ends.size(); ++i) {
-    if (i > 0 && far_ends[i].first == far_ends[i - 1].first) continue;
-    addRay(s.world[far_ends[i].second]);
-  }
-
-  // The measured surfaces of a block of keys: its index cells' voxels in its kz range. Read
-  // from the casting threads: the index is not written while they run.
-  const SurfaceSource surfaces = [this](const octomap::OcTreeKey& b_lo,
-                                        const octomap::OcTreeKey& b_hi,
-                                        std::vector<SurfaceVoxel>& out) {
-    const int cb = VoxelIndex::kCellBits;
-    for (int cy = b_lo[1] >> cb; cy <= (b_hi[1] >> cb); ++cy) {
-      for (int cx = b_lo[0] >> cb; cx <= (b_hi[0] >> cb); ++cx) {
-        index_.forEachInCell(cx, cy, b_lo[2], b_hi[2], [&](const IndexedVoxel& v) {
-          if (v.n > 0 && v.kx >= b_lo[0] && v.kx <= b_hi[0] && v.ky >= b_lo[1] && v.ky <= b_hi[1]) {
-            out.push_back(SurfaceVoxel{v.key(), v.z});
-          }
-        });
-      }
-    }
-  };
-  // Rays in Morton order of their end, cut into shares of equal total length: each thread
-  // casts its share into a caster of its own; freeing is an OR, so the merged bitmap is the
-  // one a single caster would give.
-  constexpr std::size_t kMinRaysPerThread = 256;
-  const std::size_t n_threads = std::max<std::size_t>(
-      1, std::min<std::size_t>(threads_, ray_ends.size() / kMinRaysPerThread));
-  s.reserveCasters(n_threads);
-  std::vector<std::size_t> share(n_threads + 1, ray_ends.size());
-  share[0] = 0;
-  for (std::size_t t = 1; t < n_threads; ++t) {
-    const double target = cost * double(t) / double(n_threads);
-    share[t] = static_cast<std::size_t>(std::lower_bound(ray_cost.begin(), ray_cost.end(), target) -
-                                        ray_cost.begin());
-  }
-  parallelFor(
-      n_threads, static_cast<unsigned>(n_threads),
-      [&](std::size_t t) {
-        FreeSpaceCaster& caster = *s.casters[t];
-        caster.begin(lo, hi, surfaces);
-        for (std::size_t i = share[t]; i < share[t + 1]; ++i) caster.cast(origin, ray_ends[i]);
-      },
-      1);
-  FreeSpaceCaster& caster = *s.casters[0];
-  for (std::size_t t = 1; t < n_threads; ++t) caster.mergeFrom(*s.casters[t]);
-
-  // One sorted batch, the misses merged in as they are collected: a voxel hit in this scan is
-  // not freed by it (occupied wins).
-  s.changed_leaves.clear();
-  s.clamped.clear();
-  // Misses into leaves an earlier batch left clamped free would change nothing (most of the
-  // voxels a scan frees): left out. A voxel hit now is unmarked first
-  // (it is not freed by this batch, and will not be clamped free after it).
-  for (const KeyUpdate& h : hit_updates) s.clamped_free.unset(h.morton);
-  st.misses_left_out = caster.dropMarked(s.clamped_free);
-  const std::size_t n = caster.collectInto(hit_updates, s.batch, threads_);
-  st.voxels_freed = n - hit_updates.size() + st.misses_left_out;
-  s.created_free.clear();
-  tree_->applyKeyUpdates(s.batch.data(), s.batch.data() + n, heights,
-                         static_cast<float>(origin.z()), changed, threads_, &s.changed_leaves,
-                         &s.clamped, &s.created_free);
-  for (const uint64_t code : s.created_free) noteFree(keyOfMorton(code));
-  for (const uint64_t code : s.created_free) noteFirstSeen(keyOfMorton(code));
-  for (const uint64_t code : s.clamped) s.clamped_free.set(code);
-}
-
 Result<TouchStats> TraversabilityMap::applyTouches(const std::vector<TouchObservation>& contacts) {
   TouchStats st;
   std::vector<octomap::OcTreeKey> changed;
@@ -1336,7 +1127,7 @@ Result<TouchStats> TraversabilityMap::applyTouches(const std::vector<TouchObserv
     if (best) {
       const octomap::OcTreeKey bk = best->key();
       if (!tree_->touch(bk, c.stamp_s)) continue;
-      scratch_->clamped_free.unsetSiblings(mortonOf(bk));
+      inserter_.onExternalWrite(TreeWrite::leaf(bk));
       ++st.touched;
       changed.push_back(bk);
       continue;
@@ -1345,13 +1136,13 @@ Result<TouchStats> TraversabilityMap::applyTouches(const std::vector<TouchObserv
     if (existing && tree_->isNodeOccupied(existing)) {
       // Occupied but not a surface (something directly on it): touch it all the same.
       tree_->touch(key, c.stamp_s);
-      scratch_->clamped_free.unsetSiblings(mortonOf(key));
+      inserter_.onExternalWrite(TreeWrite::leaf(key));
       ++st.touched;
       changed.push_back(key);
       continue;
     }
     // A leaf made occupied (and maybe expanded out of a pruned node) outside a batch.
-    scratch_->clamped_free.unsetSiblings(mortonOf(key));
+    inserter_.onExternalWrite(TreeWrite::leaf(key));
     TravOcTreeNode* node = tree_->setNodeValue(key, tree_->getClampingThresMaxLog());
     if (!node) {
       ++st.refused;

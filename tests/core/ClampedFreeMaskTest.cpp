@@ -4,7 +4,7 @@
 #include <random>
 #include <set>
 
-#include "octree_trav/ClampedFreeMask.h"
+#include "octree_trav/insertion/ClampedFreeMask.h"
 
 namespace octotrav {
 namespace {

@@ -14,45 +14,21 @@
 #include "octree_trav/ColumnFreeDepth.h"
 #include "octree_trav/DirtyCells.h"
 #include "octree_trav/EstimateLog.h"
-#include "octree_trav/FastInsertScratch.h"
 #include "octree_trav/FootprintStateCache.h"
 #include "octree_trav/Grid2D.h"
 #include "octree_trav/InsertionMode.h"
 #include "octree_trav/PredictionMemo.h"
 #include "octree_trav/RobotParams.h"
+#include "octree_trav/ScanInsertStats.h"
 #include "octree_trav/Status.h"
 #include "octree_trav/TravOcTree.h"
 #include "octree_trav/TraversabilityEstimator.h"
 #include "octree_trav/TreePathCursor.h"
 #include "octree_trav/VoxelAnswer.h"
 #include "octree_trav/VoxelIndex.h"
+#include "octree_trav/insertion/ScanInserter.h"
 
 namespace octotrav {
-
-/// What one scan did to the map.
-struct ScanInsertStats {
-  std::size_t points_in = 0;             ///< points given
-  std::size_t points_used = 0;           ///< points cast as rays
-  std::size_t dropped_nonfinite = 0;     ///< NaN or infinite coordinates
-  std::size_t dropped_no_return = 0;     ///< exactly at the sensor origin (no return)
-  std::size_t refused_out_of_range = 0;  ///< outside the octree's addressable range
-  std::size_t beyond_max_range = 0;      ///< farther than max_range: free ray only, no endpoint
-  std::size_t voxels_changed = 0;        ///< occupied voxels created, removed or re-measured
-  std::size_t voxels_unchanged = 0;      ///< of those, re-measured but the same to the estimator
-  std::size_t voxels_recomputed = 0;     ///< voxels whose traversability was recomputed
-  /// Fast insertion: voxels the rays freed (hits excluded), and of those the ones left out of
-  /// the tree's update because an earlier scan's misses had clamped their leaves free already.
-  std::size_t voxels_freed = 0;
-  std::size_t misses_left_out = 0;
-  /// Of those, surface voxels whose support stayed at the footprint radius, and those whose
-  /// support grew past it (each reads up to the largest support disc); the rest are not
-  /// surface voxels (a look at the voxel above).
-  std::size_t recomputed_footprint = 0;
-  std::size_t recomputed_grown = 0;
-  bool traversability_updated = false;  ///< the update ran after this scan (setRefreshEvery)
-  double seconds_insert = 0.0;          ///< ray casting and tree update
-  double seconds_traversability = 0.0;  ///< the incremental traversability update
-};
 
 /// A contact the tactile layer measured, in the map frame.
 struct TouchObservation {
@@ -230,23 +206,10 @@ class TraversabilityMap {
 
  private:
   void rebuildIndex();
-  /// A scan's points as given, in the sensor frame (with the pose's rotation and origin) or, with
-  /// no rotation, in the map frame.
-  struct ScanPoints {
-    const octomap::Pointcloud& points;
-    const double (*rotation)[3];  ///< 3 x 3, row major; null: the points are in the map frame
-    octomap::point3d origin;      ///< the sensor origin in the map frame
-  };
   /// insertScan and insertScanWorld, from the origin's check on.
   Result<ScanInsertStats> insertPoints(const ScanPoints& scan);
-  /// Whether point i of the scan is inserted, counting in `st` why not; its map-frame point and
-  /// key when it is.
-  bool admitPoint(const ScanPoints& scan, std::size_t i, ScanInsertStats& st,
-                  octomap::point3d& world, octomap::OcTreeKey& key) const;
   void insertRaysExact(const octomap::Pointcloud& cloud, const octomap::point3d& origin,
                        std::vector<octomap::OcTreeKey>& changed);
-  void insertRaysFast(const ScanPoints& scan, ScanInsertStats& st,
-                      std::vector<octomap::OcTreeKey>& changed);
   IndexedVoxel indexedFrom(const octomap::OcTreeKey& key, const TravOcTreeNode& node) const;
   /// Sets the index entry's surface bit from its column; returns the entry (null: none).
   IndexedVoxel* updateSurfaceBit(const octomap::OcTreeKey& key);
@@ -321,7 +284,7 @@ class TraversabilityMap {
   InsertionMode mode_ = InsertionMode::kFast;
   unsigned threads_ = 2;
   unsigned query_threads_ = 2;
-  std::unique_ptr<FastInsertScratch> scratch_;  // kept from scan to scan by the fast insertion
+  ScanInserter inserter_;  // the fast insertion, told of every other write to the tree
   // Filled by const queries; every change of the index tells it what it changed.
   std::unique_ptr<PredictionMemo> memo_;
   bool memo_on_ = true;

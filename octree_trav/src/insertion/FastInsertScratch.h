@@ -7,15 +7,15 @@
 #include <utility>
 #include <vector>
 
-#include "octree_trav/ClampedFreeMask.h"
 #include "octree_trav/FreeSpaceCaster.h"
 #include "octree_trav/KeyUpdate.h"
 #include "octree_trav/TravOcTreeNode.h"
 
 namespace octotrav {
 
-/// What the fast insertion keeps from scan to scan: one FreeSpaceCaster per casting thread and
-/// the per-scan buffers, so that a scan allocates nothing once they have grown to its size.
+/// What ScanInserter keeps from scan to scan besides its mask: one FreeSpaceCaster per casting
+/// thread and the per-scan buffers, so that a scan allocates nothing once they have grown to its
+/// size.
 struct FastInsertScratch {
   explicit FastInsertScratch(double res) : resolution(res) {}
 
@@ -40,12 +40,8 @@ struct FastInsertScratch {
   std::vector<KeyUpdate> batch;  // written over each scan: only collectInto's count is this scan's
   std::vector<float> heights;
   std::vector<TravOcTreeNode> changed_leaves;  // the batch's changed leaves, as it left them
-  /// The leaves that misses left at the clamping minimum, kept from scan to scan: a later
-  /// scan's misses there are left out of its batch. Cleared by every write to the tree that is
-  /// not a batch (see ClampedFreeMask).
-  ClampedFreeMask clamped_free;
-  std::vector<uint64_t> clamped;       // this batch's leaves left at the minimum
-  std::vector<uint64_t> created_free;  // this batch's leaves a miss created
+  std::vector<uint64_t> clamped;               // this batch's leaves left at the minimum
+  std::vector<uint64_t> created_free;          // this batch's leaves a miss created
 };
 
 }  // namespace octotrav

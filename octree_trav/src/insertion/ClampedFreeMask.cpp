@@ -1,4 +1,4 @@
-#include "octree_trav/ClampedFreeMask.h"
+#include "octree_trav/insertion/ClampedFreeMask.h"
 
 namespace octotrav {
 

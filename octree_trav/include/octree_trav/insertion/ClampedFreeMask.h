@@ -12,7 +12,8 @@ namespace octotrav {
 /// voxels whose leaf a batch left at the clamping minimum. A miss there neither changes the
 /// leaf nor is reported, and the leaf's parent was finished after it, so the miss can be left
 /// out of the batch. A set bit is a promise about the tree: whoever writes a leaf by any other
-/// path unsets the bits of its parent's eight leaves (unsetSiblings) or clears the whole mask.
+/// path unsets the bits of its parent's eight leaves (unsetSiblings) or clears the whole mask,
+/// through ScanInserter::onExternalWrite, the mask's owner.
 /// It is not part of the tree's memoryUsage(): 64 bytes a block.
 class ClampedFreeMask {
  public:
