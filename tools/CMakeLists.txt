@@ -18,7 +18,6 @@ add_executable(octotrav-cli
   ColorOcTreeExport.cpp
   BuildProgress.cpp
   BuildCommand.cpp
-  JsonText.cpp
   InfoCommand.cpp
   QueryCommand.cpp
   ExportCommand.cpp

@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "Commands.h"
-#include "JsonText.h"
 #include "RobotParamsSource.h"
 #include "octree_trav/TraversabilityMap.h"
+#include "octree_trav/util/JsonText.h"
 
 namespace octotrav::cli {
 
@@ -51,8 +51,8 @@ std::vector<Field> describe(const std::string& path, const TraversabilityMap& ma
   const std::string tree_type = map.tree().getTreeType();
   char resolution[32];
   std::snprintf(resolution, sizeof resolution, "%g", map.resolution());
-  return {{"file", path, jsonString(path)},
-          {"tree_type", tree_type, jsonString(tree_type)},
+  return {{"file", path, util::jsonString(path)},
+          {"tree_type", tree_type, util::jsonString(tree_type)},
           {"resolution_m", resolution, resolution},
           point("bounds_min_m", {c.min[0], c.min[1], c.min[2]}),
           point("bounds_max_m", {c.max[0], c.max[1], c.max[2]}),
@@ -78,7 +78,7 @@ int run(const InfoOptions& o) {
   if (o.json) {
     std::string line = "{";
     for (const Field& f : fields) {
-      line += (line.size() > 1 ? "," : "") + jsonString(f.key) + ":" + f.json;
+      line += (line.size() > 1 ? "," : "") + util::jsonString(f.key) + ":" + f.json;
     }
     std::cout << line << "}\n";
   } else {

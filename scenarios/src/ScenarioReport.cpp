@@ -11,6 +11,7 @@
 #include "octree_trav/image/GridPicture.h"
 #include "octree_trav/image/PngWriter.h"
 #include "octree_trav/util/AtomicFile.h"
+#include "octree_trav/util/JsonText.h"
 
 namespace octotrav::scenarios {
 
@@ -27,26 +28,9 @@ std::string pad(const std::string& s, std::size_t w, bool left = false) {
   return left ? s + std::string(w - s.size(), ' ') : std::string(w - s.size(), ' ') + s;
 }
 
-std::string jsonString(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      o += '\\';
-      o += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char b[8];
-      std::snprintf(b, sizeof(b), "\\u%04x", c);
-      o += b;
-    } else {
-      o += c;
-    }
-  }
-  return o + "\"";
-}
-
 std::string jsonScores(const ScoreSet& s) {
   std::ostringstream o;
-  o << "{\"name\": " << jsonString(s.name) << ", \"cells\": " << s.cells
+  o << "{\"name\": " << util::jsonString(s.name) << ", \"cells\": " << s.cells
     << ", \"border_excluded\": " << s.border << ", \"observed\": " << s.observed
     << ", \"truth_traversable\": " << s.truth_traversable << ", \"true_pos\": " << s.true_pos
     << ", \"unsafe_cells\": " << s.false_pos << ", \"unsafe_observed\": " << s.observed_false_pos
@@ -220,8 +204,8 @@ std::string formatScoreTable(const std::vector<const ScenarioResult*>& results) 
 
 std::string scoresJson(const Scene& scene, const ScenarioResult& r) {
   std::ostringstream o;
-  o << "{\n  \"scenario\": " << jsonString(r.name)
-    << ",\n  \"kind\": " << jsonString(toString(r.kind))
+  o << "{\n  \"scenario\": " << util::jsonString(r.name)
+    << ",\n  \"kind\": " << util::jsonString(toString(r.kind))
     << ",\n  \"resolution_m\": " << r.resolution_m << ",\n  \"scans\": " << r.scans
     << ",\n  \"rays\": " << r.rays << ",\n  \"returns\": " << r.returns
     << ",\n  \"seconds\": {\"sensor\": " << fixed(r.seconds_sensor, 3)
@@ -249,7 +233,7 @@ std::string scoresJson(const Scene& scene, const ScenarioResult& r) {
   }
   o << "\n  ],\n  \"passed\": " << (r.passed() ? "true" : "false") << ",\n  \"failures\": [";
   for (std::size_t i = 0; i < r.failures.size(); ++i) {
-    o << (i ? ", " : "") << jsonString(r.failures[i]);
+    o << (i ? ", " : "") << util::jsonString(r.failures[i]);
   }
   o << "]\n}\n";
   return o.str();

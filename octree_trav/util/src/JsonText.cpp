@@ -1,8 +1,8 @@
-#include "JsonText.h"
+#include "octree_trav/util/JsonText.h"
 
 #include <cstdio>
 
-namespace octotrav::cli {
+namespace octotrav::util {
 
 std::string jsonString(const std::string& text) {
   std::string out = "\"";
@@ -21,4 +21,4 @@ std::string jsonString(const std::string& text) {
   return out + "\"";
 }
 
-}  // namespace octotrav::cli
+}  // namespace octotrav::util
