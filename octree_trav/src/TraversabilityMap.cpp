@@ -193,22 +193,25 @@ IndexedVoxel* TraversabilityMap::updateSurfaceBit(const octomap::OcTreeKey& key)
   return v;
 }
 
+TraversabilityMap::StepLevels TraversabilityMap::stepLevels() const {
+  return {static_cast<int>(std::floor(params_.step_critical_m / resolution())),
+          static_cast<int>(std::ceil(params_.step_critical_m / resolution())) + 2};
+}
+
 void TraversabilityMap::noteDepthChange(uint16_t kx, uint16_t ky, uint16_t before, uint16_t after) {
   if (before == after) return;
   // A voxel v probes the level just below its step limit (dropProbeLevel): it depends on the
   // change when that level lies between the two depths. v.kz is the probe level plus about
   // step / res; the bounds are widened by the rounding of v's height within its voxel.
-  const int s_lo = static_cast<int>(std::floor(params_.step_critical_m / resolution()));
-  const int s_hi = static_cast<int>(std::ceil(params_.step_critical_m / resolution())) + 2;
+  const auto [s_lo, s_hi] = stepLevels();
   const int lo = std::min(before, after), hi = std::max(before, after);
   pending_depth_.push_back(
       DepthChange{kx, ky, lo + s_lo, hi == ColumnFreeDepth::kNone ? 65535 : hi + s_hi});
 }
 
 void TraversabilityMap::noteFree(const octomap::OcTreeKey& k) {
-  const uint16_t before = free_depth_->lowest(k[0], k[1]);
+  const uint16_t before = free_depth_->lower(k);
   if (k[2] >= before) return;
-  free_depth_->set(k[0], k[1], k[2]);
   noteDepthChange(k[0], k[1], before, k[2]);
 }
 
@@ -217,8 +220,7 @@ void TraversabilityMap::noteFirstSeen(const octomap::OcTreeKey& k) {
   // depth, noted apart). Space first seen free at k is the one for voxels at k's level when the
   // column reaches their probe level, and the other for voxels a step above when their level
   // there is free: only those can see it.
-  const int s_lo = static_cast<int>(std::floor(params_.step_critical_m / resolution()));
-  const int s_hi = static_cast<int>(std::ceil(params_.step_critical_m / resolution())) + 2;
+  const auto [s_lo, s_hi] = stepLevels();
   const int kz = k[2];
   // Most space first seen lies where no voxel of those levels is near (the air over a floor).
   const int r = static_cast<int>(std::ceil(params_.footprint_radius_m / resolution()));

@@ -8,8 +8,6 @@
 #include <octomap/OcTreeKey.h>
 
 #include <array>
-#include <cstdint>
-#include <vector>
 
 #include "octree_trav/SparseCellGrid.h"
 
@@ -24,31 +22,25 @@ class ColumnFreeDepth {
  public:
   static constexpr uint16_t kNone = 0xFFFF;  ///< no ray crossed the column
 
-  /// A column whose lowest level went down: from `before` (kNone: first seen) to `after`.
-  struct Lowered {
-    uint16_t kx, ky, before, after;
-  };
-
-  /// A ray crossed voxel k as free space. Appends to `lowered` when the column's level falls.
-  void note(const octomap::OcTreeKey& k, std::vector<Lowered>* lowered) {
-    uint16_t& d = grid_.findOrCreate(k[0] >> kBlockBits, k[1] >> kBlockBits).lowest[columnOf(k)];
-    if (k[2] >= d) return;
-    if (lowered) lowered->push_back(Lowered{k[0], k[1], d, k[2]});
-    d = k[2];
+  /// A ray crossed voxel k as free space: the column's level falls to k's if it was higher.
+  /// Returns the level before.
+  uint16_t lower(const octomap::OcTreeKey& k) {
+    uint16_t& d =
+        grid_.findOrCreate(k[0] >> kBlockBits, k[1] >> kBlockBits).lowest[columnOf(k[0], k[1])];
+    const uint16_t before = d;
+    if (k[2] < d) d = k[2];
+    return before;
   }
   /// Sets the level of column (kx, ky) (a column whose lowest free voxel became occupied).
   void set(int kx, int ky, uint16_t level) {
-    grid_.findOrCreate(kx >> kBlockBits, ky >> kBlockBits)
-        .lowest[static_cast<std::size_t>(((ky & 7) << 3) | (kx & 7))] = level;
+    grid_.findOrCreate(kx >> kBlockBits, ky >> kBlockBits).lowest[columnOf(kx, ky)] = level;
   }
   /// The lowest level crossed in column (kx, ky), kNone when none.
   uint16_t lowest(int kx, int ky) const {
     const Block* b = grid_.find(kx >> kBlockBits, ky >> kBlockBits);
-    return b ? b->lowest[static_cast<std::size_t>(((ky & 7) << 3) | (kx & 7))] : kNone;
+    return b ? b->lowest[columnOf(kx, ky)] : kNone;
   }
   void clear() { grid_.clear(); }
-  /// Bytes held by the blocks (128 each, one per 8 x 8 columns seen).
-  std::size_t memoryBytes() const { return grid_.size() * sizeof(Block); }
 
  private:
   static constexpr int kBlockBits = 3;  // blocks of 8 x 8 columns, as the index's cells
@@ -56,8 +48,8 @@ class ColumnFreeDepth {
     Block() { lowest.fill(kNone); }
     std::array<uint16_t, 64> lowest;
   };
-  static std::size_t columnOf(const octomap::OcTreeKey& k) {
-    return static_cast<std::size_t>(((k[1] & 7) << 3) | (k[0] & 7));
+  static std::size_t columnOf(int kx, int ky) {
+    return static_cast<std::size_t>(((ky & 7) << 3) | (kx & 7));
   }
   SparseCellGrid<Block> grid_;
 };

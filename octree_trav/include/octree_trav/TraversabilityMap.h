@@ -117,8 +117,8 @@ class TraversabilityMap {
   /// Whether changes wait for the traversability update (save() refuses until it ran).
   bool traversabilityPending() const { return !pending_.empty() || !pending_depth_.empty(); }
 
-  /// Folds tactile contacts in (docs/design.md section 3): touched flags and counts, blind-spot fill,
-  /// then the neighbourhood recomputed.
+  /// Folds tactile contacts in (docs/design.md section 3): touched flags and counts, blind-spot
+  /// fill, then the neighbourhood recomputed.
   Result<TouchStats> applyTouches(const std::vector<TouchObservation>& contacts);
 
   /// Recomputes every voxel from scratch; returns how many were computed.
@@ -266,6 +266,12 @@ class TraversabilityMap {
   // occupied. Held apart so that the estimator's pointer to it outlives a move of the map.
   std::unique_ptr<ColumnFreeDepth> free_depth_;
   std::vector<DepthChange> pending_depth_;
+  /// How many levels above a drop probe a voxel lies: the step limit in voxels, rounded down,
+  /// and rounded up plus the rounding of v's height within its voxel.
+  struct StepLevels {
+    int lo, hi;
+  };
+  StepLevels stepLevels() const;
   /// Queues the voxels a change of a column's free depth may change.
   void noteDepthChange(uint16_t kx, uint16_t ky, uint16_t before, uint16_t after);
   /// A voxel became free: its column's depth may fall.
