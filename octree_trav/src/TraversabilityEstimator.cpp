@@ -14,6 +14,7 @@
 #include "octree_trav/Sector.h"
 #include "octree_trav/SparseKernel.h"
 #include "octree_trav/TravOcTree.h"
+#include "octree_trav/TreePathCursor.h"
 
 namespace octotrav {
 
@@ -310,9 +311,9 @@ TraversabilityEstimator::RimCoverage TraversabilityEstimator::emptyRim(
   return out;
 }
 
-uint8_t TraversabilityEstimator::coveredSectors(const FootprintState& s) {
+uint8_t TraversabilityEstimator::coveredSectors(const int32_t (&seen)[8]) {
   uint8_t m = 0;
-  for (int k = 0; k < 8; ++k) m |= s.seen[k] > 0 ? uint8_t(1u << k) : 0;
+  for (int k = 0; k < 8; ++k) m |= seen[k] > 0 ? uint8_t(1u << k) : 0;
   return m;
 }
 
@@ -328,8 +329,10 @@ uint8_t TraversabilityEstimator::dropSectors(const VoxelIndex& index, const Inde
   if (!free_depth_ || !free_tree_) return 0;
   const int probe = dropProbeLevel(v);
   if (probe < 0) return 0;
+  // The three look-ups of a column share most of their path from the root.
+  TreePathCursor cursor(*free_tree_);
   const auto known_free = [&](int kx, int ky, int kz) {
-    const TravOcTreeNode* n = free_tree_->search(octomap::OcTreeKey(
+    const TravOcTreeNode* n = cursor.search(octomap::OcTreeKey(
         static_cast<uint16_t>(kx), static_cast<uint16_t>(ky), static_cast<uint16_t>(kz)));
     return n && !free_tree_->isNodeOccupied(n);
   };
@@ -383,10 +386,8 @@ uint8_t TraversabilityEstimator::dropSectors(const VoxelIndex& index, const Inde
   return drops;
 }
 
-int TraversabilityEstimator::missingSectors(const FootprintState& s) {
-  int missing = 0;
-  for (int k = 0; k < 8; ++k) missing += s.seen[k] <= 0;
-  return missing;
+int TraversabilityEstimator::missingSectors(uint8_t covered) {
+  return 8 - __builtin_popcount(covered);
 }
 
 PlaneFitAccumulator TraversabilityEstimator::accumulatorOf(const PlaneMoments& s) const {
@@ -466,12 +467,12 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index, const I
   st.face_at = fr.at;
   PlaneFit fit;
   bool ok = false;
-  if (endsAt(0, missingSectors(st), st.plane, fit, ok)) {
+  if (endsAt(0, missingSectors(coveredSectors(st.seen)), st.plane, fit, ok)) {
     if (keep && fold_ok_) {
       *keep = st;
       keep->valid = true;
     }
-    return finishAt(index, v, fit, ok, 0, st.plane, coveredSectors(st), st);
+    return finishAt(index, v, fit, ok, 0, st.plane, coveredSectors(st.seen), st);
   }
 
   // The support grows (x2) up to the largest radius while it cannot fit a plane (too few
@@ -504,8 +505,7 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index, const I
         },
         d2_prev);
   };
-  bool covered[8];
-  for (int k = 0; k < 8; ++k) covered[k] = st.seen[k] > 0;
+  uint8_t covered = coveredSectors(st.seen);
   gatherRing(foot_disc_vox_, -1, nullptr);  // the footprint's neighbours, first
   std::size_t level = 1;
   int missing = 8;
@@ -518,11 +518,8 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index, const I
       const int64_t w = kq[nb.d2] * nb.n_eff;
       if (w > 0) lv.plane.add(w, nb.ix, nb.iy, nb.qz, 1);
     }
-    missing = 0;
-    for (int k = 0; k < 8; ++k) {
-      covered[k] = covered[k] || lv.seen[k] > 0;
-      missing += !covered[k];
-    }
+    covered |= coveredSectors(lv.seen);
+    missing = missingSectors(covered);
     if (endsAt(level, missing, lv.plane, fit, ok)) break;
   }
   if (keep && fold_ok_) {
@@ -530,9 +527,7 @@ VoxelEstimate TraversabilityEstimator::estimate(const VoxelIndex& index, const I
     keep->grown.assign(levels.begin(), levels.end());
     keep->valid = true;
   }
-  uint8_t covered_mask = 0;
-  for (int k = 0; k < 8; ++k) covered_mask |= covered[k] ? uint8_t(1u << k) : 0;
-  return finishAt(index, v, fit, ok, level, levels.back().plane, covered_mask, st);
+  return finishAt(index, v, fit, ok, level, levels.back().plane, covered, st);
 }
 
 VoxelEstimate TraversabilityEstimator::finishAt(const VoxelIndex& index, const IndexedVoxel& v,
@@ -813,18 +808,14 @@ VoxelEstimate TraversabilityEstimator::estimateFolding(const VoxelIndex& index,
   // smaller disc than before, or need a larger one than was kept (gathered anew).
   PlaneFit fit;
   bool ok = false;
-  int missing = missingSectors(s);
+  int missing = missingSectors(coveredSectors(s.seen));
   std::size_t level = 0;
   bool ends = endsAt(0, missing, s.plane, fit, ok);
-  bool covered[8];
-  for (int k = 0; k < 8; ++k) covered[k] = s.seen[k] > 0;
+  uint8_t covered = coveredSectors(s.seen);
   while (!ends && level < n_levels) {
     const FootprintState::Level& lv = levels[level++];
-    missing = 0;
-    for (int k = 0; k < 8; ++k) {
-      covered[k] = covered[k] || lv.seen[k] > 0;
-      missing += !covered[k];
-    }
+    covered |= coveredSectors(lv.seen);
+    missing = missingSectors(covered);
     ends = endsAt(level, missing, lv.plane, fit, ok);
   }
   if (!ends) {
@@ -836,10 +827,7 @@ VoxelEstimate TraversabilityEstimator::estimateFolding(const VoxelIndex& index,
   st = s;
   st.grown = std::move(levels);
   st.valid = true;
-  uint8_t covered_mask = 0;
-  for (int k = 0; k < 8; ++k) covered_mask |= covered[k] ? uint8_t(1u << k) : 0;
-  return finishAt(index, v, fit, ok, level, level ? st.grown.back().plane : st.plane, covered_mask,
-                  st);
+  return finishAt(index, v, fit, ok, level, level ? st.grown.back().plane : st.plane, covered, st);
 }
 
 double TraversabilityEstimator::faceRise(const IndexedVoxel& v, const IndexedVoxel& u,

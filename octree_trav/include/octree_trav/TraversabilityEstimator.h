@@ -205,7 +205,8 @@ class TraversabilityEstimator {
     int64_t qz = 0;       // height above v [res / 16]
   };
   static DiscPart discPart(const IndexedVoxel& u, const FootRules& r);
-  static int missingSectors(const FootprintState& s);
+  /// The sectors of 8 without a voxel, from the mask of those with one.
+  static int missingSectors(uint8_t covered);
   PlaneFitAccumulator accumulatorOf(const PlaneMoments& m) const;
   /// Whether the support ends at `level` (0: the footprint) with that disc's sums and sectors
   /// missing so far, and its plane when it does: estimate()'s decision after each gather. A
@@ -222,7 +223,8 @@ class TraversabilityEstimator {
   /// where a ray was seen below v's step limit.
   uint8_t dropSectors(const VoxelIndex& index, const IndexedVoxel& v,
                       const FootprintState& st) const;
-  static uint8_t coveredSectors(const FootprintState& s);
+  /// The mask of sectors with at least one voxel (bit k: sector k).
+  static uint8_t coveredSectors(const int32_t (&seen)[8]);
   /// The longest arc of the footprint's rim without a voxel, in eighths of the rim (0 when the
   /// ground goes on beyond it, a gap between rings); whether it looked beyond the footprint.
   struct RimCoverage {
